@@ -1,0 +1,44 @@
+use glam::{Mat3, Vec3};
+
+use super::vector::normalize_zero_bounded;
+use super::{BVec3, sum};
+
+/// `normal_matrix(M)`, column by column: three cross products, the determinant
+/// `dot(m2, m0 x m1)`, and its sign. Where the determinant's sign is within its error of either
+/// side, the whole matrix may come out negated, and the bound says so.
+pub fn normal_matrix(model: Mat3) -> [BVec3; 3] {
+    let [m0, m1, m2] = [model.x_axis, model.y_axis, model.z_axis].map(BVec3::input);
+    let columns = [m1.cross(m2), m2.cross(m0), m0.cross(m1)];
+    let det = m2.dot(columns[2]);
+    let flip = if model.as_dmat3().determinant() < 0.0 {
+        -1.0
+    } else {
+        1.0
+    };
+    let uncertain = det.lo() < 0.0 && det.hi() >= 0.0;
+    columns.map(|c| {
+        c.map(|x| {
+            let extra = if uncertain { 2.0 * x.value.abs() } else { 0.0 };
+            super::Bounded {
+                value: flip * x.value,
+                error: x.error + extra,
+            }
+        })
+    })
+}
+
+/// `transform_normal(N, n) = normalize_or_zero(N n)`: each row a three-term dot product.
+pub fn transform_normal(normal_matrix: Mat3, normal: Vec3) -> BVec3 {
+    let n = BVec3::input(normal);
+    let columns = [
+        normal_matrix.x_axis,
+        normal_matrix.y_axis,
+        normal_matrix.z_axis,
+    ]
+    .map(BVec3::input);
+    let product = BVec3(std::array::from_fn(|row| {
+        let terms: [super::Bounded; 3] = std::array::from_fn(|j| columns[j].0[row] * n.0[j]);
+        sum(&terms)
+    }));
+    normalize_zero_bounded(product)
+}

@@ -1,0 +1,72 @@
+use std::fmt;
+
+/// Everything that can go wrong in candela's API. No function of the library panics on bad input:
+/// each failure comes back as one of these, with a message that says what and where.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// naga_oil could not add a module or compose a shader: a WGSL syntax, import or validation
+    /// error. `message` is naga_oil's undecorated report, naming the file and line.
+    #[error("{message}")]
+    Compose {
+        /// The file-and-line report, without colour codes.
+        message: String,
+    },
+    /// The composed module did not pass naga's validator.
+    #[error("the composed shader `{file}` does not validate:\n{message}")]
+    Validation {
+        /// The top-level shader's file path, as given to the compose call.
+        file: String,
+        /// naga's validation error with its chain of causes.
+        message: String,
+    },
+    /// A shader def that no candela module and not the shader itself tests for: most likely a typo.
+    #[error("unknown shader def `{name}`: no module tests for it (defs in use: {})", KnownList(known))]
+    UnknownShaderDef {
+        /// The def as given.
+        name: String,
+        /// Every def that the composed sources test for.
+        known: Vec<String>,
+    },
+    /// A `NAME[=VALUE]` def string that does not parse.
+    #[error(
+        "invalid shader def `{0}`: expected NAME, NAME=true, NAME=false, NAME=<i32> or NAME=<u32>u"
+    )]
+    InvalidShaderDef(String),
+    /// A material name that is not in the lecture's table.
+    #[error("unknown material `{name}`; the table has: {}", KnownList(known))]
+    UnknownMaterial {
+        /// The name as given.
+        name: String,
+        /// Every name in the table.
+        known: Vec<String>,
+    },
+    /// No GPU adapter could be opened (or none matched `WGPU_ADAPTER_NAME`).
+    #[error("{0}")]
+    NoAdapter(String),
+    /// The device reported an error: validation, out of memory, device loss, or a failed readback.
+    #[error("GPU error: {0}")]
+    Gpu(String),
+    /// Arguments that cannot be used, for example an input slice whose length is not a whole number
+    /// of elements.
+    #[error("invalid input: {0}")]
+    Input(String),
+    /// A file could not be read.
+    #[error("cannot read `{path}`: {source}")]
+    Io {
+        /// The path as given.
+        path: String,
+        /// The operating system's error.
+        source: std::io::Error,
+    },
+}
+
+struct KnownList<'a>(&'a [String]);
+
+impl fmt::Display for KnownList<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.0.is_empty() {
+            return f.write_str("none");
+        }
+        f.write_str(&self.0.join(", "))
+    }
+}

@@ -1,0 +1,406 @@
+use std::borrow::Cow;
+use std::fmt::Write as _;
+use std::sync::mpsc;
+
+use naga_oil::compose::ShaderDefValue;
+
+use super::Gpu;
+use crate::Error;
+
+const WORKGROUP: u32 = 64;
+const MAX_GROUPS_PER_DIM: u32 = 65_535;
+/// Bytes per buffer per chunk: large enough to keep the GPU busy, small enough for any adapter.
+const CHUNK_BYTES: u64 = 32 << 20;
+
+/// The WGSL type of one argument or of the result, packed as consecutive f32s in the buffers.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum ArgType {
+    /// `f32`: 1 float.
+    F32,
+    /// `vec2<f32>`: 2 floats.
+    Vec2,
+    /// `vec3<f32>`: 3 floats.
+    Vec3,
+    /// `vec4<f32>`: 4 floats.
+    Vec4,
+    /// `mat3x3<f32>`: 9 floats, column by column.
+    Mat3x3,
+    /// A struct built from its members in order, e.g. `candela::material::Material` with
+    /// `[Vec3, Vec3, Vec3, F32]` (10 floats). Arguments only.
+    Struct {
+        /// The struct's full path, `module::path::Name`.
+        path: String,
+        /// The members' types, in declaration order.
+        fields: Vec<ArgType>,
+    },
+}
+
+impl ArgType {
+    /// How many f32s one value takes in the packed buffers.
+    pub fn floats(&self) -> usize {
+        match self {
+            ArgType::F32 => 1,
+            ArgType::Vec2 => 2,
+            ArgType::Vec3 => 3,
+            ArgType::Vec4 => 4,
+            ArgType::Mat3x3 => 9,
+            ArgType::Struct { fields, .. } => fields.iter().map(ArgType::floats).sum(),
+        }
+    }
+
+    /// `candela::material::Material`, as its members pack.
+    pub fn material() -> Self {
+        ArgType::Struct {
+            path: "candela::material::Material".into(),
+            fields: vec![ArgType::Vec3, ArgType::Vec3, ArgType::Vec3, ArgType::F32],
+        }
+    }
+
+    /// `candela::material::Light`, as its members pack.
+    pub fn light() -> Self {
+        ArgType::Struct {
+            path: "candela::material::Light".into(),
+            fields: vec![ArgType::Vec3; 4],
+        }
+    }
+
+    fn expr(&self, aliases: &Aliases, at: &mut usize) -> String {
+        let mut read = |n: usize| {
+            let parts: Vec<String> = (0..n).map(|i| format!("input[base + {}u]", *at + i)).collect();
+            *at += n;
+            parts.join(", ")
+        };
+        match self {
+            ArgType::F32 => read(1),
+            ArgType::Vec2 => format!("vec2<f32>({})", read(2)),
+            ArgType::Vec3 => format!("vec3<f32>({})", read(3)),
+            ArgType::Vec4 => format!("vec4<f32>({})", read(4)),
+            ArgType::Mat3x3 => format!("mat3x3<f32>({})", read(9)),
+            ArgType::Struct { path, fields } => {
+                let members: Vec<String> = fields.iter().map(|f| f.expr(aliases, at)).collect();
+                format!("{}({})", aliases.item(path), members.join(", "))
+            }
+        }
+    }
+
+    fn components(&self) -> Result<Vec<String>, Error> {
+        Ok(match self {
+            ArgType::F32 => vec![String::new()],
+            ArgType::Vec2 => [".x", ".y"].map(String::from).to_vec(),
+            ArgType::Vec3 => [".x", ".y", ".z"].map(String::from).to_vec(),
+            ArgType::Vec4 => [".x", ".y", ".z", ".w"].map(String::from).to_vec(),
+            ArgType::Mat3x3 => (0..9).map(|i| format!("[{}]{}", i / 3, [".x", ".y", ".z"][i % 3])).collect(),
+            ArgType::Struct { path, .. } => {
+                return Err(Error::Input(format!("a kernel cannot return a struct ({path})")));
+            }
+        })
+    }
+
+    fn paths<'a>(&'a self, out: &mut Vec<&'a str>) {
+        if let ArgType::Struct { path, fields } = self {
+            out.push(path);
+            fields.iter().for_each(|f| f.paths(out));
+        }
+    }
+}
+
+/// A WGSL function to call once per element: its full path, argument types and result type.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Call {
+    /// The function's full path, e.g. `candela::specular::phong`.
+    pub function: String,
+    /// Argument types, in order.
+    pub args: Vec<ArgType>,
+    /// The result's type.
+    pub ret: ArgType,
+    /// Shader defs for composing the kernel.
+    pub defs: Vec<(String, ShaderDefValue)>,
+}
+
+impl Call {
+    /// A call without shader defs.
+    pub fn new(function: &str, args: impl IntoIterator<Item = ArgType>, ret: ArgType) -> Self {
+        Self {
+            function: function.to_string(),
+            args: args.into_iter().collect(),
+            ret,
+            defs: Vec::new(),
+        }
+    }
+
+    /// The same call composed with these shader defs.
+    pub fn with_defs(mut self, defs: Vec<(String, ShaderDefValue)>) -> Self {
+        self.defs = defs;
+        self
+    }
+
+    /// f32s per input element.
+    pub fn input_floats(&self) -> usize {
+        self.args.iter().map(ArgType::floats).sum()
+    }
+
+    /// The generated compute shader: each invocation reads one element's arguments, calls the
+    /// function, and writes its result.
+    pub fn kernel_source(&self) -> Result<String, Error> {
+        let mut paths = vec![self.function.as_str()];
+        self.args.iter().for_each(|a| a.paths(&mut paths));
+        let aliases = Aliases::new(&paths)?;
+        let mut src = String::new();
+        for (module, alias) in &aliases.0 {
+            let _ = writeln!(src, "#import {module} as {alias}");
+        }
+        let mut at = 0;
+        let args: Vec<String> = self.args.iter().map(|a| a.expr(&aliases, &mut at)).collect();
+        let (inputs, outputs) = (self.input_floats(), self.ret.floats());
+        let _ = write!(
+            src,
+            "
+struct Chunk {{ count: u32, row: u32 }}
+@group(0) @binding(0) var<storage, read> input: array<f32>;
+@group(0) @binding(1) var<storage, read_write> output: array<f32>;
+@group(0) @binding(2) var<uniform> chunk: Chunk;
+
+@compute @workgroup_size({WORKGROUP})
+fn main(@builtin(global_invocation_id) id: vec3<u32>) {{
+    let i = id.x + id.y * chunk.row;
+    if i >= chunk.count {{ return; }}
+    let base = i * {inputs}u;
+    let result = {}({});
+    let out = i * {outputs}u;
+",
+            aliases.item(&self.function),
+            args.join(", ")
+        );
+        for (k, component) in self.ret.components()?.iter().enumerate() {
+            let _ = writeln!(src, "    output[out + {k}u] = result{component};");
+        }
+        src.push_str("}\n");
+        Ok(src)
+    }
+}
+
+/// Module paths and the aliases they are imported under (`m0`, `m1`, ...).
+struct Aliases(Vec<(String, String)>);
+
+impl Aliases {
+    fn new(items: &[&str]) -> Result<Self, Error> {
+        let mut modules: Vec<(String, String)> = Vec::new();
+        for item in items {
+            let Some((module, _)) = item.rsplit_once("::") else {
+                return Err(Error::Input(format!(
+                    "`{item}` is not a module path such as candela::diffuse::lambert"
+                )));
+            };
+            if !modules.iter().any(|(m, _)| m == module) {
+                let alias = format!("m{}", modules.len());
+                modules.push((module.to_string(), alias));
+            }
+        }
+        Ok(Self(modules))
+    }
+
+    fn item(&self, path: &str) -> String {
+        let (module, name) = path.rsplit_once("::").unwrap_or(("", path));
+        let alias = self.0.iter().find(|(m, _)| m == module).map_or("", |(_, a)| a.as_str());
+        format!("{alias}::{name}")
+    }
+}
+
+/// A compiled kernel for one [`Call`], reusable for any number of runs.
+pub struct Kernel {
+    pipeline: wgpu::ComputePipeline,
+    layout: wgpu::BindGroupLayout,
+    input_floats: usize,
+    output_floats: usize,
+    source: String,
+}
+
+impl Gpu {
+    /// Composes, validates and compiles the kernel for `call`.
+    pub fn kernel(&self, call: &Call) -> Result<Kernel, Error> {
+        let source = call.kernel_source()?;
+        let composed = self
+            .shaders
+            .lock()
+            .map_err(|_| Error::Gpu("the shader composer was poisoned by a panic".into()))?
+            .compose("candela_kernel.wgsl", &source, &call.defs)?;
+        let device = &self.device;
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(&call.function),
+            source: wgpu::ShaderSource::Naga(Cow::Owned(composed.module)),
+        });
+        let storage = |binding, read_only| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::COMPUTE,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Storage { read_only },
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("candela kernel"),
+            entries: &[
+                storage(0, true),
+                storage(1, false),
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2,
+                    visibility: wgpu::ShaderStages::COMPUTE,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("candela kernel"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some(&call.function),
+            layout: Some(&pipeline_layout),
+            module: &module,
+            entry_point: Some("main"),
+            compilation_options: Default::default(),
+            cache: None,
+        });
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(Error::Gpu(format!("kernel for {}: {e}", call.function)));
+        }
+        self.check_lost()?;
+        Ok(Kernel {
+            pipeline,
+            layout,
+            input_floats: call.input_floats(),
+            output_floats: call.ret.floats(),
+            source,
+        })
+    }
+}
+
+impl Kernel {
+    /// The generated WGSL (before composition).
+    pub fn source(&self) -> &str {
+        &self.source
+    }
+
+    /// Runs the kernel over `inputs` (each element's arguments packed one after another) and
+    /// returns the results packed the same way. Any element count works: the work is split into
+    /// chunks that fit the adapter's buffer-binding and workgroup-count limits.
+    pub fn run(&self, gpu: &Gpu, inputs: &[f32]) -> Result<Vec<f32>, Error> {
+        if inputs.len() % self.input_floats != 0 {
+            return Err(Error::Input(format!(
+                "{} floats is not a whole number of elements of {} floats",
+                inputs.len(),
+                self.input_floats
+            )));
+        }
+        let count = inputs.len() / self.input_floats;
+        let mut outputs = Vec::with_capacity(count * self.output_floats);
+        if count == 0 {
+            return Ok(outputs);
+        }
+        let limits = gpu.device.limits();
+        let widest = 4 * self.input_floats.max(self.output_floats) as u64;
+        let binding = u64::from(limits.max_storage_buffer_binding_size).min(limits.max_buffer_size);
+        let per_chunk = (binding.min(CHUNK_BYTES) / widest)
+            .min(u64::from(MAX_GROUPS_PER_DIM) * u64::from(MAX_GROUPS_PER_DIM))
+            .max(1) as usize;
+        let chunk = per_chunk.min(count);
+        let buffers = Buffers::new(gpu, chunk, self.input_floats, self.output_floats);
+        let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("candela kernel"),
+            layout: &self.layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: 0, resource: buffers.input.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 1, resource: buffers.output.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 2, resource: buffers.uniform.as_entire_binding() },
+            ],
+        });
+        for part in inputs.chunks(chunk * self.input_floats) {
+            let n = part.len() / self.input_floats;
+            let scope = gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
+            self.dispatch(gpu, &buffers, &bind_group, part, n as u32);
+            let result = buffers.read(gpu, n * self.output_floats);
+            if let Some(e) = pollster::block_on(scope.pop()) {
+                return Err(Error::Gpu(e.to_string()));
+            }
+            outputs.extend_from_slice(&result?);
+        }
+        Ok(outputs)
+    }
+
+    fn dispatch(&self, gpu: &Gpu, buffers: &Buffers, bind_group: &wgpu::BindGroup, part: &[f32], n: u32) {
+        let groups = n.div_ceil(WORKGROUP);
+        let x = groups.min(MAX_GROUPS_PER_DIM);
+        let y = groups.div_ceil(x);
+        gpu.queue.write_buffer(&buffers.input, 0, bytemuck::cast_slice(part));
+        gpu.queue.write_buffer(&buffers.uniform, 0, bytemuck::cast_slice(&[n, x * WORKGROUP, 0, 0]));
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        {
+            let mut pass = encoder.begin_compute_pass(&Default::default());
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(0, bind_group, &[]);
+            pass.dispatch_workgroups(x, y, 1);
+        }
+        let bytes = u64::from(n) * 4 * self.output_floats as u64;
+        encoder.copy_buffer_to_buffer(&buffers.output, 0, &buffers.readback, 0, bytes);
+        gpu.queue.submit([encoder.finish()]);
+    }
+}
+
+struct Buffers {
+    input: wgpu::Buffer,
+    output: wgpu::Buffer,
+    readback: wgpu::Buffer,
+    uniform: wgpu::Buffer,
+}
+
+impl Buffers {
+    fn new(gpu: &Gpu, chunk: usize, input_floats: usize, output_floats: usize) -> Self {
+        let buffer = |label, floats: usize, usage| {
+            gpu.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: (4 * floats as u64).max(16),
+                usage,
+                mapped_at_creation: false,
+            })
+        };
+        use wgpu::BufferUsages as B;
+        Self {
+            input: buffer("candela input", chunk * input_floats, B::STORAGE | B::COPY_DST),
+            output: buffer("candela output", chunk * output_floats, B::STORAGE | B::COPY_SRC),
+            readback: buffer("candela readback", chunk * output_floats, B::MAP_READ | B::COPY_DST),
+            uniform: buffer("candela chunk", 4, B::UNIFORM | B::COPY_DST),
+        }
+    }
+
+    fn read(&self, gpu: &Gpu, floats: usize) -> Result<Vec<f32>, Error> {
+        let slice = self.readback.slice(..4 * floats as u64);
+        let (tx, rx) = mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |r| {
+            let _ = tx.send(r);
+        });
+        gpu.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| Error::Gpu(format!("waiting for the kernel: {e}")))?;
+        gpu.check_lost()?;
+        rx.recv()
+            .map_err(|_| Error::Gpu("the readback was dropped".into()))?
+            .map_err(|e| Error::Gpu(format!("mapping the results: {e}")))?;
+        let values = {
+            let view = slice
+                .get_mapped_range()
+                .map_err(|e| Error::Gpu(format!("reading the results: {e}")))?;
+            bytemuck::cast_slice::<u8, f32>(&view).to_vec()
+        };
+        self.readback.unmap();
+        Ok(values)
+    }
+}

@@ -1,0 +1,19 @@
+//! A small wgpu harness that runs a WGSL function on the GPU once per input element, so that
+//! candela's modules, and your own, can be compared with an f64 reference.
+//!
+//! ```no_run
+//! use candela::gpu::{ArgType, Call, Gpu};
+//! let gpu = Gpu::new()?;
+//! let call = Call::new("candela::diffuse::lambert", [ArgType::Vec3, ArgType::Vec3], ArgType::F32);
+//! let kernel = gpu.kernel(&call)?;
+//! // one element: n = (0, 0, 1), l = (0, 0.6, 0.8)
+//! let out = kernel.run(&gpu, &[0.0, 0.0, 1.0, 0.0, 0.6, 0.8])?;
+//! assert!((out[0] - 0.8).abs() < 1e-6);
+//! # Ok::<(), candela::Error>(())
+//! ```
+
+mod device;
+mod kernel;
+
+pub use device::Gpu;
+pub use kernel::{ArgType, Call, Kernel};

@@ -1,0 +1,52 @@
+//! # candela
+//!
+//! Composable WGSL lighting modules for wgpu, after the lecture *Computer Graphics: Lighting I*:
+//! colours, ambient, Lambert diffuse, Phong and Blinn-Phong specular, the normal matrix, materials
+//! and light properties, and parametric surfaces with analytic normals.
+//!
+//! - The WGSL modules are the product ([`MODULES`]): register them with naga_oil
+//!   ([`register`]) and `#import candela::phong::shade` in your own shaders, or compose a shader
+//!   with [`Shaders`] and take its validated `naga::Module` or WGSL text.
+//! - [`reference`] is the f64 twin of every public WGSL function, the truth they are measured
+//!   against; [`accuracy`] gives each function's error bound from WGSL's accuracy rules.
+//! - [`gpu`] runs any WGSL function once per input element on a GPU, so you can test your own
+//!   shaders the same way; [`verify`] is candela's own GPU-against-twin sweep.
+//! - [`Material`] and [`Light`] are the uniform-buffer layouts; [`materials`] is the lecture's
+//!   table; [`stages`] rebuilds the lecture's earlier steps from the one final model.
+//!
+//! ```
+//! let mut shaders = candela::Shaders::new()?;
+//! let composed = shaders.compose("lit.wgsl", r#"
+//! #import candela::phong::shade
+//! #import candela::material::{Material, Light}
+//!
+//! @group(0) @binding(0) var<uniform> material: Material;
+//! @group(0) @binding(1) var<uniform> light: Light;
+//! @group(0) @binding(2) var<uniform> view_pos: vec3<f32>;
+//!
+//! @fragment
+//! fn fs_main(@location(0) world_pos: vec3<f32>, @location(1) normal: vec3<f32>) -> @location(0) vec4<f32> {
+//!     return vec4<f32>(shade(material, light, normal, world_pos, view_pos), 1.0);
+//! }
+//! "#, &[])?;
+//! assert!(composed.wgsl.contains("fn fs_main"));
+//! # Ok::<(), candela::Error>(())
+//! ```
+
+pub mod accuracy;
+mod compose;
+mod error;
+pub mod gpu;
+mod material;
+pub mod materials;
+mod modules;
+pub mod reference;
+pub mod stages;
+pub mod verify;
+
+pub use compose::{Composed, Shaders, parse_def, validate};
+pub use error::Error;
+pub use material::{Light, Material};
+pub use modules::{Item, MODULES, Module, find as find_module, items, register};
+pub use naga_oil::compose::ShaderDefValue;
+pub use stages::phase;

@@ -1,0 +1,26 @@
+//! The f64 twin of every public WGSL function: same names, same argument order, glam's `DVec2`,
+//! `DVec3` and `DMat3` for WGSL's `vec2<f32>`, `vec3<f32>` and `mat3x3<f32>`.
+//!
+//! This is the truth the GPU is measured against. It is written for clarity and accuracy: the
+//! formulas as the lecture states them, in f64, with the degenerate points defined the same way
+//! the WGSL documents them (never by copying the WGSL's f32 shortcuts).
+
+mod ambient;
+mod color;
+mod diffuse;
+mod material;
+mod normal;
+mod phong;
+mod specular;
+mod surface;
+mod vector;
+
+pub use ambient::ambient;
+pub use color::reflected;
+pub use diffuse::lambert;
+pub use material::{Light, Material};
+pub use normal::{normal_matrix, transform_normal};
+pub use phong::shade;
+pub use specular::{blinn_phong, phong, specular_power};
+pub use surface::{height_field_normal, parametric_normal, ripple, ripple_normal, wrap_angle};
+pub use vector::{MIN_NORMAL, frexp_scale, normalize_or, normalize_or_zero};

@@ -1,0 +1,21 @@
+use glam::{DMat3, DVec3};
+
+use super::normalize_or_zero;
+
+/// `sign(det M) cof(M) = |det M| (M^-1)^T`, with the cofactor matrix
+/// `cof(M) = [m1 x m2, m2 x m0, m0 x m1]` (columns) and sign(0) = +1.
+/// Twin of `candela::normal::normal_matrix`.
+pub fn normal_matrix(model: DMat3) -> DMat3 {
+    let [m0, m1, m2] = [model.x_axis, model.y_axis, model.z_axis];
+    let cofactor = DMat3::from_cols(m1.cross(m2), m2.cross(m0), m0.cross(m1));
+    if model.determinant() < 0.0 {
+        -cofactor
+    } else {
+        cofactor
+    }
+}
+
+/// `normalize(N n)`, or zero where `N n` vanishes. Twin of `candela::normal::transform_normal`.
+pub fn transform_normal(normal_matrix: DMat3, normal: DVec3) -> DVec3 {
+    normalize_or_zero(normal_matrix * normal)
+}

@@ -1,0 +1,207 @@
+//! The GPU-against-twin sweep: every public WGSL function run on the GPU over random inputs from
+//! its domain and hand-picked edge cases, each result compared with the f64 twin
+//! ([`crate::reference`]) within the bound that WGSL's accuracy rules give ([`crate::accuracy`]).
+//!
+//! Results are judged on the CPU from the bits read back: a NaN or an infinity fails whatever the
+//! bound (a shader cannot test for NaN itself; lavapipe folds `x != x` to false).
+
+mod cases;
+mod sample;
+
+use rand::SeedableRng;
+use rand::rngs::StdRng;
+
+use crate::Error;
+use crate::gpu::{Call, Gpu};
+
+pub use cases::cases;
+
+/// How one element's GPU result compares with the twin.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Measure {
+    /// The largest `|gpu - twin|` over the result's components.
+    pub error: f64,
+    /// The bound of the component with the largest `error / bound`.
+    pub bound: f64,
+    /// The largest `error / bound` over the components (<= 1 passes; NaN if not finite).
+    pub ratio: f64,
+    /// Whether the bound's exact value and the twin disagree (a bug in one of them).
+    pub twin_mismatch: bool,
+}
+
+impl Measure {
+    /// Componentwise comparison of `gpu` with `twin` under per-component `bounds`, where
+    /// `exact` is the bound model's own exact value (checked against the twin).
+    pub fn compare(gpu: &[f32], twin: &[f64], bounds: &[f64], exact: &[f64]) -> Self {
+        let mut measure = Measure {
+            error: 0.0,
+            bound: 0.0,
+            ratio: 0.0,
+            twin_mismatch: false,
+        };
+        for i in 0..twin.len() {
+            let g = f64::from(gpu[i]);
+            let error = (g - twin[i]).abs();
+            // The twin's own f64 rounding, far below any f32 bound.
+            let bound = bounds[i] + 1e-12 * (1.0 + twin[i].abs());
+            let ratio = if gpu[i].is_finite() { error / bound } else { f64::NAN };
+            if !measure.ratio.is_nan() && !(ratio <= measure.ratio) {
+                measure.ratio = ratio;
+                measure.bound = bound;
+            }
+            measure.error = measure.error.max(error);
+            // Where the bound is 1 or more it promises nothing the values could disagree on.
+            let scale = 1.0 + twin[i].abs();
+            if bounds[i] < 1.0 && (exact[i] - twin[i]).abs() > 1e-9 * scale {
+                measure.twin_mismatch = true;
+            }
+        }
+        measure
+    }
+
+    /// Whether the result is finite, within its bound, and the bound model agrees with the twin.
+    pub fn passes(&self) -> bool {
+        self.ratio <= 1.0 && !self.twin_mismatch
+    }
+}
+
+/// One public WGSL function with its domain, edge cases, twin and bound.
+pub struct Case {
+    /// The call: the function's path, argument and result types.
+    pub call: Call,
+    /// The domain the random inputs come from.
+    pub domain: &'static str,
+    /// Which WGSL accuracy rules the bound is built from.
+    pub rule: &'static str,
+    /// One random element's packed arguments.
+    pub sample: fn(&mut StdRng) -> Vec<f32>,
+    /// Hand-picked elements: degenerate, extreme and textbook inputs.
+    pub edges: fn() -> Vec<Vec<f32>>,
+    /// Compares one element's result with the twin: (arguments, GPU result).
+    pub check: fn(&[f32], &[f32]) -> Measure,
+}
+
+impl Case {
+    /// The function's full path.
+    pub fn name(&self) -> &str {
+        &self.call.function
+    }
+}
+
+/// The outcome of one function's sweep.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Report {
+    /// The function's full path.
+    pub function: String,
+    /// Random samples plus edge cases checked.
+    pub samples: usize,
+    /// The largest `|gpu - twin|` over all of them.
+    pub max_error: f64,
+    /// The largest bound over all of them.
+    pub max_bound: f64,
+    /// The largest `error / bound` (<= 1 passes).
+    pub worst_ratio: f64,
+    /// The bound at the worst ratio.
+    pub bound_at_worst: f64,
+    /// Elements whose result was NaN or infinite.
+    pub non_finite: usize,
+    /// Elements that failed (outside the bound, not finite, or bound and twin disagreeing).
+    pub failures: usize,
+    /// The first failure: its arguments, the GPU's result and the measure.
+    pub first_failure: Option<String>,
+    /// The element with the worst ratio: its arguments, the GPU's result and the measure.
+    pub worst: Option<String>,
+}
+
+impl Report {
+    /// Whether every element passed.
+    pub fn passed(&self) -> bool {
+        self.failures == 0
+    }
+}
+
+/// Runs `case` on the GPU over `samples` random elements (seeded) and its edge cases.
+pub fn run_case(gpu: &Gpu, case: &Case, samples: usize, seed: u64) -> Result<Report, Error> {
+    let mut rng = StdRng::seed_from_u64(seed);
+    let floats = case.call.input_floats();
+    let edges = (case.edges)();
+    let mut inputs = Vec::with_capacity((samples + edges.len()) * floats);
+    for edge in &edges {
+        if edge.len() != floats {
+            return Err(Error::Input(format!(
+                "an edge case of {} has {} floats, not {floats}",
+                case.name(),
+                edge.len()
+            )));
+        }
+        inputs.extend_from_slice(edge);
+    }
+    for _ in 0..samples {
+        inputs.extend((case.sample)(&mut rng));
+    }
+    let kernel = gpu.kernel(&case.call)?;
+    let outputs = kernel.run(gpu, &inputs)?;
+    Ok(judge(case, &inputs, &outputs))
+}
+
+/// Compares every element's GPU result with the twin.
+pub fn judge(case: &Case, inputs: &[f32], outputs: &[f32]) -> Report {
+    let floats = case.call.input_floats();
+    let out_floats = case.call.ret.floats();
+    let mut report = Report {
+        function: case.name().to_string(),
+        samples: inputs.len() / floats,
+        max_error: 0.0,
+        max_bound: 0.0,
+        worst_ratio: 0.0,
+        bound_at_worst: 0.0,
+        non_finite: 0,
+        failures: 0,
+        first_failure: None,
+        worst: None,
+    };
+    for (args, result) in inputs.chunks(floats).zip(outputs.chunks(out_floats)) {
+        let measure = (case.check)(args, result);
+        if result.iter().any(|x| !x.is_finite()) {
+            report.non_finite += 1;
+        }
+        report.max_error = report.max_error.max(measure.error);
+        if measure.bound.is_finite() {
+            report.max_bound = report.max_bound.max(measure.bound);
+        }
+        if !report.worst_ratio.is_nan() && !(measure.ratio <= report.worst_ratio) {
+            report.worst_ratio = measure.ratio;
+            report.bound_at_worst = measure.bound;
+            report.worst = Some(describe(args, result, &measure));
+        }
+        if !measure.passes() {
+            report.failures += 1;
+            if report.first_failure.is_none() {
+                report.first_failure = Some(describe(args, result, &measure));
+            }
+        }
+    }
+    report
+}
+
+fn describe(args: &[f32], result: &[f32], measure: &Measure) -> String {
+    format!(
+        "args {args:?} -> gpu {result:?}: error {:.3e}, bound {:.3e}{}",
+        measure.error,
+        measure.bound,
+        if measure.twin_mismatch {
+            " (the bound model disagrees with the twin)"
+        } else {
+            ""
+        }
+    )
+}
+
+/// Runs every case; `samples` random elements each.
+pub fn sweep(gpu: &Gpu, samples: usize, seed: u64) -> Result<Vec<Report>, Error> {
+    cases()
+        .iter()
+        .enumerate()
+        .map(|(i, case)| run_case(gpu, case, samples, seed.wrapping_add(i as u64)))
+        .collect()
+}

@@ -1,0 +1,496 @@
+//! One [`Case`] per public WGSL function.
+
+use glam::{DVec2, DVec3, Mat3, Vec2, Vec3};
+use rand::Rng;
+use rand::rngs::StdRng;
+
+use super::sample::{
+    color, log_uniform, model_matrix, point, push3, push_mat, shininess, uniform, unit,
+};
+use super::{Case, Measure};
+use crate::accuracy::{self, BVec3, Bounded};
+use crate::gpu::{ArgType, Call};
+use crate::{Light, Material, reference};
+
+fn v2(a: &[f32], at: usize) -> Vec2 {
+    Vec2::new(a[at], a[at + 1])
+}
+
+fn v3(a: &[f32], at: usize) -> Vec3 {
+    Vec3::new(a[at], a[at + 1], a[at + 2])
+}
+
+fn d3(a: &[f32], at: usize) -> DVec3 {
+    v3(a, at).as_dvec3()
+}
+
+fn m3(a: &[f32], at: usize) -> Mat3 {
+    Mat3::from_cols_slice(&a[at..at + 9])
+}
+
+fn one(gpu: &[f32], twin: f64, bound: Bounded) -> Measure {
+    Measure::compare(gpu, &[twin], &[bound.error], &[bound.value])
+}
+
+fn three(gpu: &[f32], twin: DVec3, bound: BVec3) -> Measure {
+    Measure::compare(
+        gpu,
+        &twin.to_array(),
+        &bound.error().to_array(),
+        &bound.value().to_array(),
+    )
+}
+
+fn call(function: &str, args: &[ArgType], ret: ArgType) -> Call {
+    Call::new(function, args.iter().cloned(), ret)
+}
+
+/// A component of magnitude log-uniform in [1e-30, 1e30], either sign, sometimes exactly 0.
+fn wide(rng: &mut StdRng) -> f32 {
+    if rng.random_bool(0.05) {
+        return 0.0;
+    }
+    let m = log_uniform(rng, 1e-30, 1e30);
+    (if rng.random_bool(0.5) { m } else { -m }) as f32
+}
+
+/// A random direction scaled by a length log-uniform in [1e-30, 1e30].
+fn wide_vector(rng: &mut StdRng) -> Vec3 {
+    if rng.random_bool(0.2) {
+        return Vec3::new(wide(rng), wide(rng), wide(rng));
+    }
+    (unit(rng).as_dvec3() * log_uniform(rng, 1e-30, 1e30)).as_vec3()
+}
+
+fn flat(parts: &[&[f32]]) -> Vec<f32> {
+    parts.concat()
+}
+
+const COINCIDENT: &str = "exact (power-of-two scaling), flush 2^-126";
+const NORMALIZE: &str = "dot γ(3), inverseSqrt 2 ULP, * u; direction 2|e|/|v|";
+
+/// Every public WGSL function, in module order.
+pub fn cases() -> Vec<Case> {
+    use ArgType::*;
+    vec![
+        Case {
+            call: call("candela::vector::frexp_scale", &[Vec3], Vec3),
+            domain: "components of magnitude 1e-30..1e30 and 0",
+            rule: COINCIDENT,
+            sample: |rng| wide_vector(rng).to_array().to_vec(),
+            edges: || {
+                vec![
+                    vec![0.0, 0.0, 0.0],
+                    vec![3.0e38, -1.0, 0.0],
+                    vec![1.0e-40, 0.0, 0.0],
+                    vec![f32::MIN_POSITIVE, 1e-45, 0.0],
+                    vec![0.5, 0.25, -1.0],
+                ]
+            },
+            check: |a, g| three(g, reference::frexp_scale(d3(a, 0)), accuracy::frexp_scale(v3(a, 0))),
+        },
+        Case {
+            call: call("candela::vector::normalize_or", &[Vec3, Vec3], Vec3),
+            domain: "v of length 1e-30..1e30, fallback a unit vector",
+            rule: NORMALIZE,
+            sample: |rng| flat(&[&wide_vector(rng).to_array(), &unit(rng).to_array()]),
+            edges: || {
+                vec![
+                    vec![0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+                    vec![1e-40, 0.0, 0.0, 0.0, 1.0, 0.0],
+                    vec![1e20, 1e20, -1e20, 0.0, 0.0, 1.0],
+                    vec![1e-20, 1e-20, 1e-20, 0.0, 0.0, 1.0],
+                    vec![3e38, 3e38, 3e38, 0.0, 0.0, 1.0],
+                ]
+            },
+            check: |a, g| {
+                three(
+                    g,
+                    reference::normalize_or(d3(a, 0), d3(a, 3)),
+                    accuracy::normalize_or(v3(a, 0), v3(a, 3)),
+                )
+            },
+        },
+        Case {
+            call: call("candela::vector::normalize_or_zero", &[Vec3], Vec3),
+            domain: "v of length 1e-30..1e30",
+            rule: NORMALIZE,
+            sample: |rng| wide_vector(rng).to_array().to_vec(),
+            edges: || vec![vec![0.0; 3], vec![-1e-39, 0.0, 0.0], vec![0.0, 5e37, 0.0]],
+            check: |a, g| {
+                three(g, reference::normalize_or_zero(d3(a, 0)), accuracy::normalize_or_zero(v3(a, 0)))
+            },
+        },
+        Case {
+            call: call("candela::color::reflected", &[Vec3, Vec3], Vec3),
+            domain: "light in [-1, 2), surface in [0, 1)",
+            rule: "* correctly rounded",
+            sample: |rng| flat(&[&color(rng, -1.0, 2.0).to_array(), &color(rng, 0.0, 1.0).to_array()]),
+            edges: || {
+                let coral = [1.0, 0.5, 0.31];
+                vec![
+                    flat(&[&[1.0, 1.0, 1.0], &coral]),
+                    flat(&[&[0.0, 1.0, 0.0], &coral]),
+                    flat(&[&[0.33, 0.42, 0.18], &coral]),
+                ]
+            },
+            check: |a, g| three(g, reference::reflected(d3(a, 0), d3(a, 3)), accuracy::reflected(v3(a, 0), v3(a, 3))),
+        },
+        Case {
+            call: call("candela::ambient::ambient", &[F32, Vec3], Vec3),
+            domain: "strength in [0, 1), light colour in [-1, 2)",
+            rule: "* correctly rounded",
+            sample: |rng| flat(&[&[uniform(rng, 0.0, 1.0)], &color(rng, -1.0, 2.0).to_array()]),
+            edges: || vec![vec![0.1, 1.0, 1.0, 1.0], vec![0.0, 1.0, 0.5, 0.31]],
+            check: |a, g| {
+                three(g, reference::ambient(f64::from(a[0]), d3(a, 1)), accuracy::ambient(a[0], v3(a, 1)))
+            },
+        },
+        Case {
+            call: call("candela::diffuse::lambert", &[Vec3, Vec3], F32),
+            domain: "unit normal and light direction",
+            rule: "dot γ(3) Σ|n_i l_i|; max exact",
+            sample: |rng| flat(&[&unit(rng).to_array(), &unit(rng).to_array()]),
+            edges: || {
+                vec![
+                    vec![0.0, 0.0, 1.0, 0.0, 0.0, 1.0],
+                    vec![0.0, 0.0, 1.0, 0.0, 0.0, -1.0],
+                    vec![0.0, 0.0, 1.0, 1.0, 0.0, 0.0],
+                    vec![0.0, 0.0, 1.0, 0.0, 0.6, 0.8],
+                ]
+            },
+            check: |a, g| one(g, reference::lambert(d3(a, 0), d3(a, 3)), accuracy::lambert(v3(a, 0), v3(a, 3))),
+        },
+        Case {
+            call: call("candela::specular::specular_power", &[F32, F32], F32),
+            domain: "cos in [-0.2, 1], shininess 1..256 and 1e-3..1e4",
+            rule: "pow = exp2(s log2 x): log2 2^-21 abs on [0.5, 2] else 3 ULP, exp2 3 + 2|x| ULP",
+            sample: |rng| {
+                let x = if rng.random_bool(0.5) { uniform(rng, -0.2, 1.0) } else { 1.0 - log_uniform(rng, 1e-7, 1.0) as f32 };
+                vec![x, shininess(rng)]
+            },
+            edges: || {
+                vec![
+                    vec![0.0, 0.0],
+                    vec![1.0, 0.0],
+                    vec![0.5, 0.0],
+                    vec![-1.0, 5.0],
+                    vec![1.5, 2.0],
+                    vec![0.5, -3.0],
+                    vec![1e-30, 128.0],
+                    vec![0.9, 1e4],
+                    vec![0.999, 1e-4],
+                ]
+            },
+            check: |a, g| {
+                one(
+                    g,
+                    reference::specular_power(f64::from(a[0]), f64::from(a[1])),
+                    accuracy::specular_power(a[0], a[1]),
+                )
+            },
+        },
+        Case {
+            call: call("candela::specular::phong", &[Vec3, Vec3, Vec3, F32], F32),
+            domain: "unit n, l, v (half of the v near the mirror direction), shininess 1e-3..1e4",
+            rule: "reflect and dot by their formulas (γ(3)), then pow's rule",
+            sample: |rng| phong_sample(rng, false),
+            edges: specular_edges,
+            check: |a, g| {
+                one(
+                    g,
+                    reference::phong(d3(a, 0), d3(a, 3), d3(a, 6), f64::from(a[9])),
+                    accuracy::phong(v3(a, 0), v3(a, 3), v3(a, 6), a[9]),
+                )
+            },
+        },
+        Case {
+            call: call("candela::specular::blinn_phong", &[Vec3, Vec3, Vec3, F32], F32),
+            domain: "unit n, l, v (half of the v near the mirror direction), shininess 1e-3..1e4",
+            rule: "half vector by normalize's rule, dot γ(3), then pow's rule",
+            sample: |rng| phong_sample(rng, true),
+            edges: specular_edges,
+            check: |a, g| {
+                one(
+                    g,
+                    reference::blinn_phong(d3(a, 0), d3(a, 3), d3(a, 6), f64::from(a[9])),
+                    accuracy::blinn_phong(v3(a, 0), v3(a, 3), v3(a, 6), a[9]),
+                )
+            },
+        },
+        Case {
+            call: call("candela::normal::normal_matrix", &[Mat3x3], Mat3x3),
+            domain: "R1 diag(s) R2, |s_i| in 1e-3..1e3, half mirrored",
+            rule: "cross products by their formula (2 products + 1 difference), det γ(3); sign may flip only within det's bound",
+            sample: |rng| {
+                let mut out = Vec::new();
+                push_mat(&mut out, model_matrix(rng));
+                out
+            },
+            edges: || {
+                let diag = |x: f32, y: f32, z: f32| Mat3::from_diagonal(glam::Vec3::new(x, y, z)).to_cols_array().to_vec();
+                vec![diag(1.0, 1.0, 1.0), diag(1.0, 1.0, 0.0), diag(-1.0, 1.0, 1.0), diag(2.0, 0.5, 4.0), diag(0.0, 0.0, 0.0), diag(1e19, 1e19, 1e19), diag(1e-19, 1e-19, 1e-19)]
+            },
+            check: |a, g| {
+                let twin = reference::normal_matrix(m3(a, 0).as_dmat3()).to_cols_array();
+                let bound = accuracy::normal_matrix(m3(a, 0));
+                let errors: Vec<f64> = bound.iter().flat_map(|c| c.error().to_array()).collect();
+                let values: Vec<f64> = bound.iter().flat_map(|c| c.value().to_array()).collect();
+                Measure::compare(g, &twin, &errors, &values)
+            },
+        },
+        Case {
+            call: call("candela::normal::transform_normal", &[Mat3x3, Vec3], Vec3),
+            domain: "N = normal_matrix(M) of random models (f32), unit normals",
+            rule: "3-term dot products γ(3), then normalize's rule",
+            sample: |rng| {
+                let n = reference::normal_matrix(model_matrix(rng).as_dmat3()).as_mat3();
+                let mut out = Vec::new();
+                push_mat(&mut out, n);
+                push3(&mut out, unit(rng));
+                out
+            },
+            edges: || {
+                let flat_sheet = Mat3::from_diagonal(glam::Vec3::new(0.0, 0.0, 1.0)).to_cols_array();
+                vec![
+                    flat(&[&flat_sheet, &[1.0, 0.0, 0.0]]),
+                    flat(&[&flat_sheet, &[0.0, 0.6, 0.8]]),
+                    flat(&[&Mat3::IDENTITY.to_cols_array(), &[0.0, 0.0, 0.0]]),
+                ]
+            },
+            check: |a, g| {
+                three(
+                    g,
+                    reference::transform_normal(m3(a, 0).as_dmat3(), d3(a, 9)),
+                    accuracy::transform_normal(m3(a, 0), v3(a, 9)),
+                )
+            },
+        },
+        Case {
+            call: call("candela::phong::shade", &[ArgType::material(), ArgType::light(), Vec3, Vec3, Vec3], Vec3),
+            domain: "colours in [0, 1), light intensities in [-1, 1), points in [-10, 10)^3, normals of length 0.1..10",
+            rule: "normalize's rule thrice, Lambert, Phong, sum of 3 terms γ(2) in any order",
+            sample: shade_sample,
+            edges: shade_edges,
+            check: |a, g| {
+                let (material, light) = (material_at(a, 0), light_at(a, 10));
+                three(
+                    g,
+                    reference::shade(material.into(), light.into(), d3(a, 22), d3(a, 25), d3(a, 28)),
+                    accuracy::shade(&material, &light, v3(a, 22), v3(a, 25), v3(a, 28)),
+                )
+            },
+        },
+        Case {
+            call: call("candela::surface::wrap_angle", &[F32], F32),
+            domain: "x in [-100, 100) and |x| log-uniform up to 1e4; compared modulo 2 pi",
+            rule: "Cody-Waite: products and differences u|x|, 2 pi's f32 rounding per multiple",
+            sample: |rng| {
+                let x = if rng.random_bool(0.5) { uniform(rng, -100.0, 100.0) } else { log_uniform(rng, 1e-3, 1e4) as f32 };
+                vec![if rng.random_bool(0.5) { x } else { -x }]
+            },
+            edges: || {
+                use std::f32::consts::PI;
+                vec![vec![0.0], vec![PI], vec![-PI], vec![3.0 * PI], vec![1e4], vec![-2.5e4]]
+            },
+            check: |a, g| {
+                let bound = accuracy::wrap_angle(a[0]);
+                let twin = reference::wrap_angle(f64::from(a[0]));
+                // The same angle can come out as +pi or -pi: compare modulo 2 pi.
+                let diff = reference::wrap_angle(f64::from(g[0]) - twin).abs();
+                let near = (twin + diff.copysign(f64::from(g[0]) - twin)) as f32;
+                Measure::compare(&[if g[0].is_finite() { near } else { g[0] }], &[twin], &[bound.error], &[bound.value])
+            },
+        },
+        Case {
+            call: call("candela::surface::ripple", &[Vec2, Vec2], Vec3),
+            domain: "p in [-5, 5)^2 (the lecture's grid) and [-100, 100)^2, phase of t in [0, 1e4) s",
+            rule: "r = dot(q, q/|q|), wrap_angle, sin/cos 2^-11 absolute on [-pi, pi], angle addition",
+            sample: |rng| ripple_sample(rng),
+            edges: ripple_edges,
+            check: |a, g| {
+                three(
+                    g,
+                    reference::ripple(v2(a, 0).as_dvec2(), v2(a, 2).as_dvec2()),
+                    accuracy::ripple(v2(a, 0), v2(a, 2)),
+                )
+            },
+        },
+        Case {
+            call: call("candela::surface::ripple_normal", &[Vec2, Vec2], Vec3),
+            domain: "p in [-5, 5)^2 (the lecture's grid) and [-100, 100)^2, phase of t in [0, 1e4) s",
+            rule: "sinc series (truncation) or sin/r (2^-11 / r, 2.5 ULP), gradient, normalize's rule",
+            sample: |rng| ripple_sample(rng),
+            edges: ripple_edges,
+            check: |a, g| {
+                three(
+                    g,
+                    reference::ripple_normal(v2(a, 0).as_dvec2(), v2(a, 2).as_dvec2()),
+                    accuracy::ripple_normal(v2(a, 0), v2(a, 2)),
+                )
+            },
+        },
+        Case {
+            call: call("candela::surface::height_field_normal", &[F32, F32], Vec3),
+            domain: "slopes of magnitude 1e-30..1e30, either sign",
+            rule: NORMALIZE,
+            sample: |rng| vec![wide(rng), wide(rng)],
+            edges: || vec![vec![0.0, 0.0], vec![1e30, -1e30], vec![3e38, 0.0], vec![1.0, 0.0]],
+            check: |a, g| {
+                three(
+                    g,
+                    reference::height_field_normal(f64::from(a[0]), f64::from(a[1])),
+                    accuracy::height_field_normal(a[0], a[1]),
+                )
+            },
+        },
+        Case {
+            call: call("candela::surface::parametric_normal", &[Vec3, Vec3], Vec3),
+            domain: "tangents of length 1e-30..1e30",
+            rule: "exact scaling, cross by its formula, then normalize's rule",
+            sample: |rng| flat(&[&wide_vector(rng).to_array(), &wide_vector(rng).to_array()]),
+            edges: || {
+                vec![
+                    vec![1.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+                    vec![1.0, 2.0, 3.0, 2.0, 4.0, 6.0],
+                    vec![0.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+                    vec![1e30, 0.0, 0.0, 0.0, 1e30, 0.0],
+                    vec![1e-30, 0.0, 0.0, 0.0, 1e-30, 0.0],
+                ]
+            },
+            check: |a, g| {
+                three(
+                    g,
+                    reference::parametric_normal(d3(a, 0), d3(a, 3)),
+                    accuracy::parametric_normal(v3(a, 0), v3(a, 3)),
+                )
+            },
+        },
+    ]
+}
+
+fn phong_sample(rng: &mut StdRng, blinn: bool) -> Vec<f32> {
+    let n = unit(rng);
+    let l = unit(rng);
+    let v = if rng.random_bool(0.5) {
+        let n64 = n.as_dvec3();
+        let l64 = l.as_dvec3();
+        let mirror = if blinn {
+            2.0 * n64 * n64.dot(l64) - l64
+        } else {
+            -l64 + 2.0 * n64.dot(l64) * n64
+        };
+        let jitter = unit(rng).as_dvec3() * log_uniform(rng, 1e-4, 0.5);
+        (mirror + jitter).normalize().as_vec3()
+    } else {
+        unit(rng)
+    };
+    flat(&[&n.to_array(), &l.to_array(), &v.to_array(), &[shininess(rng)]])
+}
+
+fn specular_edges() -> Vec<Vec<f32>> {
+    let z = [0.0, 0.0, 1.0];
+    let s = 0.6f32;
+    let c = 0.8f32;
+    vec![
+        flat(&[&z, &z, &z, &[32.0]]),
+        flat(&[&z, &z, &z, &[0.0]]),
+        flat(&[&z, &z, &[0.0, 0.0, -1.0], &[0.0]]),
+        flat(&[&z, &[0.0, s, c], &[0.0, -s, c], &[128.0]]),
+        flat(&[&z, &[0.0, 0.0, -1.0], &z, &[32.0]]),
+        flat(&[&z, &[0.0, s, c], &[0.0, -s, -c], &[32.0]]),
+        flat(&[&z, &[0.0, s, c], &[0.0, -s, c], &[1e-4]]),
+        flat(&[&z, &[0.0, s, c], &[0.0, -s, c], &[1e4]]),
+        flat(&[&z, &[1.0, 0.0, 0.0], &[-1.0, 0.0, 0.0], &[8.0]]),
+    ]
+}
+
+fn material_at(a: &[f32], at: usize) -> Material {
+    Material::new(v3(a, at), v3(a, at + 3), v3(a, at + 6), a[at + 9])
+}
+
+fn light_at(a: &[f32], at: usize) -> Light {
+    Light::new(v3(a, at), v3(a, at + 3), v3(a, at + 6), v3(a, at + 9))
+}
+
+fn shade_args(material: &Material, light: &Light, normal: Vec3, frag: Vec3, view: Vec3) -> Vec<f32> {
+    flat(&[
+        &material.ambient,
+        &material.diffuse,
+        &material.specular,
+        &[material.shininess],
+        &light.position,
+        &light.ambient,
+        &light.diffuse,
+        &light.specular,
+        &normal.to_array(),
+        &frag.to_array(),
+        &view.to_array(),
+    ])
+}
+
+fn shade_sample(rng: &mut StdRng) -> Vec<f32> {
+    let material = Material::new(
+        color(rng, 0.0, 1.0),
+        color(rng, 0.0, 1.0),
+        color(rng, 0.0, 1.0),
+        shininess(rng),
+    );
+    let light = Light::new(
+        point(rng, 10.0),
+        color(rng, -1.0, 1.0),
+        color(rng, -1.0, 1.0),
+        color(rng, 0.0, 1.0),
+    );
+    let normal = unit(rng) * uniform(rng, 0.1, 10.0);
+    shade_args(&material, &light, normal, point(rng, 10.0), point(rng, 10.0))
+}
+
+fn shade_edges() -> Vec<Vec<f32>> {
+    let coral = crate::stages::basic_lighting(
+        crate::stages::CORAL,
+        DVec3::ONE,
+        crate::stages::LIGHT_POS,
+    );
+    let (m, l) = coral.gpu();
+    let z = Vec3::Z;
+    let light_pos = Vec3::from(l.position);
+    vec![
+        // The lit face of the lecture's cube, seen from the front.
+        shade_args(&m, &l, z, Vec3::new(0.0, 0.0, 0.5), Vec3::new(0.0, 0.0, 3.0)),
+        // The light exactly at the fragment: no direction, ambient only.
+        shade_args(&m, &l, z, light_pos, Vec3::new(0.0, 0.0, 3.0)),
+        // The camera exactly at the fragment.
+        shade_args(&m, &l, z, Vec3::new(0.0, 0.0, 0.5), Vec3::new(0.0, 0.0, 0.5)),
+        // A zero normal.
+        shade_args(&m, &l, Vec3::ZERO, Vec3::new(0.0, 0.0, 0.5), Vec3::new(0.0, 0.0, 3.0)),
+        // The light behind the surface, the viewer behind it too: no highlight.
+        shade_args(&m, &l, -z, Vec3::new(0.0, 0.0, 0.5), Vec3::new(0.0, 0.0, 3.0)),
+        // Coordinates of 1e20.
+        shade_args(&m, &l, z, Vec3::new(1e20, -1e20, 1e20), Vec3::new(-1e20, 1e20, 3e20)),
+    ]
+}
+
+fn ripple_sample(rng: &mut StdRng) -> Vec<f32> {
+    let half = if rng.random_bool(0.8) { 5.0 } else { 100.0 };
+    let p = Vec2::new(uniform(rng, -half, half), uniform(rng, -half, half));
+    let phase = crate::phase(rng.random_range(0.0..1e4));
+    vec![p.x, p.y, phase.x, phase.y]
+}
+
+fn ripple_edges() -> Vec<Vec<f32>> {
+    let phase = crate::phase(0.3);
+    let at = |x: f32, y: f32| vec![x, y, phase.x, phase.y];
+    let _ = DVec2::ZERO;
+    vec![
+        at(0.0, 0.0),
+        at(1e-20, 0.0),
+        at(1e-20, -1e-20),
+        at(1e-40, 0.0),
+        at(0.1, 0.0),
+        at(0.099_999_99, 0.0),
+        at(5.0, 5.0),
+        at(1e20, -1e20),
+        at(3e38, 3e38),
+    ]
+}

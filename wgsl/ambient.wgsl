@@ -1,0 +1,10 @@
+#define_import_path candela::ambient
+
+// Ambient light stands in for light scattered around the scene (no global illumination):
+//   ambient = ambientStrength * lightColor
+// The lecture uses ambientStrength = 0.1; the result is then multiplied by the object's colour.
+//   strength:    the ambient factor (ambientStrength)
+//   light_color: the light's colour
+fn ambient(strength: f32, light_color: vec3<f32>) -> vec3<f32> {
+    return strength * light_color;
+}

@@ -1,0 +1,31 @@
+#define_import_path candela::normal
+
+#import candela::vector::normalize_or_zero
+
+// The normal matrix keeps normals perpendicular to the surface under the model matrix M (its
+// upper-left 3x3): <M t, N n> = 0 for every tangent t of n requires M^T N = Id, N = (M^-1)^T.
+//
+// WGSL has no inverse(), and inverse-transpose divides by det(M), which under- or overflows in f32
+// for uniform scales outside about [2e-13, 7e12] and is undefined for singular M. The cofactor
+// matrix is the same up to the positive factor |det M| once the determinant's sign is applied:
+//   cof(M) = det(M) (M^-1)^T = [m1 x m2, m2 x m0, m0 x m1]   (columns; m_i are M's columns)
+//   normal_matrix(M) = sign(det M) cof(M) = |det M| (M^-1)^T,   det M = m2 . (m0 x m1)
+// No division; finite for every finite M. For singular M it is still the right answer where one
+// exists: diag(1, 1, 0) gives diag(0, 0, 1), the normal of the flattened sheet.
+// sign(0) counts as +1 (WGSL's sign() would give 0 and zero the whole matrix).
+// The result is not unit-scaled: pass transformed normals through transform_normal.
+fn normal_matrix(model: mat3x3<f32>) -> mat3x3<f32> {
+    let c2 = cross(model[0], model[1]);
+    let det = dot(model[2], c2);
+    let s = select(1.0, -1.0, det < 0.0);
+    return s * mat3x3<f32>(cross(model[1], model[2]), cross(model[2], model[0]), c2);
+}
+
+// The world-space normal: the normal matrix applied, then normalized.
+//   Normal = normalize(N * aNormal)
+//   normal_matrix: N, from normal_matrix() or computed on the CPU (any positive scale of it works)
+//   normal:        the object-space normal (any length)
+// (0, 0, 0) where N n vanishes (a singular model matrix that flattens this normal away).
+fn transform_normal(normal_matrix: mat3x3<f32>, normal: vec3<f32>) -> vec3<f32> {
+    return normalize_or_zero(normal_matrix * normal);
+}
