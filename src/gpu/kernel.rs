@@ -213,6 +213,7 @@ pub struct Kernel {
     input_floats: usize,
     output_floats: usize,
     source: String,
+    chunk_elements: Option<usize>,
 }
 
 impl Gpu {
@@ -280,6 +281,7 @@ impl Gpu {
             input_floats: call.input_floats(),
             output_floats: call.ret.floats(),
             source,
+            chunk_elements: None,
         })
     }
 }
@@ -288,6 +290,13 @@ impl Kernel {
     /// The generated WGSL (before composition).
     pub fn source(&self) -> &str {
         &self.source
+    }
+
+    /// The same kernel, run in chunks of at most `elements` elements (at least 1). By default a
+    /// chunk is as large as 32 MiB per buffer and the adapter's limits allow.
+    pub fn with_chunk_elements(mut self, elements: usize) -> Self {
+        self.chunk_elements = Some(elements.max(1));
+        self
     }
 
     /// Runs the kernel over `inputs` (each element's arguments packed one after another) and
@@ -312,7 +321,7 @@ impl Kernel {
         let per_chunk = (binding.min(CHUNK_BYTES) / widest)
             .min(u64::from(MAX_GROUPS_PER_DIM) * u64::from(MAX_GROUPS_PER_DIM))
             .max(1) as usize;
-        let chunk = per_chunk.min(count);
+        let chunk = per_chunk.min(self.chunk_elements.unwrap_or(usize::MAX)).min(count);
         let buffers = Buffers::new(gpu, chunk, self.input_floats, self.output_floats);
         let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("candela kernel"),

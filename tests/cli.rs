@@ -1,0 +1,82 @@
+//! The `candela` program: each command, and bad input giving a message and a non-zero exit.
+
+use std::process::Command;
+
+fn candela(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_candela")).args(args).output().expect("the binary runs");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn temp_file(name: &str, text: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("candela-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn modules_lists_every_module_and_its_functions() {
+    let (ok, out, _) = candela(&["modules"]);
+    assert!(ok);
+    for module in candela::MODULES {
+        assert!(out.contains(module.import_path), "{}", module.import_path);
+    }
+    assert!(out.contains("fn shade(material: Material, light: Light, normal: vec3<f32>, frag_pos: vec3<f32>, view_pos: vec3<f32>) -> vec3<f32>"), "{out}");
+    assert!(out.contains("struct Material { ambient: vec3<f32>, diffuse: vec3<f32>, specular: vec3<f32>, shininess: f32 }"), "{out}");
+}
+
+const SHADER: &str = "#import candela::diffuse::lambert\n#ifdef HALF\nconst K: f32 = 0.5;\n#else\nconst K: f32 = 1.0;\n#endif\n@fragment fn fs(@location(0) n: vec3<f32>) -> @location(0) vec4<f32> {\n    return vec4<f32>(K * lambert(n, vec3<f32>(0.0, 0.0, 1.0)));\n}\n";
+
+#[test]
+fn compose_prints_validated_wgsl_and_honours_defs() {
+    let path = temp_file("ok.wgsl", SHADER);
+    let (ok, out, err) = candela(&["compose", path.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert!(out.contains("fn fs(") && out.contains("1f"), "{out}");
+    let (ok, out, err) = candela(&["compose", path.to_str().unwrap(), "--def", "HALF"]);
+    assert!(ok, "{err}");
+    assert!(out.contains("0.5f"), "{out}");
+}
+
+#[test]
+fn compose_reports_bad_wgsl_with_file_and_line() {
+    let path = temp_file("bad.wgsl", "#import candela::diffuse::lambert\n\nfn f() -> f32 {\n    return lambert(1.0);\n}\n");
+    let (ok, _, err) = candela(&["compose", path.to_str().unwrap()]);
+    assert!(!ok);
+    assert!(err.contains("bad.wgsl") && err.contains(":4:"), "{err}");
+}
+
+#[test]
+fn compose_refuses_unknown_defs_missing_files_and_malformed_defs() {
+    let path = temp_file("defs.wgsl", SHADER);
+    let (ok, _, err) = candela(&["compose", path.to_str().unwrap(), "--def", "HALFF"]);
+    assert!(!ok && err.contains("unknown shader def `HALFF`"), "{err}");
+    let (ok, _, err) = candela(&["compose", path.to_str().unwrap(), "--def", "=2"]);
+    assert!(!ok && err.contains("invalid shader def"), "{err}");
+    let (ok, _, err) = candela(&["compose", "/nonexistent/shader.wgsl"]);
+    assert!(!ok && err.contains("cannot read `/nonexistent/shader.wgsl`"), "{err}");
+}
+
+#[test]
+fn malformed_arguments_exit_non_zero_with_usage() {
+    let (ok, _, err) = candela(&["verify", "--samples", "lots"]);
+    assert!(!ok && err.contains("invalid value"), "{err}");
+    let (ok, _, err) = candela(&["frobnicate"]);
+    assert!(!ok && err.contains("unrecognized subcommand"), "{err}");
+}
+
+#[test]
+fn verify_prints_one_passing_row_per_function_with_the_adapter() {
+    let (ok, out, err) = candela(&["verify", "--samples", "2000"]);
+    assert!(ok, "{out}\n{err}");
+    assert!(out.starts_with("adapter: "), "{out}");
+    let rows = out.lines().filter(|l| l.starts_with("| `candela::")).count();
+    let functions: usize = candela::MODULES.iter().map(|m| candela::items(m).iter().filter(|i| i.kind == "fn").count()).sum();
+    assert_eq!(rows, functions, "{out}");
+    assert!(out.lines().filter(|l| l.starts_with("| `candela::")).all(|l| l.ends_with("| pass |")), "{out}");
+}

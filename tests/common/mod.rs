@@ -1,0 +1,47 @@
+//! Shared by the GPU test binaries: one device per process, and the sweep of one function.
+#![allow(dead_code)]
+
+use candela::gpu::Gpu;
+use candela::verify::{self, Report};
+
+/// Random samples per function in the tests (edge cases come on top).
+pub const SAMPLES: usize = 100_000;
+
+/// The process's GPU. Without an adapter the test fails with the message that says how to
+/// install a software one: CI installs lavapipe, so a missing adapter is an error, not a skip.
+pub fn gpu() -> &'static Gpu {
+    match Gpu::shared() {
+        Ok(gpu) => gpu,
+        Err(e) => panic!("{e}"),
+    }
+}
+
+/// Runs the verify case of `function` (100k random inputs plus its edge cases) and asserts that
+/// every result is finite and within the bound from WGSL's accuracy rules.
+pub fn sweep(function: &str) -> Report {
+    let cases = verify::cases();
+    let case = cases
+        .iter()
+        .find(|c| c.name() == function)
+        .unwrap_or_else(|| panic!("no verify case for {function}"));
+    let seed = function.bytes().map(u64::from).sum();
+    let report = verify::run_case(gpu(), case, SAMPLES, seed).expect("the kernel runs");
+    eprintln!(
+        "{function} on {}: {} samples, max error {:.3e}, worst error/bound {:.3} (rule: {})",
+        gpu().describe(),
+        report.samples,
+        report.max_error,
+        report.worst_ratio,
+        case.rule
+    );
+    assert_eq!(report.non_finite, 0, "{function} gave NaN or Inf: {:?}", report.first_failure);
+    assert!(report.passed(), "{function}: {} failures, first: {:?}", report.failures, report.first_failure);
+    assert!(report.samples > SAMPLES);
+    report
+}
+
+/// Runs `function` once per element of `inputs` and returns the packed results.
+pub fn run(call: &candela::gpu::Call, inputs: &[f32]) -> Vec<f32> {
+    let kernel = gpu().kernel(call).expect("the kernel compiles");
+    kernel.run(gpu(), inputs).expect("the kernel runs")
+}

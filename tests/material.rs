@@ -1,0 +1,118 @@
+//! `Material` and `Light` bytes against naga's layouter for the WGSL structs, and the material
+//! table against the lecture's (`tests/data/material_table.tsv`, copied verbatim from it).
+
+use std::mem::{offset_of, size_of};
+
+use candela::materials;
+
+fn wgsl_struct(name: &str) -> (u32, Vec<(String, u32)>) {
+    let mut shaders = candela::Shaders::new().unwrap();
+    let composed = shaders
+        .compose(
+            "layout.wgsl",
+            "#import candela::material::{Material, Light}
+@group(0) @binding(0) var<uniform> material: Material;
+@group(0) @binding(1) var<uniform> light: Light;
+@fragment fn fs() -> @location(0) vec4<f32> { return vec4<f32>(material.ambient + light.position, material.shininess); }",
+            &[],
+        )
+        .unwrap();
+    let module = composed.module;
+    let mut layouter = naga::proc::Layouter::default();
+    layouter.update(module.to_ctx()).unwrap();
+    let (handle, ty) = module
+        .types
+        .iter()
+        .find(|(_, t)| t.name.as_deref().is_some_and(|n| n.starts_with(name)))
+        .unwrap_or_else(|| panic!("no struct {name}"));
+    let naga::TypeInner::Struct { members, .. } = &ty.inner else {
+        panic!("{name} is not a struct")
+    };
+    let members = members
+        .iter()
+        .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
+        .collect();
+    (layouter[handle].size, members)
+}
+
+#[test]
+fn material_bytes_match_naga_layout() {
+    let (size, members) = wgsl_struct("Material");
+    assert_eq!(size as usize, size_of::<candela::Material>());
+    let rust = [
+        ("ambient", offset_of!(candela::Material, ambient)),
+        ("diffuse", offset_of!(candela::Material, diffuse)),
+        ("specular", offset_of!(candela::Material, specular)),
+        ("shininess", offset_of!(candela::Material, shininess)),
+    ];
+    assert_eq!(members.len(), rust.len());
+    for ((name, offset), (rust_name, rust_offset)) in members.iter().zip(rust) {
+        assert_eq!((name.as_str(), *offset as usize), (rust_name, rust_offset));
+    }
+}
+
+#[test]
+fn light_bytes_match_naga_layout() {
+    let (size, members) = wgsl_struct("Light");
+    assert_eq!(size as usize, size_of::<candela::Light>());
+    let rust = [
+        ("position", offset_of!(candela::Light, position)),
+        ("ambient", offset_of!(candela::Light, ambient)),
+        ("diffuse", offset_of!(candela::Light, diffuse)),
+        ("specular", offset_of!(candela::Light, specular)),
+    ];
+    assert_eq!(members.len(), rust.len());
+    for ((name, offset), (rust_name, rust_offset)) in members.iter().zip(rust) {
+        assert_eq!((name.as_str(), *offset as usize), (rust_name, rust_offset));
+    }
+}
+
+#[test]
+fn bytes_hold_the_values_at_the_offsets() {
+    let m = candela::Material::new(glam::Vec3::ONE, glam::Vec3::splat(2.0), glam::Vec3::splat(3.0), 32.0);
+    let floats: &[f32] = bytemuck::cast_slice(bytemuck::bytes_of(&m));
+    assert_eq!(floats, &[1.0, 1.0, 1.0, 0.0, 2.0, 2.0, 2.0, 0.0, 3.0, 3.0, 3.0, 32.0]);
+}
+
+#[test]
+fn table_matches_the_lecture() {
+    let text = include_str!("data/material_table.tsv");
+    let rows: Vec<Vec<&str>> = text.lines().skip(1).map(|l| l.split('\t').collect()).collect();
+    assert_eq!(rows.len(), 24);
+    assert_eq!(materials::TABLE.len(), 24);
+    for (row, entry) in rows.iter().zip(materials::TABLE.iter()) {
+        let v: Vec<f64> = row[1..].iter().map(|x| x.parse().unwrap()).collect();
+        assert_eq!(row[0], entry.name);
+        let m = entry.material;
+        assert_eq!(m.ambient.to_array(), [v[0], v[1], v[2]], "{}", entry.name);
+        assert_eq!(m.diffuse.to_array(), [v[3], v[4], v[5]], "{}", entry.name);
+        assert_eq!(m.specular.to_array(), [v[6], v[7], v[8]], "{}", entry.name);
+        assert_eq!(entry.table_shininess, v[9], "{}", entry.name);
+        // The exponent is the table's fraction of 128.
+        assert_eq!(m.shininess, v[9] * 128.0, "{}", entry.name);
+    }
+}
+
+#[test]
+fn shininess_is_the_exponent() {
+    let exponent = |name| materials::by_name(name).unwrap().material.shininess;
+    assert!((exponent("emerald") - 76.8).abs() < 1e-12);
+    assert_eq!(exponent("black plastic"), 32.0);
+    assert_eq!(exponent("red rubber"), 10.0);
+    assert!((exponent("brass") - 27.897_436_16).abs() < 1e-6);
+}
+
+#[test]
+fn lookup_ignores_case_spaces_and_separators() {
+    for name in ["black plastic", "Black_Plastic", "black-plastic", "BLACKPLASTIC"] {
+        assert_eq!(materials::by_name(name).unwrap().name, "black plastic");
+    }
+}
+
+#[test]
+fn an_unknown_material_is_an_error_that_names_it() {
+    let e = materials::by_name("unobtainium").unwrap_err();
+    let message = e.to_string();
+    assert!(message.contains("unknown material `unobtainium`"), "{message}");
+    assert!(message.contains("emerald") && message.contains("yellow rubber"), "{message}");
+}
