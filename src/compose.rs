@@ -131,6 +131,75 @@ pub fn validate(file_path: &str, module: naga::Module) -> Result<Composed, Error
     Ok(Composed { module, info, wgsl })
 }
 
+const DECORATION_PRE: &str = "X_naga_oil_mod_X";
+const OVERRIDE_PRE: &str = "X_naga_oil_vrt_X";
+
+/// Composed WGSL made readable: naga_oil's decorated names (`shadeX_naga_oil_mod_X...X`) turned
+/// back into `candela::phong::shade`. The result is for reading and snapshots, not for compiling
+/// (`::` is not valid in a WGSL identifier).
+pub fn readable(wgsl: &str) -> String {
+    let mut text = wgsl.to_string();
+    for marker in [DECORATION_PRE, OVERRIDE_PRE] {
+        text = undecorate(&text, marker);
+    }
+    text
+}
+
+fn undecorate(text: &str, marker: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(at) = rest.find(marker) {
+        let (before, after) = rest.split_at(at);
+        // The base32 run includes the closing `X` (itself a base32 letter).
+        let run: String = after[marker.len()..]
+            .chars()
+            .take_while(|c| c.is_ascii_uppercase() || ('2'..='7').contains(c))
+            .collect();
+        let tail = &after[marker.len() + run.len()..];
+        match run.strip_suffix('X').and_then(base32_decode) {
+            Some(module) => {
+                let name_start = before
+                    .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+                    .map_or(0, |i| i + 1);
+                out.push_str(&before[..name_start]);
+                out.push_str(&module);
+                out.push_str("::");
+                out.push_str(&before[name_start..]);
+                rest = tail;
+            }
+            _ => {
+                out.push_str(before);
+                out.push_str(marker);
+                rest = &after[marker.len()..];
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// RFC 4648 base32 without padding, as naga_oil encodes module paths.
+fn base32_decode(text: &str) -> Option<String> {
+    let mut bits = 0u32;
+    let mut count = 0;
+    let mut bytes = Vec::new();
+    for c in text.bytes() {
+        let value = match c {
+            b'A'..=b'Z' => c - b'A',
+            b'2'..=b'7' => c - b'2' + 26,
+            _ => return None,
+        };
+        bits = (bits << 5) | u32::from(value);
+        count += 5;
+        if count >= 8 {
+            count -= 8;
+            bytes.push((bits >> count) as u8);
+            bits &= (1 << count) - 1;
+        }
+    }
+    String::from_utf8(bytes).ok().filter(|s| !s.is_empty())
+}
+
 fn error_chain(e: &dyn std::error::Error) -> String {
     let mut message = e.to_string();
     let mut source = e.source();
@@ -181,7 +250,10 @@ pub fn parse_def(text: &str) -> Result<(String, ShaderDefValue), Error> {
         Some((name, value)) => (name.trim(), Some(value.trim())),
         None => (text.trim(), None),
     };
-    let valid_name = name.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+    let valid_name = name
+        .chars()
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
         && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
     if !valid_name {
         return Err(invalid());
@@ -200,6 +272,15 @@ pub fn parse_def(text: &str) -> Result<(String, ShaderDefValue), Error> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn decorated_names_read_as_module_paths() {
+        let decorated =
+            naga_oil::compose::Composer::decorated_name(Some("candela::phong"), "shade");
+        let text = format!("let c = {decorated}(m, l);");
+        assert_eq!(readable(&text), "let c = candela::phong::shade(m, l);");
+        assert_eq!(readable("no decorations"), "no decorations");
+    }
 
     #[test]
     fn defs_are_collected_from_conditionals_only() {

@@ -20,7 +20,10 @@ pub enum Error {
         message: String,
     },
     /// A shader def that no candela module and not the shader itself tests for: most likely a typo.
-    #[error("unknown shader def `{name}`: no module tests for it (defs in use: {})", KnownList(known))]
+    #[error(
+        "unknown shader def `{name}`: no module tests for it (defs in use: {})",
+        KnownList(known)
+    )]
     UnknownShaderDef {
         /// The def as given.
         name: String,

@@ -7,7 +7,7 @@
 //! - The WGSL modules are the product ([`MODULES`]): register them with naga_oil
 //!   ([`register`]) and `#import candela::phong::shade` in your own shaders, or compose a shader
 //!   with [`Shaders`] and take its validated `naga::Module` or WGSL text.
-//! - [`reference`] is the f64 twin of every public WGSL function, the truth they are measured
+//! - [`reference`](mod@reference) is the f64 twin of every public WGSL function, the truth they are measured
 //!   against; [`accuracy`] gives each function's error bound from WGSL's accuracy rules.
 //! - [`gpu`] runs any WGSL function once per input element on a GPU, so you can test your own
 //!   shaders the same way; [`verify`] is candela's own GPU-against-twin sweep.
@@ -33,6 +33,8 @@
 //! # Ok::<(), candela::Error>(())
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod accuracy;
 mod compose;
 mod error;
@@ -44,7 +46,7 @@ pub mod reference;
 pub mod stages;
 pub mod verify;
 
-pub use compose::{Composed, Shaders, parse_def, validate};
+pub use compose::{Composed, Shaders, parse_def, readable, validate};
 pub use error::Error;
 pub use material::{Light, Material};
 pub use modules::{Item, MODULES, Module, find as find_module, items, register};

@@ -7,7 +7,11 @@ use std::time::Instant;
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
-#[command(name = "candela", version, about = "Composable WGSL lighting modules for wgpu")]
+#[command(
+    name = "candela",
+    version,
+    about = "Composable WGSL lighting modules for wgpu"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -86,7 +90,7 @@ fn verify(samples: usize, seed: u64) -> Result<bool, candela::Error> {
     println!("adapter: {adapter}");
     println!("samples per function: {samples} random + edge cases, seed {seed}\n");
     println!(
-        "| function | samples | max error | bound at worst | worst error/bound | max bound | result |"
+        "| function | samples | edge cases | max error | max bound | worst error/bound | result |"
     );
     println!("|---|---:|---:|---:|---:|---:|---|");
     let start = Instant::now();
@@ -95,13 +99,13 @@ fn verify(samples: usize, seed: u64) -> Result<bool, candela::Error> {
         let report = candela::verify::run_case(&gpu, case, samples, seed.wrapping_add(i as u64))?;
         all_passed &= report.passed();
         println!(
-            "| `{}` | {} | {:.2e} | {:.2e} | {:.3} | {:.2e} | {} |",
+            "| `{}` | {} | {} | {:.2e} | {:.2e} | {:.3} | {} |",
             report.function,
             report.samples,
+            report.edge_cases,
             report.max_error,
-            report.bound_at_worst,
-            report.worst_ratio,
             report.max_bound,
+            report.worst_ratio,
             if report.passed() {
                 "pass".to_string()
             } else {

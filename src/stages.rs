@@ -128,12 +128,7 @@ pub fn light_properties(material: Material, light_pos: DVec3) -> Lighting {
     let [a, d, s] = LIGHT_INTENSITIES;
     Lighting {
         material,
-        light: light(
-            light_pos,
-            DVec3::splat(a),
-            DVec3::splat(d),
-            DVec3::splat(s),
-        ),
+        light: light(light_pos, DVec3::splat(a), DVec3::splat(d), DVec3::splat(s)),
     }
 }
 

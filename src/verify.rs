@@ -33,6 +33,23 @@ impl Measure {
     /// Componentwise comparison of `gpu` with `twin` under per-component `bounds`, where
     /// `exact` is the bound model's own exact value (checked against the twin).
     pub fn compare(gpu: &[f32], twin: &[f64], bounds: &[f64], exact: &[f64]) -> Self {
+        Self::compare_scaled(gpu, twin, bounds, exact, 1.0)
+    }
+
+    /// [`Measure::compare`] with errors and bounds divided by `scale`: relative to the result's
+    /// magnitude, for results whose scale varies over many orders (the normal matrix).
+    pub fn compare_scaled(
+        gpu: &[f32],
+        twin: &[f64],
+        bounds: &[f64],
+        exact: &[f64],
+        scale: f64,
+    ) -> Self {
+        let scale = if scale > 0.0 && scale.is_finite() {
+            scale
+        } else {
+            1.0
+        };
         let mut measure = Measure {
             error: 0.0,
             bound: 0.0,
@@ -41,11 +58,15 @@ impl Measure {
         };
         for i in 0..twin.len() {
             let g = f64::from(gpu[i]);
-            let error = (g - twin[i]).abs();
+            let error = (g - twin[i]).abs() / scale;
             // The twin's own f64 rounding, far below any f32 bound.
-            let bound = bounds[i] + 1e-12 * (1.0 + twin[i].abs());
-            let ratio = if gpu[i].is_finite() { error / bound } else { f64::NAN };
-            if !measure.ratio.is_nan() && !(ratio <= measure.ratio) {
+            let bound = (bounds[i] + 1e-12 * (1.0 + twin[i].abs())) / scale;
+            let ratio = if gpu[i].is_finite() {
+                error / bound
+            } else {
+                f64::NAN
+            };
+            if !measure.ratio.is_nan() && (ratio.is_nan() || ratio > measure.ratio) {
                 measure.ratio = ratio;
                 measure.bound = bound;
             }
@@ -93,11 +114,14 @@ impl Case {
 pub struct Report {
     /// The function's full path.
     pub function: String,
-    /// Random samples plus edge cases checked.
+    /// Random samples checked.
     pub samples: usize,
-    /// The largest `|gpu - twin|` over all of them.
+    /// Hand-picked edge cases checked.
+    pub edge_cases: usize,
+    /// The largest `|gpu - twin|` over the random samples (edge cases include points where
+    /// nothing is promised, such as ripple phases beyond f32's reach).
     pub max_error: f64,
-    /// The largest bound over all of them.
+    /// The largest finite bound over the random samples.
     pub max_bound: f64,
     /// The largest `error / bound` (<= 1 passes).
     pub worst_ratio: f64,
@@ -105,7 +129,8 @@ pub struct Report {
     pub bound_at_worst: f64,
     /// Elements whose result was NaN or infinite.
     pub non_finite: usize,
-    /// Elements that failed (outside the bound, not finite, or bound and twin disagreeing).
+    /// Elements that failed (outside the bound, not finite, or bound and twin disagreeing),
+    /// edge cases included.
     pub failures: usize,
     /// The first failure: its arguments, the GPU's result and the measure.
     pub first_failure: Option<String>,
@@ -141,16 +166,18 @@ pub fn run_case(gpu: &Gpu, case: &Case, samples: usize, seed: u64) -> Result<Rep
     }
     let kernel = gpu.kernel(&case.call)?;
     let outputs = kernel.run(gpu, &inputs)?;
-    Ok(judge(case, &inputs, &outputs))
+    Ok(judge(case, &inputs, &outputs, edges.len()))
 }
 
-/// Compares every element's GPU result with the twin.
-pub fn judge(case: &Case, inputs: &[f32], outputs: &[f32]) -> Report {
+/// Compares every element's GPU result with the twin; the first `edge_cases` elements are the
+/// case's edge cases.
+pub fn judge(case: &Case, inputs: &[f32], outputs: &[f32], edge_cases: usize) -> Report {
     let floats = case.call.input_floats();
     let out_floats = case.call.ret.floats();
     let mut report = Report {
         function: case.name().to_string(),
-        samples: inputs.len() / floats,
+        samples: (inputs.len() / floats).saturating_sub(edge_cases),
+        edge_cases,
         max_error: 0.0,
         max_bound: 0.0,
         worst_ratio: 0.0,
@@ -160,16 +187,21 @@ pub fn judge(case: &Case, inputs: &[f32], outputs: &[f32]) -> Report {
         first_failure: None,
         worst: None,
     };
-    for (args, result) in inputs.chunks(floats).zip(outputs.chunks(out_floats)) {
+    let elements = inputs.chunks(floats).zip(outputs.chunks(out_floats));
+    for (i, (args, result)) in elements.enumerate() {
         let measure = (case.check)(args, result);
         if result.iter().any(|x| !x.is_finite()) {
             report.non_finite += 1;
         }
-        report.max_error = report.max_error.max(measure.error);
-        if measure.bound.is_finite() {
-            report.max_bound = report.max_bound.max(measure.bound);
+        if i >= edge_cases {
+            report.max_error = report.max_error.max(measure.error);
+            if measure.bound.is_finite() {
+                report.max_bound = report.max_bound.max(measure.bound);
+            }
         }
-        if !report.worst_ratio.is_nan() && !(measure.ratio <= report.worst_ratio) {
+        if !report.worst_ratio.is_nan()
+            && (measure.ratio.is_nan() || measure.ratio > report.worst_ratio)
+        {
             report.worst_ratio = measure.ratio;
             report.bound_at_worst = measure.bound;
             report.worst = Some(describe(args, result, &measure));

@@ -3,7 +3,10 @@
 use std::process::Command;
 
 fn candela(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_candela")).args(args).output().expect("the binary runs");
+    let out = Command::new(env!("CARGO_BIN_EXE_candela"))
+        .args(args)
+        .output()
+        .expect("the binary runs");
     (
         out.status.success(),
         String::from_utf8_lossy(&out.stdout).into_owned(),
@@ -45,7 +48,10 @@ fn compose_prints_validated_wgsl_and_honours_defs() {
 
 #[test]
 fn compose_reports_bad_wgsl_with_file_and_line() {
-    let path = temp_file("bad.wgsl", "#import candela::diffuse::lambert\n\nfn f() -> f32 {\n    return lambert(1.0);\n}\n");
+    let path = temp_file(
+        "bad.wgsl",
+        "#import candela::diffuse::lambert\n\nfn f() -> f32 {\n    return lambert(1.0);\n}\n",
+    );
     let (ok, _, err) = candela(&["compose", path.to_str().unwrap()]);
     assert!(!ok);
     assert!(err.contains("bad.wgsl") && err.contains(":4:"), "{err}");
@@ -59,7 +65,10 @@ fn compose_refuses_unknown_defs_missing_files_and_malformed_defs() {
     let (ok, _, err) = candela(&["compose", path.to_str().unwrap(), "--def", "=2"]);
     assert!(!ok && err.contains("invalid shader def"), "{err}");
     let (ok, _, err) = candela(&["compose", "/nonexistent/shader.wgsl"]);
-    assert!(!ok && err.contains("cannot read `/nonexistent/shader.wgsl`"), "{err}");
+    assert!(
+        !ok && err.contains("cannot read `/nonexistent/shader.wgsl`"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -75,8 +84,19 @@ fn verify_prints_one_passing_row_per_function_with_the_adapter() {
     let (ok, out, err) = candela(&["verify", "--samples", "2000"]);
     assert!(ok, "{out}\n{err}");
     assert!(out.starts_with("adapter: "), "{out}");
-    let rows = out.lines().filter(|l| l.starts_with("| `candela::")).count();
-    let functions: usize = candela::MODULES.iter().map(|m| candela::items(m).iter().filter(|i| i.kind == "fn").count()).sum();
+    let rows = out
+        .lines()
+        .filter(|l| l.starts_with("| `candela::"))
+        .count();
+    let functions: usize = candela::MODULES
+        .iter()
+        .map(|m| candela::items(m).iter().filter(|i| i.kind == "fn").count())
+        .sum();
     assert_eq!(rows, functions, "{out}");
-    assert!(out.lines().filter(|l| l.starts_with("| `candela::")).all(|l| l.ends_with("| pass |")), "{out}");
+    assert!(
+        out.lines()
+            .filter(|l| l.starts_with("| `candela::"))
+            .all(|l| l.ends_with("| pass |")),
+        "{out}"
+    );
 }

@@ -9,9 +9,23 @@ fn register_adds_every_module_and_is_idempotent() {
     candela::register(&mut composer).unwrap();
     candela::register(&mut composer).unwrap();
     for module in MODULES {
-        assert!(composer.contains_module(module.import_path), "{}", module.import_path);
-        assert!(module.source.starts_with(&format!("#define_import_path {}", module.import_path)));
-        assert_eq!(module.file_name, format!("{}.wgsl", module.import_path.trim_start_matches("candela::")));
+        assert!(
+            composer.contains_module(module.import_path),
+            "{}",
+            module.import_path
+        );
+        assert!(
+            module
+                .source
+                .starts_with(&format!("#define_import_path {}", module.import_path))
+        );
+        assert_eq!(
+            module.file_name,
+            format!(
+                "{}.wgsl",
+                module.import_path.trim_start_matches("candela::")
+            )
+        );
     }
 }
 
@@ -24,9 +38,12 @@ fn every_listed_function_composes_and_validates() {
         for item in candela::items(module).iter().filter(|i| i.kind == "fn") {
             let path = format!("{}::{}", module.import_path, item.name);
             let case = cases.iter().find(|c| c.name() == path);
-            let case = case.unwrap_or_else(|| panic!("{path} has no verify case (twin, bound, GPU test)"));
+            let case =
+                case.unwrap_or_else(|| panic!("{path} has no verify case (twin, bound, GPU test)"));
             let source = case.call.kernel_source().unwrap();
-            shaders.compose("kernel.wgsl", &source, &[]).unwrap_or_else(|e| panic!("{path}: {e}"));
+            shaders
+                .compose("kernel.wgsl", &source, &[])
+                .unwrap_or_else(|e| panic!("{path}: {e}"));
         }
     }
 }
@@ -46,7 +63,10 @@ fn invalid_wgsl_names_the_file_and_line() {
 fn a_missing_import_is_an_error_that_names_it() {
     let mut shaders = Shaders::new().unwrap();
     let source = "#import candela::nonexistent::thing\nfn f() -> f32 { return thing(); }\n";
-    let message = shaders.compose("x.wgsl", source, &[]).unwrap_err().to_string();
+    let message = shaders
+        .compose("x.wgsl", source, &[])
+        .unwrap_err()
+        .to_string();
     assert!(message.contains("candela::nonexistent"), "{message}");
 }
 
@@ -54,8 +74,20 @@ fn a_missing_import_is_an_error_that_names_it() {
 fn an_unknown_shader_def_is_refused_by_name() {
     let mut shaders = Shaders::new().unwrap();
     let source = "#ifdef FAST\nconst X: f32 = 1.0;\n#else\nconst X: f32 = 2.0;\n#endif\n@compute @workgroup_size(1) fn main() { let y = X; }\n";
-    shaders.compose("defs.wgsl", source, &[("FAST".into(), ShaderDefValue::Bool(true))]).unwrap();
-    let e = shaders.compose("defs.wgsl", source, &[("FSAT".into(), ShaderDefValue::Bool(true))]).unwrap_err();
+    shaders
+        .compose(
+            "defs.wgsl",
+            source,
+            &[("FAST".into(), ShaderDefValue::Bool(true))],
+        )
+        .unwrap();
+    let e = shaders
+        .compose(
+            "defs.wgsl",
+            source,
+            &[("FSAT".into(), ShaderDefValue::Bool(true))],
+        )
+        .unwrap_err();
     let message = e.to_string();
     assert!(message.contains("unknown shader def `FSAT`"), "{message}");
     assert!(message.contains("FAST"), "{message}");
@@ -63,9 +95,18 @@ fn an_unknown_shader_def_is_refused_by_name() {
 
 #[test]
 fn def_strings_parse_or_say_what_is_wrong() {
-    assert_eq!(candela::parse_def("N=3u").unwrap(), ("N".to_string(), ShaderDefValue::UInt(3)));
-    assert_eq!(candela::parse_def("N=-3").unwrap(), ("N".to_string(), ShaderDefValue::Int(-3)));
-    assert_eq!(candela::parse_def("N=false").unwrap(), ("N".to_string(), ShaderDefValue::Bool(false)));
+    assert_eq!(
+        candela::parse_def("N=3u").unwrap(),
+        ("N".to_string(), ShaderDefValue::UInt(3))
+    );
+    assert_eq!(
+        candela::parse_def("N=-3").unwrap(),
+        ("N".to_string(), ShaderDefValue::Int(-3))
+    );
+    assert_eq!(
+        candela::parse_def("N=false").unwrap(),
+        ("N".to_string(), ShaderDefValue::Bool(false))
+    );
     for bad in ["", "=1", "1N", "N=x", "N=1.5", "A B"] {
         let message = candela::parse_def(bad).unwrap_err().to_string();
         assert!(message.contains("invalid shader def"), "{bad}: {message}");

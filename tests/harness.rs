@@ -13,7 +13,12 @@ fn affine_kernel() -> candela::gpu::Kernel {
     // Adding the module twice would be an error in naga_oil; the first test to get here adds it.
     static ADDED: std::sync::Once = std::sync::Once::new();
     ADDED.call_once(|| gpu.add_module("affine.wgsl", USER_MODULE).unwrap());
-    gpu.kernel(&Call::new("my_tests::affine::affine", [ArgType::F32], ArgType::F32)).unwrap()
+    gpu.kernel(&Call::new(
+        "my_tests::affine::affine",
+        [ArgType::F32],
+        ArgType::F32,
+    ))
+    .unwrap()
 }
 
 #[test]
@@ -45,7 +50,11 @@ fn zero_elements_give_no_results() {
 #[test]
 fn a_partial_element_is_an_input_error() {
     let kernel = common::gpu()
-        .kernel(&Call::new("candela::diffuse::lambert", [ArgType::Vec3, ArgType::Vec3], ArgType::F32))
+        .kernel(&Call::new(
+            "candela::diffuse::lambert",
+            [ArgType::Vec3, ArgType::Vec3],
+            ArgType::F32,
+        ))
         .unwrap();
     let e = kernel.run(common::gpu(), &[1.0; 7]).unwrap_err();
     assert!(matches!(e, Error::Input(_)), "{e}");
@@ -54,11 +63,28 @@ fn a_partial_element_is_an_input_error() {
 #[test]
 fn an_unknown_function_or_wrong_types_fail_to_compose_with_a_message() {
     let gpu = common::gpu();
-    let e = gpu.kernel(&Call::new("candela::diffuse::nope", [ArgType::F32], ArgType::F32)).err().unwrap();
+    let e = gpu
+        .kernel(&Call::new(
+            "candela::diffuse::nope",
+            [ArgType::F32],
+            ArgType::F32,
+        ))
+        .err()
+        .unwrap();
     assert!(e.to_string().contains("nope"), "{e}");
-    let e = gpu.kernel(&Call::new("candela::diffuse::lambert", [ArgType::F32], ArgType::F32)).err().unwrap();
+    let e = gpu
+        .kernel(&Call::new(
+            "candela::diffuse::lambert",
+            [ArgType::F32],
+            ArgType::F32,
+        ))
+        .err()
+        .unwrap();
     assert!(matches!(e, Error::Compose { .. }), "{e}");
-    let e = gpu.kernel(&Call::new("lambert", [ArgType::F32], ArgType::F32)).err().unwrap();
+    let e = gpu
+        .kernel(&Call::new("lambert", [ArgType::F32], ArgType::F32))
+        .err()
+        .unwrap();
     assert!(matches!(e, Error::Input(_)), "{e}");
 }
 
@@ -69,7 +95,11 @@ fn nan_is_seen_in_the_bits_read_back() {
     let gpu = common::gpu();
     gpu.add_module("nan.wgsl", module).unwrap();
     let out = gpu
-        .kernel(&Call::new("my_tests::nan::make_nan", [ArgType::F32], ArgType::F32))
+        .kernel(&Call::new(
+            "my_tests::nan::make_nan",
+            [ArgType::F32],
+            ArgType::F32,
+        ))
         .unwrap()
         .run(gpu, &[1.0])
         .unwrap();

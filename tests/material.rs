@@ -69,15 +69,27 @@ fn light_bytes_match_naga_layout() {
 
 #[test]
 fn bytes_hold_the_values_at_the_offsets() {
-    let m = candela::Material::new(glam::Vec3::ONE, glam::Vec3::splat(2.0), glam::Vec3::splat(3.0), 32.0);
+    let m = candela::Material::new(
+        glam::Vec3::ONE,
+        glam::Vec3::splat(2.0),
+        glam::Vec3::splat(3.0),
+        32.0,
+    );
     let floats: &[f32] = bytemuck::cast_slice(bytemuck::bytes_of(&m));
-    assert_eq!(floats, &[1.0, 1.0, 1.0, 0.0, 2.0, 2.0, 2.0, 0.0, 3.0, 3.0, 3.0, 32.0]);
+    assert_eq!(
+        floats,
+        &[1.0, 1.0, 1.0, 0.0, 2.0, 2.0, 2.0, 0.0, 3.0, 3.0, 3.0, 32.0]
+    );
 }
 
 #[test]
 fn table_matches_the_lecture() {
     let text = include_str!("data/material_table.tsv");
-    let rows: Vec<Vec<&str>> = text.lines().skip(1).map(|l| l.split('\t').collect()).collect();
+    let rows: Vec<Vec<&str>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split('\t').collect())
+        .collect();
     assert_eq!(rows.len(), 24);
     assert_eq!(materials::TABLE.len(), 24);
     for (row, entry) in rows.iter().zip(materials::TABLE.iter()) {
@@ -104,7 +116,12 @@ fn shininess_is_the_exponent() {
 
 #[test]
 fn lookup_ignores_case_spaces_and_separators() {
-    for name in ["black plastic", "Black_Plastic", "black-plastic", "BLACKPLASTIC"] {
+    for name in [
+        "black plastic",
+        "Black_Plastic",
+        "black-plastic",
+        "BLACKPLASTIC",
+    ] {
         assert_eq!(materials::by_name(name).unwrap().name, "black plastic");
     }
 }
@@ -113,6 +130,12 @@ fn lookup_ignores_case_spaces_and_separators() {
 fn an_unknown_material_is_an_error_that_names_it() {
     let e = materials::by_name("unobtainium").unwrap_err();
     let message = e.to_string();
-    assert!(message.contains("unknown material `unobtainium`"), "{message}");
-    assert!(message.contains("emerald") && message.contains("yellow rubber"), "{message}");
+    assert!(
+        message.contains("unknown material `unobtainium`"),
+        "{message}"
+    );
+    assert!(
+        message.contains("emerald") && message.contains("yellow rubber"),
+        "{message}"
+    );
 }

@@ -22,7 +22,12 @@ fn transform_normal_matches_twin() {
 /// Random `R1 diag(s) R2` with scales up to 1e3 either way, half of them mirrored.
 fn model(rng: &mut rand::rngs::StdRng) -> Mat3 {
     let axis = |rng: &mut rand::rngs::StdRng| {
-        DVec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)).normalize()
+        DVec3::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+        )
+        .normalize()
     };
     let mut rotation = || DMat3::from_axis_angle(axis(rng), rng.random_range(0.0..6.3));
     let (r1, r2) = (rotation(), rotation());
@@ -45,7 +50,12 @@ fn transformed_normals_stay_perpendicular_and_outward_under_scales_rotations_and
     let mut cases = Vec::new();
     for _ in 0..count {
         let m = model(&mut rng);
-        let n = Vec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0)).normalize();
+        let n = Vec3::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+        )
+        .normalize();
         // A tangent of n: any vector perpendicular to it.
         let t = n.as_dvec3().any_orthonormal_vector();
         inputs.extend_from_slice(&m.to_cols_array());
@@ -53,13 +63,30 @@ fn transformed_normals_stay_perpendicular_and_outward_under_scales_rotations_and
         cases.push((m, n, t));
     }
     // The shader computes both: normal_matrix(M), then transform_normal.
-    let matrices = common::run(&Call::new("candela::normal::normal_matrix", [ArgType::Mat3x3], ArgType::Mat3x3), &inputs.chunks(12).flat_map(|c| c[..9].to_vec()).collect::<Vec<_>>());
+    let matrices = common::run(
+        &Call::new(
+            "candela::normal::normal_matrix",
+            [ArgType::Mat3x3],
+            ArgType::Mat3x3,
+        ),
+        &inputs
+            .chunks(12)
+            .flat_map(|c| c[..9].to_vec())
+            .collect::<Vec<_>>(),
+    );
     let mut second = Vec::new();
     for (i, (_, n, _)) in cases.iter().enumerate() {
         second.extend_from_slice(&matrices[9 * i..9 * i + 9]);
         second.extend_from_slice(&n.to_array());
     }
-    let normals = common::run(&Call::new("candela::normal::transform_normal", [ArgType::Mat3x3, ArgType::Vec3], ArgType::Vec3), &second);
+    let normals = common::run(
+        &Call::new(
+            "candela::normal::transform_normal",
+            [ArgType::Mat3x3, ArgType::Vec3],
+            ArgType::Vec3,
+        ),
+        &second,
+    );
     let mut worst = 0.0f64;
     let mut sign_unknown = 0;
     for (i, (m, n, t)) in cases.iter().enumerate() {
@@ -81,23 +108,37 @@ fn transformed_normals_stay_perpendicular_and_outward_under_scales_rotations_and
         let exact_outward = (m.inverse().transpose() * n.as_dvec3()).normalize();
         assert!(exact_outward.dot(mn) > 0.0);
         if det.lo() > 0.0 || det.hi() < 0.0 {
-            assert!(out.dot(exact_outward) > 0.0, "flipped: M = {m}, n = {n}, got {out}");
+            assert!(
+                out.dot(exact_outward) > 0.0,
+                "flipped: M = {m}, n = {n}, got {out}"
+            );
         } else {
             sign_unknown += 1;
         }
         // Perpendicular to the transformed tangent (whatever the sign), within the angle WGSL's
         // rules allow: the entries' bounds move N n by at most |E|_F, the product N n is three dot
         // products (γ(3) |N| |n|), and normalize costs a few u.
-        let e_frobenius = columns.iter().map(|c| c.error().length_squared()).sum::<f64>().sqrt();
+        let e_frobenius = columns
+            .iter()
+            .map(|c| c.error().length_squared())
+            .sum::<f64>()
+            .sqrt();
         let exact = candela::reference::normal_matrix(m);
-        let abs_n = DMat3::from_cols(exact.x_axis.abs(), exact.y_axis.abs(), exact.z_axis.abs()) * n.as_dvec3().abs();
+        let abs_n = DMat3::from_cols(exact.x_axis.abs(), exact.y_axis.abs(), exact.z_axis.abs())
+            * n.as_dvec3().abs();
         let nn = (exact * n.as_dvec3()).length();
-        let bound = (e_frobenius + candela::accuracy::gamma(3) * abs_n.length()) / nn + 8.0 * candela::accuracy::U;
+        let bound = (e_frobenius + candela::accuracy::gamma(3) * abs_n.length()) / nn
+            + 8.0 * candela::accuracy::U;
         let cos = out.dot(mt).abs();
         worst = worst.max(cos / bound);
-        assert!(cos <= bound, "not perpendicular: |n'.Mt| = {cos:e}, bound {bound:e}, M = {m}");
+        assert!(
+            cos <= bound,
+            "not perpendicular: |n'.Mt| = {cos:e}, bound {bound:e}, M = {m}"
+        );
     }
-    eprintln!("worst |n'.Mt| / bound: {worst:.3}; determinant sign not resolved by f32 in {sign_unknown} of {count}");
+    eprintln!(
+        "worst |n'.Mt| / bound: {worst:.3}; determinant sign not resolved by f32 in {sign_unknown} of {count}"
+    );
     assert!(sign_unknown < count / 10);
 }
 
@@ -105,18 +146,32 @@ fn transformed_normals_stay_perpendicular_and_outward_under_scales_rotations_and
 fn a_singular_scale_gives_a_finite_normal_matrix_with_the_flattened_normal() {
     let flat = Mat3::from_diagonal(Vec3::new(1.0, 1.0, 0.0));
     let zero = Mat3::ZERO;
-    let inputs: Vec<f32> = [flat, zero].iter().flat_map(|m| m.to_cols_array()).collect();
-    let out = common::run(&Call::new("candela::normal::normal_matrix", [ArgType::Mat3x3], ArgType::Mat3x3), &inputs);
+    let inputs: Vec<f32> = [flat, zero]
+        .iter()
+        .flat_map(|m| m.to_cols_array())
+        .collect();
+    let out = common::run(
+        &Call::new(
+            "candela::normal::normal_matrix",
+            [ArgType::Mat3x3],
+            ArgType::Mat3x3,
+        ),
+        &inputs,
+    );
     assert!(out.iter().all(|x| x.is_finite()));
     // cof(diag(1, 1, 0)) = diag(0, 0, 1): the sheet's normal is +z.
-    assert_eq!(&out[..9], &Mat3::from_diagonal(Vec3::new(0.0, 0.0, 1.0)).to_cols_array());
+    assert_eq!(
+        &out[..9],
+        &Mat3::from_diagonal(Vec3::new(0.0, 0.0, 1.0)).to_cols_array()
+    );
     assert_eq!(&out[9..], &[0.0; 9]);
 }
 
 #[test]
 fn mirrors_keep_outward_normals_outward() {
     let mirror = DMat3::from_diagonal(DVec3::new(-1.0, 1.0, 1.0));
-    let n = candela::reference::transform_normal(candela::reference::normal_matrix(mirror), DVec3::X);
+    let n =
+        candela::reference::transform_normal(candela::reference::normal_matrix(mirror), DVec3::X);
     // The face at +x maps to -x; its outward normal must too.
     assert_eq!(n, -DVec3::X);
 }

@@ -13,7 +13,11 @@ fn shade_matches_twin() {
 }
 
 fn coral() -> (Material, Light) {
-    let stage = candela::stages::basic_lighting(candela::stages::CORAL, DVec3::ONE, candela::stages::LIGHT_POS);
+    let stage = candela::stages::basic_lighting(
+        candela::stages::CORAL,
+        DVec3::ONE,
+        candela::stages::LIGHT_POS,
+    );
     (stage.material, stage.light)
 }
 
@@ -29,7 +33,12 @@ fn degenerate_geometry_leaves_the_ambient_term() {
     // The camera at the fragment: no view direction, so no highlight; diffuse remains.
     let diff = reference::lambert(DVec3::Z, (l.position - front).normalize());
     let expected = ambient + l.diffuse * diff * m.diffuse;
-    assert!((reference::shade(m, l, DVec3::Z, front, front) - expected).abs().max_element() < 1e-15);
+    assert!(
+        (reference::shade(m, l, DVec3::Z, front, front) - expected)
+            .abs()
+            .max_element()
+            < 1e-15
+    );
 }
 
 #[test]
@@ -38,11 +47,25 @@ fn a_light_behind_the_surface_puts_no_highlight_on_it() {
     // The normal faces away from the light; the viewer sits on the mirror of the light.
     let n = -DVec3::Z;
     let frag = DVec3::ZERO;
-    let light = Light { position: DVec3::new(0.0, 1.0, 1.0), ..l };
+    let light = Light {
+        position: DVec3::new(0.0, 1.0, 1.0),
+        ..l
+    };
     let eye = DVec3::new(0.0, -1.0, 1.0);
-    let lecture_spec = reference::phong(n, (light.position - frag).normalize(), (eye - frag).normalize(), m.shininess);
-    assert!(lecture_spec > 0.5, "the lecture's formula lights it: {lecture_spec}");
-    assert_eq!(reference::shade(m, light, n, frag, eye), light.ambient * m.ambient);
+    let lecture_spec = reference::phong(
+        n,
+        (light.position - frag).normalize(),
+        (eye - frag).normalize(),
+        m.shininess,
+    );
+    assert!(
+        lecture_spec > 0.5,
+        "the lecture's formula lights it: {lecture_spec}"
+    );
+    assert_eq!(
+        reference::shade(m, light, n, frag, eye),
+        light.ambient * m.ambient
+    );
 }
 
 #[test]
@@ -55,7 +78,15 @@ fn shade_on_the_gpu_is_finite_for_degenerate_and_huge_inputs() {
         inputs.extend_from_slice(&gm.diffuse);
         inputs.extend_from_slice(&gm.specular);
         inputs.push(gm.shininess);
-        for v in [gl.position, gl.ambient, gl.diffuse, gl.specular, normal, frag, view] {
+        for v in [
+            gl.position,
+            gl.ambient,
+            gl.diffuse,
+            gl.specular,
+            normal,
+            frag,
+            view,
+        ] {
             inputs.extend_from_slice(&v);
         }
     };
@@ -65,13 +96,22 @@ fn shade_on_the_gpu_is_finite_for_degenerate_and_huge_inputs() {
     push([3e38, 3e38, 3e38], [-1e-20, 1e-20, 0.0], [1e-20, 0.0, 0.0]);
     let call = Call::new(
         "candela::phong::shade",
-        [ArgType::material(), ArgType::light(), ArgType::Vec3, ArgType::Vec3, ArgType::Vec3],
+        [
+            ArgType::material(),
+            ArgType::light(),
+            ArgType::Vec3,
+            ArgType::Vec3,
+            ArgType::Vec3,
+        ],
         ArgType::Vec3,
     );
     let out = common::run(&call, &inputs);
     assert!(out.iter().all(|x| x.is_finite()), "{out:?}");
     let ambient = (l.ambient * m.ambient).as_vec3();
     for got in [&out[0..3], &out[3..6]] {
-        assert!((glam::Vec3::from_slice(got) - ambient).abs().max_element() < 1e-6, "{got:?} vs {ambient}");
+        assert!(
+            (glam::Vec3::from_slice(got) - ambient).abs().max_element() < 1e-6,
+            "{got:?} vs {ambient}"
+        );
     }
 }

@@ -51,7 +51,10 @@ fn higher_shininess_gives_a_smaller_highlight() {
     let n = DVec3::Z;
     let l = DVec3::new(0.0, 0.6, 0.8);
     let v = DVec3::new(0.1, -0.6, 0.8).normalize();
-    let values: Vec<f64> = [2.0, 4.0, 16.0, 32.0, 64.0, 128.0].iter().map(|&s| phong(n, l, v, s)).collect();
+    let values: Vec<f64> = [2.0, 4.0, 16.0, 32.0, 64.0, 128.0]
+        .iter()
+        .map(|&s| phong(n, l, v, s))
+        .collect();
     assert!(values.windows(2).all(|w| w[1] < w[0]), "{values:?}");
     assert!(values.iter().all(|&x| x > 0.0 && x < 1.0));
 }

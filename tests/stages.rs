@@ -18,9 +18,21 @@ fn fragments() -> Vec<Fragment> {
     let mut rng = rand::rngs::StdRng::seed_from_u64(5);
     let mut out = Vec::new();
     while out.len() < 2000 {
-        let normal = DVec3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
-        let frag = DVec3::new(rng.random_range(-0.5..0.5), rng.random_range(-0.5..0.5), rng.random_range(-0.5..0.5));
-        let eye = DVec3::new(rng.random_range(-4.0..4.0), rng.random_range(-4.0..4.0), rng.random_range(-4.0..4.0));
+        let normal = DVec3::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+        );
+        let frag = DVec3::new(
+            rng.random_range(-0.5..0.5),
+            rng.random_range(-0.5..0.5),
+            rng.random_range(-0.5..0.5),
+        );
+        let eye = DVec3::new(
+            rng.random_range(-4.0..4.0),
+            rng.random_range(-4.0..4.0),
+            rng.random_range(-4.0..4.0),
+        );
         if normal.length() > 0.1 && normal.dot(LIGHT_POS - frag) > 0.0 {
             out.push(Fragment { normal, frag, eye });
         }
@@ -29,7 +41,14 @@ fn fragments() -> Vec<Fragment> {
 }
 
 /// The lecture's Basic Lighting fragment shader, term by term.
-fn lecture_basic(object: DVec3, light_color: DVec3, f: &Fragment, ambient_on: bool, diffuse_on: bool, specular_on: bool) -> DVec3 {
+fn lecture_basic(
+    object: DVec3,
+    light_color: DVec3,
+    f: &Fragment,
+    ambient_on: bool,
+    diffuse_on: bool,
+    specular_on: bool,
+) -> DVec3 {
     let norm = f.normal.normalize();
     let light_dir = (LIGHT_POS - f.frag).normalize();
     let ambient = 0.1 * light_color;
@@ -63,14 +82,29 @@ fn colors_is_light_times_object() {
 fn ambient_diffuse_and_basic_lighting_match_the_lectures_shaders() {
     let light = DVec3::new(1.0, 0.9, 0.8);
     for f in &fragments() {
-        assert!(close(shade(stages::ambient_lighting(CORAL, light, LIGHT_POS), f), lecture_basic(CORAL, light, f, true, false, false)));
-        assert!(close(shade(stages::diffuse_lighting(CORAL, light, LIGHT_POS), f), lecture_basic(CORAL, light, f, true, true, false)));
-        assert!(close(shade(stages::basic_lighting(CORAL, light, LIGHT_POS), f), lecture_basic(CORAL, light, f, true, true, true)));
+        assert!(close(
+            shade(stages::ambient_lighting(CORAL, light, LIGHT_POS), f),
+            lecture_basic(CORAL, light, f, true, false, false)
+        ));
+        assert!(close(
+            shade(stages::diffuse_lighting(CORAL, light, LIGHT_POS), f),
+            lecture_basic(CORAL, light, f, true, true, false)
+        ));
+        assert!(close(
+            shade(stages::basic_lighting(CORAL, light, LIGHT_POS), f),
+            lecture_basic(CORAL, light, f, true, true, true)
+        ));
     }
 }
 
 /// The lecture's Materials / Light Properties shader.
-fn lecture_material(m: Material, ambient: DVec3, diffuse: DVec3, specular: DVec3, f: &Fragment) -> DVec3 {
+fn lecture_material(
+    m: Material,
+    ambient: DVec3,
+    diffuse: DVec3,
+    specular: DVec3,
+    f: &Fragment,
+) -> DVec3 {
     let norm = f.normal.normalize();
     let light_dir = (LIGHT_POS - f.frag).normalize();
     let diff = norm.dot(light_dir).max(0.0);
@@ -86,22 +120,33 @@ fn material_stages_match_the_lectures_shaders() {
     let [a, d, s] = stages::LIGHT_INTENSITIES;
     for f in &fragments() {
         let full = shade(stages::materials_full_intensity(gold, LIGHT_POS), f);
-        assert!(close(full, lecture_material(gold, DVec3::ONE, DVec3::ONE, DVec3::ONE, f)));
+        assert!(close(
+            full,
+            lecture_material(gold, DVec3::ONE, DVec3::ONE, DVec3::ONE, f)
+        ));
         let props = shade(stages::light_properties(gold, LIGHT_POS), f);
-        assert!(close(props, lecture_material(gold, DVec3::splat(a), DVec3::splat(d), DVec3::splat(s), f)));
+        assert!(close(
+            props,
+            lecture_material(gold, DVec3::splat(a), DVec3::splat(d), DVec3::splat(s), f)
+        ));
     }
 }
 
 #[test]
 fn light_colors_follow_the_lectures_sines() {
-    let m = candela::materials::by_name("white plastic").unwrap().material;
+    let m = candela::materials::by_name("white plastic")
+        .unwrap()
+        .material;
     for t in [0.0, 0.5, 1.7, 12.3, 1e3] {
         let stage = stages::light_colors(m, LIGHT_POS, t);
         let c = DVec3::new((t * 2.0f64).sin(), (t * 0.7f64).sin(), (t * 1.3f64).sin());
         assert!(close(stage.light.diffuse, c * 0.5));
         assert!(close(stage.light.ambient, c * 0.5 * 0.2));
         for f in fragments().iter().take(100) {
-            assert!(close(shade(stage, f), lecture_material(m, c * 0.1, c * 0.5, DVec3::ONE, f)));
+            assert!(close(
+                shade(stage, f),
+                lecture_material(m, c * 0.1, c * 0.5, DVec3::ONE, f)
+            ));
         }
     }
 }

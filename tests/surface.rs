@@ -41,7 +41,12 @@ fn twin_ripple_is_the_lectures_surface() {
         let t: f64 = rng.random_range(0.0..100.0);
         let phase = DVec2::new((2.0 * t).cos(), (2.0 * t).sin());
         let z = (2.0 * p.length() + 2.0 * t).cos();
-        assert!((candela::reference::ripple(p, phase) - p.extend(z)).abs().max_element() < 1e-12);
+        assert!(
+            (candela::reference::ripple(p, phase) - p.extend(z))
+                .abs()
+                .max_element()
+                < 1e-12
+        );
     }
 }
 
@@ -50,7 +55,10 @@ fn twin_ripple_is_the_lectures_surface() {
 fn tangents(p: DVec2, t: f64) -> (DVec3, DVec3) {
     let r = p.length();
     let s = (2.0 * r + 2.0 * t).sin();
-    (DVec3::new(1.0, 0.0, -2.0 * p.x * s / r), DVec3::new(0.0, 1.0, -2.0 * p.y * s / r))
+    (
+        DVec3::new(1.0, 0.0, -2.0 * p.x * s / r),
+        DVec3::new(0.0, 1.0, -2.0 * p.y * s / r),
+    )
 }
 
 #[test]
@@ -65,7 +73,11 @@ fn ripple_normal_is_unit_and_perpendicular_to_both_tangents() {
         inputs.extend_from_slice(&[p.x, p.y, phase.x, phase.y]);
         points.push((p, phase));
     }
-    let call = Call::new("candela::surface::ripple_normal", [ArgType::Vec2, ArgType::Vec2], ArgType::Vec3);
+    let call = Call::new(
+        "candela::surface::ripple_normal",
+        [ArgType::Vec2, ArgType::Vec2],
+        ArgType::Vec3,
+    );
     let out = common::run(&call, &inputs);
     for (i, (p, phase)) in points.iter().enumerate() {
         let n = glam::Vec3::from_slice(&out[3 * i..3 * i + 3]).as_dvec3();
@@ -73,24 +85,39 @@ fn ripple_normal_is_unit_and_perpendicular_to_both_tangents() {
         let t = f64::from(phase.y).atan2(f64::from(phase.x)) / 2.0;
         let (tx, ty) = tangents(p.as_dvec2(), t);
         // The bound: accuracy::ripple_normal's componentwise bound moves n by at most its norm.
-        let bound = candela::accuracy::ripple_normal(*p, *phase).error().length() + 1e-9;
+        let bound = candela::accuracy::ripple_normal(*p, *phase)
+            .error()
+            .length()
+            + 1e-9;
         assert!((n.length() - 1.0).abs() <= bound, "not unit at {p}: {n}");
         assert!(n.z > 0.0, "not oriented +z at {p}: {n}");
-        assert!(n.dot(tx.normalize()).abs() <= bound, "not perpendicular to d/dx at {p}: {n}");
-        assert!(n.dot(ty.normalize()).abs() <= bound, "not perpendicular to d/dy at {p}: {n}");
+        assert!(
+            n.dot(tx.normalize()).abs() <= bound,
+            "not perpendicular to d/dx at {p}: {n}"
+        );
+        assert!(
+            n.dot(ty.normalize()).abs() <= bound,
+            "not perpendicular to d/dy at {p}: {n}"
+        );
     }
 }
 
 #[test]
 fn ripple_normal_is_finite_at_and_near_the_origin() {
     let phase = candela::phase(0.4);
-    let points = [0.0f32, 1e-45, 1e-40, 1e-30, 1e-20, 1e-10, 1e-5, 0.05, 0.099_999, 0.1, 0.100_001];
+    let points = [
+        0.0f32, 1e-45, 1e-40, 1e-30, 1e-20, 1e-10, 1e-5, 0.05, 0.099_999, 0.1, 0.100_001,
+    ];
     let mut inputs = Vec::new();
     for &x in &points {
         inputs.extend_from_slice(&[x, 0.0, phase.x, phase.y]);
         inputs.extend_from_slice(&[-x, x, phase.x, phase.y]);
     }
-    let call = Call::new("candela::surface::ripple_normal", [ArgType::Vec2, ArgType::Vec2], ArgType::Vec3);
+    let call = Call::new(
+        "candela::surface::ripple_normal",
+        [ArgType::Vec2, ArgType::Vec2],
+        ArgType::Vec3,
+    );
     let out = common::run(&call, &inputs);
     assert!(out.iter().all(|x| x.is_finite()), "{out:?}");
     for n in out.chunks(3) {

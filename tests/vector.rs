@@ -25,15 +25,30 @@ fn normalize_or_zero_matches_twin() {
 
 #[test]
 fn normalize_works_where_naive_normalize_overflows_or_underflows() {
-    let call = Call::new("candela::vector::normalize_or_zero", [ArgType::Vec3], ArgType::Vec3);
-    let inputs = [3e38f32, 2e38, 0.0, 1e-25, 1e-25, 0.0, 0.0, 0.0, 0.0, 1e-40, 0.0, 0.0];
+    let call = Call::new(
+        "candela::vector::normalize_or_zero",
+        [ArgType::Vec3],
+        ArgType::Vec3,
+    );
+    let inputs = [
+        3e38f32, 2e38, 0.0, 1e-25, 1e-25, 0.0, 0.0, 0.0, 0.0, 1e-40, 0.0, 0.0,
+    ];
     let out = common::run(&call, &inputs);
     let s = std::f32::consts::FRAC_1_SQRT_2;
     assert!(out.iter().all(|x| x.is_finite()), "{out:?}");
     // (3e38, 2e38, 0) / |.| and (1e-25, 1e-25, 0) / |.|: dot() of either would overflow or vanish.
     let first = glam::Vec3::from_slice(&out[0..3]);
-    assert!((first - glam::Vec3::new(0.83205029, 0.5547002, 0.0)).abs().max_element() < 1e-6, "{first}");
-    assert!((out[3] - s).abs() < 1e-6 && (out[4] - s).abs() < 1e-6, "{out:?}");
+    assert!(
+        (first - glam::Vec3::new(0.83205029, 0.5547002, 0.0))
+            .abs()
+            .max_element()
+            < 1e-6,
+        "{first}"
+    );
+    assert!(
+        (out[3] - s).abs() < 1e-6 && (out[4] - s).abs() < 1e-6,
+        "{out:?}"
+    );
     // Zero and subnormal vectors count as zero.
     assert_eq!(&out[6..12], &[0.0; 6]);
 }

@@ -29,7 +29,7 @@ mod specular;
 mod surface;
 mod vector;
 
-use std::ops::{Add, Mul, Neg, Sub};
+use std::ops::{Add, Div, Mul, Neg, Sub};
 
 use glam::{Vec2, Vec3};
 
@@ -70,7 +70,11 @@ impl Bounded {
 
     /// An f32 input: exact, unless it is subnormal and may be flushed to zero.
     pub fn input(x: f32) -> Self {
-        let error = if x.is_subnormal() { x.abs() as f64 } else { 0.0 };
+        let error = if x.is_subnormal() {
+            x.abs() as f64
+        } else {
+            0.0
+        };
         Self::exact(f64::from(x)).with_error(error)
     }
 
@@ -114,17 +118,6 @@ impl Bounded {
         }
     }
 
-    /// `a / b`, 2.5 ULP where `|b|` is in [2^-126, 2^126] and unbounded elsewhere.
-    pub fn div(self, b: Self) -> Self {
-        let value = self.value / b.value;
-        let margin = b.value.abs() - b.error;
-        if margin < FLUSH || b.value.abs() + b.error > 2f64.powi(126) {
-            return Self::exact(value).with_error(f64::INFINITY);
-        }
-        let propagated = (self.error + value.abs() * b.error) / margin;
-        Self::rounded(value, propagated, 2.5)
-    }
-
     /// `inverseSqrt(a)`, 2 ULP; the input error goes through exactly (the function is monotone).
     pub fn inverse_sqrt(self) -> Self {
         let value = 1.0 / self.value.sqrt();
@@ -152,6 +145,20 @@ impl Sub for Bounded {
     type Output = Bounded;
     fn sub(self, b: Bounded) -> Bounded {
         Bounded::rounded(self.value - b.value, self.error + b.error, 0.5)
+    }
+}
+
+impl Div for Bounded {
+    type Output = Bounded;
+    /// `a / b`, 2.5 ULP where `|b|` is in [2^-126, 2^126] and unbounded elsewhere.
+    fn div(self, b: Self) -> Self {
+        let value = self.value / b.value;
+        let margin = b.value.abs() - b.error;
+        if margin < FLUSH || b.value.abs() + b.error > 2f64.powi(126) {
+            return Bounded::exact(value).with_error(f64::INFINITY);
+        }
+        let propagated = (self.error + value.abs() * b.error) / margin;
+        Bounded::rounded(value, propagated, 2.5)
     }
 }
 
@@ -246,11 +253,7 @@ impl BVec3 {
     pub fn cross(self, b: Self) -> Self {
         let [a0, a1, a2] = self.0;
         let [b0, b1, b2] = b.0;
-        Self([
-            a1 * b2 - a2 * b1,
-            a2 * b0 - a0 * b2,
-            a0 * b1 - a1 * b0,
-        ])
+        Self([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
     }
 
     /// `s * v`.

@@ -2,7 +2,6 @@ use std::f64::consts::PI;
 
 use glam::{Vec2, Vec3};
 
-
 use super::vector::{normalize_bounded, normalize_zero_bounded, scaled_bounded};
 use super::{BVec3, Bounded, U};
 use crate::reference;
@@ -83,7 +82,7 @@ pub fn ripple_normal(p: Vec2, phase: Vec2) -> BVec3 {
         Bounded::exact(exact_sinc).with_error(poly.error + (poly.value - exact_sinc).abs() + 1e-15)
     };
     let quotient = {
-        let quotient = sin.div(r.max_const(SERIES_RADIUS));
+        let quotient = sin / r.max_const(SERIES_RADIUS);
         Bounded::exact(exact_sinc).with_error(quotient.error)
     };
     let sinc = if r.hi() < SERIES_RADIUS {

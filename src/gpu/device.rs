@@ -36,7 +36,8 @@ impl Gpu {
     }
 
     async fn open() -> Result<Self, Error> {
-        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+        let instance =
+            wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
         let adapter = choose_adapter(&instance).await?;
         let info = adapter.get_info();
         let (device, queue) = adapter
@@ -118,7 +119,11 @@ async fn choose_adapter(instance: &wgpu::Instance) -> Result<wgpu::Adapter, Erro
             .ok_or_else(|| {
                 Error::NoAdapter(format!(
                     "WGPU_ADAPTER_NAME={wanted} matches no adapter; found: {}",
-                    if names.is_empty() { "none".to_string() } else { names.join(", ") }
+                    if names.is_empty() {
+                        "none".to_string()
+                    } else {
+                        names.join(", ")
+                    }
                 ))
             });
     }

@@ -66,7 +66,9 @@ impl ArgType {
 
     fn expr(&self, aliases: &Aliases, at: &mut usize) -> String {
         let mut read = |n: usize| {
-            let parts: Vec<String> = (0..n).map(|i| format!("input[base + {}u]", *at + i)).collect();
+            let parts: Vec<String> = (0..n)
+                .map(|i| format!("input[base + {}u]", *at + i))
+                .collect();
             *at += n;
             parts.join(", ")
         };
@@ -89,9 +91,13 @@ impl ArgType {
             ArgType::Vec2 => [".x", ".y"].map(String::from).to_vec(),
             ArgType::Vec3 => [".x", ".y", ".z"].map(String::from).to_vec(),
             ArgType::Vec4 => [".x", ".y", ".z", ".w"].map(String::from).to_vec(),
-            ArgType::Mat3x3 => (0..9).map(|i| format!("[{}]{}", i / 3, [".x", ".y", ".z"][i % 3])).collect(),
+            ArgType::Mat3x3 => (0..9)
+                .map(|i| format!("[{}]{}", i / 3, [".x", ".y", ".z"][i % 3]))
+                .collect(),
             ArgType::Struct { path, .. } => {
-                return Err(Error::Input(format!("a kernel cannot return a struct ({path})")));
+                return Err(Error::Input(format!(
+                    "a kernel cannot return a struct ({path})"
+                )));
             }
         })
     }
@@ -150,7 +156,11 @@ impl Call {
             let _ = writeln!(src, "#import {module} as {alias}");
         }
         let mut at = 0;
-        let args: Vec<String> = self.args.iter().map(|a| a.expr(&aliases, &mut at)).collect();
+        let args: Vec<String> = self
+            .args
+            .iter()
+            .map(|a| a.expr(&aliases, &mut at))
+            .collect();
         let (inputs, outputs) = (self.input_floats(), self.ret.floats());
         let _ = write!(
             src,
@@ -201,7 +211,11 @@ impl Aliases {
 
     fn item(&self, path: &str) -> String {
         let (module, name) = path.rsplit_once("::").unwrap_or(("", path));
-        let alias = self.0.iter().find(|(m, _)| m == module).map_or("", |(_, a)| a.as_str());
+        let alias = self
+            .0
+            .iter()
+            .find(|(m, _)| m == module)
+            .map_or("", |(_, a)| a.as_str());
         format!("{alias}::{name}")
     }
 }
@@ -303,7 +317,7 @@ impl Kernel {
     /// returns the results packed the same way. Any element count works: the work is split into
     /// chunks that fit the adapter's buffer-binding and workgroup-count limits.
     pub fn run(&self, gpu: &Gpu, inputs: &[f32]) -> Result<Vec<f32>, Error> {
-        if inputs.len() % self.input_floats != 0 {
+        if !inputs.len().is_multiple_of(self.input_floats) {
             return Err(Error::Input(format!(
                 "{} floats is not a whole number of elements of {} floats",
                 inputs.len(),
@@ -317,19 +331,32 @@ impl Kernel {
         }
         let limits = gpu.device.limits();
         let widest = 4 * self.input_floats.max(self.output_floats) as u64;
-        let binding = u64::from(limits.max_storage_buffer_binding_size).min(limits.max_buffer_size);
+        let binding = limits
+            .max_storage_buffer_binding_size
+            .min(limits.max_buffer_size);
         let per_chunk = (binding.min(CHUNK_BYTES) / widest)
             .min(u64::from(MAX_GROUPS_PER_DIM) * u64::from(MAX_GROUPS_PER_DIM))
             .max(1) as usize;
-        let chunk = per_chunk.min(self.chunk_elements.unwrap_or(usize::MAX)).min(count);
+        let chunk = per_chunk
+            .min(self.chunk_elements.unwrap_or(usize::MAX))
+            .min(count);
         let buffers = Buffers::new(gpu, chunk, self.input_floats, self.output_floats);
         let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("candela kernel"),
             layout: &self.layout,
             entries: &[
-                wgpu::BindGroupEntry { binding: 0, resource: buffers.input.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 1, resource: buffers.output.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 2, resource: buffers.uniform.as_entire_binding() },
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: buffers.input.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: buffers.output.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: buffers.uniform.as_entire_binding(),
+                },
             ],
         });
         for part in inputs.chunks(chunk * self.input_floats) {
@@ -345,12 +372,24 @@ impl Kernel {
         Ok(outputs)
     }
 
-    fn dispatch(&self, gpu: &Gpu, buffers: &Buffers, bind_group: &wgpu::BindGroup, part: &[f32], n: u32) {
+    fn dispatch(
+        &self,
+        gpu: &Gpu,
+        buffers: &Buffers,
+        bind_group: &wgpu::BindGroup,
+        part: &[f32],
+        n: u32,
+    ) {
         let groups = n.div_ceil(WORKGROUP);
         let x = groups.min(MAX_GROUPS_PER_DIM);
         let y = groups.div_ceil(x);
-        gpu.queue.write_buffer(&buffers.input, 0, bytemuck::cast_slice(part));
-        gpu.queue.write_buffer(&buffers.uniform, 0, bytemuck::cast_slice(&[n, x * WORKGROUP, 0, 0]));
+        gpu.queue
+            .write_buffer(&buffers.input, 0, bytemuck::cast_slice(part));
+        gpu.queue.write_buffer(
+            &buffers.uniform,
+            0,
+            bytemuck::cast_slice(&[n, x * WORKGROUP, 0, 0]),
+        );
         let mut encoder = gpu.device.create_command_encoder(&Default::default());
         {
             let mut pass = encoder.begin_compute_pass(&Default::default());
@@ -383,9 +422,21 @@ impl Buffers {
         };
         use wgpu::BufferUsages as B;
         Self {
-            input: buffer("candela input", chunk * input_floats, B::STORAGE | B::COPY_DST),
-            output: buffer("candela output", chunk * output_floats, B::STORAGE | B::COPY_SRC),
-            readback: buffer("candela readback", chunk * output_floats, B::MAP_READ | B::COPY_DST),
+            input: buffer(
+                "candela input",
+                chunk * input_floats,
+                B::STORAGE | B::COPY_DST,
+            ),
+            output: buffer(
+                "candela output",
+                chunk * output_floats,
+                B::STORAGE | B::COPY_SRC,
+            ),
+            readback: buffer(
+                "candela readback",
+                chunk * output_floats,
+                B::MAP_READ | B::COPY_DST,
+            ),
             uniform: buffer("candela chunk", 4, B::UNIFORM | B::COPY_DST),
         }
     }

@@ -6,7 +6,11 @@ use super::normalize_or_zero;
 /// Twin of `candela::specular::specular_power`.
 pub fn specular_power(cos_angle: f64, shininess: f64) -> f64 {
     let x = cos_angle.clamp(0.0, 1.0);
-    if x > 0.0 { x.powf(shininess.max(0.0)) } else { 0.0 }
+    if x > 0.0 {
+        x.powf(shininess.max(0.0))
+    } else {
+        0.0
+    }
 }
 
 /// Phong's term, `pow(max(dot(v, reflect(-l, n)), 0), shininess)`, with

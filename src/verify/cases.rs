@@ -5,7 +5,7 @@ use rand::Rng;
 use rand::rngs::StdRng;
 
 use super::sample::{
-    color, log_uniform, model_matrix, point, push3, push_mat, shininess, uniform, unit,
+    color, log_uniform, model_matrix, point, push_mat, push3, shininess, uniform, unit,
 };
 use super::{Case, Measure};
 use crate::accuracy::{self, BVec3, Bounded};
@@ -87,7 +87,13 @@ pub fn cases() -> Vec<Case> {
                     vec![0.5, 0.25, -1.0],
                 ]
             },
-            check: |a, g| three(g, reference::frexp_scale(d3(a, 0)), accuracy::frexp_scale(v3(a, 0))),
+            check: |a, g| {
+                three(
+                    g,
+                    reference::frexp_scale(d3(a, 0)),
+                    accuracy::frexp_scale(v3(a, 0)),
+                )
+            },
         },
         Case {
             call: call("candela::vector::normalize_or", &[Vec3, Vec3], Vec3),
@@ -118,14 +124,23 @@ pub fn cases() -> Vec<Case> {
             sample: |rng| wide_vector(rng).to_array().to_vec(),
             edges: || vec![vec![0.0; 3], vec![-1e-39, 0.0, 0.0], vec![0.0, 5e37, 0.0]],
             check: |a, g| {
-                three(g, reference::normalize_or_zero(d3(a, 0)), accuracy::normalize_or_zero(v3(a, 0)))
+                three(
+                    g,
+                    reference::normalize_or_zero(d3(a, 0)),
+                    accuracy::normalize_or_zero(v3(a, 0)),
+                )
             },
         },
         Case {
             call: call("candela::color::reflected", &[Vec3, Vec3], Vec3),
             domain: "light in [-1, 2), surface in [0, 1)",
             rule: "* correctly rounded",
-            sample: |rng| flat(&[&color(rng, -1.0, 2.0).to_array(), &color(rng, 0.0, 1.0).to_array()]),
+            sample: |rng| {
+                flat(&[
+                    &color(rng, -1.0, 2.0).to_array(),
+                    &color(rng, 0.0, 1.0).to_array(),
+                ])
+            },
             edges: || {
                 let coral = [1.0, 0.5, 0.31];
                 vec![
@@ -134,7 +149,13 @@ pub fn cases() -> Vec<Case> {
                     flat(&[&[0.33, 0.42, 0.18], &coral]),
                 ]
             },
-            check: |a, g| three(g, reference::reflected(d3(a, 0), d3(a, 3)), accuracy::reflected(v3(a, 0), v3(a, 3))),
+            check: |a, g| {
+                three(
+                    g,
+                    reference::reflected(d3(a, 0), d3(a, 3)),
+                    accuracy::reflected(v3(a, 0), v3(a, 3)),
+                )
+            },
         },
         Case {
             call: call("candela::ambient::ambient", &[F32, Vec3], Vec3),
@@ -143,7 +164,11 @@ pub fn cases() -> Vec<Case> {
             sample: |rng| flat(&[&[uniform(rng, 0.0, 1.0)], &color(rng, -1.0, 2.0).to_array()]),
             edges: || vec![vec![0.1, 1.0, 1.0, 1.0], vec![0.0, 1.0, 0.5, 0.31]],
             check: |a, g| {
-                three(g, reference::ambient(f64::from(a[0]), d3(a, 1)), accuracy::ambient(a[0], v3(a, 1)))
+                three(
+                    g,
+                    reference::ambient(f64::from(a[0]), d3(a, 1)),
+                    accuracy::ambient(a[0], v3(a, 1)),
+                )
             },
         },
         Case {
@@ -159,14 +184,24 @@ pub fn cases() -> Vec<Case> {
                     vec![0.0, 0.0, 1.0, 0.0, 0.6, 0.8],
                 ]
             },
-            check: |a, g| one(g, reference::lambert(d3(a, 0), d3(a, 3)), accuracy::lambert(v3(a, 0), v3(a, 3))),
+            check: |a, g| {
+                one(
+                    g,
+                    reference::lambert(d3(a, 0), d3(a, 3)),
+                    accuracy::lambert(v3(a, 0), v3(a, 3)),
+                )
+            },
         },
         Case {
             call: call("candela::specular::specular_power", &[F32, F32], F32),
             domain: "cos in [-0.2, 1], shininess 1..256 and 1e-3..1e4",
             rule: "pow = exp2(s log2 x): log2 2^-21 abs on [0.5, 2] else 3 ULP, exp2 3 + 2|x| ULP",
             sample: |rng| {
-                let x = if rng.random_bool(0.5) { uniform(rng, -0.2, 1.0) } else { 1.0 - log_uniform(rng, 1e-7, 1.0) as f32 };
+                let x = if rng.random_bool(0.5) {
+                    uniform(rng, -0.2, 1.0)
+                } else {
+                    1.0 - log_uniform(rng, 1e-7, 1.0) as f32
+                };
                 vec![x, shininess(rng)]
             },
             edges: || {
@@ -205,7 +240,11 @@ pub fn cases() -> Vec<Case> {
             },
         },
         Case {
-            call: call("candela::specular::blinn_phong", &[Vec3, Vec3, Vec3, F32], F32),
+            call: call(
+                "candela::specular::blinn_phong",
+                &[Vec3, Vec3, Vec3, F32],
+                F32,
+            ),
             domain: "unit n, l, v (half of the v near the mirror direction), shininess 1e-3..1e4",
             rule: "half vector by normalize's rule, dot γ(3), then pow's rule",
             sample: |rng| phong_sample(rng, true),
@@ -221,22 +260,36 @@ pub fn cases() -> Vec<Case> {
         Case {
             call: call("candela::normal::normal_matrix", &[Mat3x3], Mat3x3),
             domain: "R1 diag(s) R2, |s_i| in 1e-3..1e3, half mirrored",
-            rule: "cross products by their formula (2 products + 1 difference), det γ(3); sign may flip only within det's bound",
+            rule: "cross products by their formula (2 products + 1 difference), det γ(3); sign may flip only within det's bound; errors relative to the largest entry",
             sample: |rng| {
                 let mut out = Vec::new();
                 push_mat(&mut out, model_matrix(rng));
                 out
             },
             edges: || {
-                let diag = |x: f32, y: f32, z: f32| Mat3::from_diagonal(glam::Vec3::new(x, y, z)).to_cols_array().to_vec();
-                vec![diag(1.0, 1.0, 1.0), diag(1.0, 1.0, 0.0), diag(-1.0, 1.0, 1.0), diag(2.0, 0.5, 4.0), diag(0.0, 0.0, 0.0), diag(1e19, 1e19, 1e19), diag(1e-19, 1e-19, 1e-19)]
+                let diag = |x: f32, y: f32, z: f32| {
+                    Mat3::from_diagonal(glam::Vec3::new(x, y, z))
+                        .to_cols_array()
+                        .to_vec()
+                };
+                vec![
+                    diag(1.0, 1.0, 1.0),
+                    diag(1.0, 1.0, 0.0),
+                    diag(-1.0, 1.0, 1.0),
+                    diag(2.0, 0.5, 4.0),
+                    diag(0.0, 0.0, 0.0),
+                    diag(1e19, 1e19, 1e19),
+                    diag(1e-19, 1e-19, 1e-19),
+                ]
             },
             check: |a, g| {
                 let twin = reference::normal_matrix(m3(a, 0).as_dmat3()).to_cols_array();
                 let bound = accuracy::normal_matrix(m3(a, 0));
                 let errors: Vec<f64> = bound.iter().flat_map(|c| c.error().to_array()).collect();
                 let values: Vec<f64> = bound.iter().flat_map(|c| c.value().to_array()).collect();
-                Measure::compare(g, &twin, &errors, &values)
+                // Relative to the largest entry: the cofactors of scale-s models scale as s^2.
+                let scale = twin.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                Measure::compare_scaled(g, &twin, &errors, &values, scale)
             },
         },
         Case {
@@ -251,7 +304,8 @@ pub fn cases() -> Vec<Case> {
                 out
             },
             edges: || {
-                let flat_sheet = Mat3::from_diagonal(glam::Vec3::new(0.0, 0.0, 1.0)).to_cols_array();
+                let flat_sheet =
+                    Mat3::from_diagonal(glam::Vec3::new(0.0, 0.0, 1.0)).to_cols_array();
                 vec![
                     flat(&[&flat_sheet, &[1.0, 0.0, 0.0]]),
                     flat(&[&flat_sheet, &[0.0, 0.6, 0.8]]),
@@ -267,7 +321,11 @@ pub fn cases() -> Vec<Case> {
             },
         },
         Case {
-            call: call("candela::phong::shade", &[ArgType::material(), ArgType::light(), Vec3, Vec3, Vec3], Vec3),
+            call: call(
+                "candela::phong::shade",
+                &[ArgType::material(), ArgType::light(), Vec3, Vec3, Vec3],
+                Vec3,
+            ),
             domain: "colours in [0, 1), light intensities in [-1, 1), points in [-10, 10)^3, normals of length 0.1..10",
             rule: "normalize's rule thrice, Lambert, Phong, sum of 3 terms γ(2) in any order",
             sample: shade_sample,
@@ -276,7 +334,13 @@ pub fn cases() -> Vec<Case> {
                 let (material, light) = (material_at(a, 0), light_at(a, 10));
                 three(
                     g,
-                    reference::shade(material.into(), light.into(), d3(a, 22), d3(a, 25), d3(a, 28)),
+                    reference::shade(
+                        material.into(),
+                        light.into(),
+                        d3(a, 22),
+                        d3(a, 25),
+                        d3(a, 28),
+                    ),
                     accuracy::shade(&material, &light, v3(a, 22), v3(a, 25), v3(a, 28)),
                 )
             },
@@ -286,12 +350,23 @@ pub fn cases() -> Vec<Case> {
             domain: "x in [-100, 100) and |x| log-uniform up to 1e4; compared modulo 2 pi",
             rule: "Cody-Waite: products and differences u|x|, 2 pi's f32 rounding per multiple",
             sample: |rng| {
-                let x = if rng.random_bool(0.5) { uniform(rng, -100.0, 100.0) } else { log_uniform(rng, 1e-3, 1e4) as f32 };
+                let x = if rng.random_bool(0.5) {
+                    uniform(rng, -100.0, 100.0)
+                } else {
+                    log_uniform(rng, 1e-3, 1e4) as f32
+                };
                 vec![if rng.random_bool(0.5) { x } else { -x }]
             },
             edges: || {
                 use std::f32::consts::PI;
-                vec![vec![0.0], vec![PI], vec![-PI], vec![3.0 * PI], vec![1e4], vec![-2.5e4]]
+                vec![
+                    vec![0.0],
+                    vec![PI],
+                    vec![-PI],
+                    vec![3.0 * PI],
+                    vec![1e4],
+                    vec![-2.5e4],
+                ]
             },
             check: |a, g| {
                 let bound = accuracy::wrap_angle(a[0]);
@@ -299,7 +374,12 @@ pub fn cases() -> Vec<Case> {
                 // The same angle can come out as +pi or -pi: compare modulo 2 pi.
                 let diff = reference::wrap_angle(f64::from(g[0]) - twin).abs();
                 let near = (twin + diff.copysign(f64::from(g[0]) - twin)) as f32;
-                Measure::compare(&[if g[0].is_finite() { near } else { g[0] }], &[twin], &[bound.error], &[bound.value])
+                Measure::compare(
+                    &[if g[0].is_finite() { near } else { g[0] }],
+                    &[twin],
+                    &[bound.error],
+                    &[bound.value],
+                )
             },
         },
         Case {
@@ -335,7 +415,14 @@ pub fn cases() -> Vec<Case> {
             domain: "slopes of magnitude 1e-30..1e30, either sign",
             rule: NORMALIZE,
             sample: |rng| vec![wide(rng), wide(rng)],
-            edges: || vec![vec![0.0, 0.0], vec![1e30, -1e30], vec![3e38, 0.0], vec![1.0, 0.0]],
+            edges: || {
+                vec![
+                    vec![0.0, 0.0],
+                    vec![1e30, -1e30],
+                    vec![3e38, 0.0],
+                    vec![1.0, 0.0],
+                ]
+            },
             check: |a, g| {
                 three(
                     g,
@@ -385,7 +472,12 @@ fn phong_sample(rng: &mut StdRng, blinn: bool) -> Vec<f32> {
     } else {
         unit(rng)
     };
-    flat(&[&n.to_array(), &l.to_array(), &v.to_array(), &[shininess(rng)]])
+    flat(&[
+        &n.to_array(),
+        &l.to_array(),
+        &v.to_array(),
+        &[shininess(rng)],
+    ])
 }
 
 fn specular_edges() -> Vec<Vec<f32>> {
@@ -413,7 +505,13 @@ fn light_at(a: &[f32], at: usize) -> Light {
     Light::new(v3(a, at), v3(a, at + 3), v3(a, at + 6), v3(a, at + 9))
 }
 
-fn shade_args(material: &Material, light: &Light, normal: Vec3, frag: Vec3, view: Vec3) -> Vec<f32> {
+fn shade_args(
+    material: &Material,
+    light: &Light,
+    normal: Vec3,
+    frag: Vec3,
+    view: Vec3,
+) -> Vec<f32> {
     flat(&[
         &material.ambient,
         &material.diffuse,
@@ -443,31 +541,64 @@ fn shade_sample(rng: &mut StdRng) -> Vec<f32> {
         color(rng, 0.0, 1.0),
     );
     let normal = unit(rng) * uniform(rng, 0.1, 10.0);
-    shade_args(&material, &light, normal, point(rng, 10.0), point(rng, 10.0))
+    shade_args(
+        &material,
+        &light,
+        normal,
+        point(rng, 10.0),
+        point(rng, 10.0),
+    )
 }
 
 fn shade_edges() -> Vec<Vec<f32>> {
-    let coral = crate::stages::basic_lighting(
-        crate::stages::CORAL,
-        DVec3::ONE,
-        crate::stages::LIGHT_POS,
-    );
+    let coral =
+        crate::stages::basic_lighting(crate::stages::CORAL, DVec3::ONE, crate::stages::LIGHT_POS);
     let (m, l) = coral.gpu();
     let z = Vec3::Z;
     let light_pos = Vec3::from(l.position);
     vec![
         // The lit face of the lecture's cube, seen from the front.
-        shade_args(&m, &l, z, Vec3::new(0.0, 0.0, 0.5), Vec3::new(0.0, 0.0, 3.0)),
+        shade_args(
+            &m,
+            &l,
+            z,
+            Vec3::new(0.0, 0.0, 0.5),
+            Vec3::new(0.0, 0.0, 3.0),
+        ),
         // The light exactly at the fragment: no direction, ambient only.
         shade_args(&m, &l, z, light_pos, Vec3::new(0.0, 0.0, 3.0)),
         // The camera exactly at the fragment.
-        shade_args(&m, &l, z, Vec3::new(0.0, 0.0, 0.5), Vec3::new(0.0, 0.0, 0.5)),
+        shade_args(
+            &m,
+            &l,
+            z,
+            Vec3::new(0.0, 0.0, 0.5),
+            Vec3::new(0.0, 0.0, 0.5),
+        ),
         // A zero normal.
-        shade_args(&m, &l, Vec3::ZERO, Vec3::new(0.0, 0.0, 0.5), Vec3::new(0.0, 0.0, 3.0)),
+        shade_args(
+            &m,
+            &l,
+            Vec3::ZERO,
+            Vec3::new(0.0, 0.0, 0.5),
+            Vec3::new(0.0, 0.0, 3.0),
+        ),
         // The light behind the surface, the viewer behind it too: no highlight.
-        shade_args(&m, &l, -z, Vec3::new(0.0, 0.0, 0.5), Vec3::new(0.0, 0.0, 3.0)),
+        shade_args(
+            &m,
+            &l,
+            -z,
+            Vec3::new(0.0, 0.0, 0.5),
+            Vec3::new(0.0, 0.0, 3.0),
+        ),
         // Coordinates of 1e20.
-        shade_args(&m, &l, z, Vec3::new(1e20, -1e20, 1e20), Vec3::new(-1e20, 1e20, 3e20)),
+        shade_args(
+            &m,
+            &l,
+            z,
+            Vec3::new(1e20, -1e20, 1e20),
+            Vec3::new(-1e20, 1e20, 3e20),
+        ),
     ]
 }
 

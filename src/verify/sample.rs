@@ -40,7 +40,11 @@ pub fn point(rng: &mut StdRng, half: f64) -> Vec3 {
 
 /// A colour with channels in [lo, hi).
 pub fn color(rng: &mut StdRng, lo: f64, hi: f64) -> Vec3 {
-    Vec3::new(uniform(rng, lo, hi), uniform(rng, lo, hi), uniform(rng, lo, hi))
+    Vec3::new(
+        uniform(rng, lo, hi),
+        uniform(rng, lo, hi),
+        uniform(rng, lo, hi),
+    )
 }
 
 /// A shininess: mostly the lecture's range [1, 256], and the extremes 1e-3 to 1e4.
@@ -55,7 +59,10 @@ pub fn shininess(rng: &mut StdRng) -> f32 {
 /// A random rotation.
 pub fn rotation(rng: &mut StdRng) -> DMat3 {
     let axis = unit(rng).as_dvec3();
-    DMat3::from_axis_angle(axis.normalize(), rng.random_range(0.0..std::f64::consts::TAU))
+    DMat3::from_axis_angle(
+        axis.normalize(),
+        rng.random_range(0.0..std::f64::consts::TAU),
+    )
 }
 
 /// A model matrix `R1 diag(s) R2` with scales log-uniform in [1e-3, 1e3] and a random mirror.

@@ -27,16 +27,27 @@ pub fn sweep(function: &str) -> Report {
     let seed = function.bytes().map(u64::from).sum();
     let report = verify::run_case(gpu(), case, SAMPLES, seed).expect("the kernel runs");
     eprintln!(
-        "{function} on {}: {} samples, max error {:.3e}, worst error/bound {:.3} (rule: {})",
+        "{function} on {}: {} samples + {} edge cases, max error {:.3e}, worst error/bound {:.3} (rule: {})",
         gpu().describe(),
         report.samples,
+        report.edge_cases,
         report.max_error,
         report.worst_ratio,
         case.rule
     );
-    assert_eq!(report.non_finite, 0, "{function} gave NaN or Inf: {:?}", report.first_failure);
-    assert!(report.passed(), "{function}: {} failures, first: {:?}", report.failures, report.first_failure);
-    assert!(report.samples > SAMPLES);
+    assert_eq!(
+        report.non_finite, 0,
+        "{function} gave NaN or Inf: {:?}",
+        report.first_failure
+    );
+    assert!(
+        report.passed(),
+        "{function}: {} failures, first: {:?}",
+        report.failures,
+        report.first_failure
+    );
+    assert_eq!(report.samples, SAMPLES);
+    assert!(report.edge_cases > 0);
     report
 }
 
