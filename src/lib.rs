@@ -52,3 +52,8 @@ pub use material::{Light, Material};
 pub use modules::{Item, MODULES, Module, find as find_module, items, register};
 pub use naga_oil::compose::ShaderDefValue;
 pub use stages::phase;
+
+/// The README's code compiles.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
