@@ -80,6 +80,22 @@ fn malformed_arguments_exit_non_zero_with_usage() {
 }
 
 #[test]
+fn an_adapter_name_that_matches_nothing_is_reported_not_panicked() {
+    let out = Command::new(env!("CARGO_BIN_EXE_candela"))
+        .args(["verify", "--samples", "10"])
+        .env("WGPU_ADAPTER_NAME", "no-such-adapter-anywhere")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("WGPU_ADAPTER_NAME=no-such-adapter-anywhere matches no adapter"),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
 fn verify_prints_one_passing_row_per_function_with_the_adapter() {
     let (ok, out, err) = candela(&["verify", "--samples", "2000"]);
     assert!(ok, "{out}\n{err}");

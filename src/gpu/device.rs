@@ -56,6 +56,14 @@ impl Gpu {
                 *slot = Some(format!("device lost ({reason:?}): {message}"));
             }
         });
+        // Errors outside an error scope (scopes are per thread) would panic by default; keep the
+        // first one so the next call returns it.
+        let uncaptured = lost.clone();
+        device.on_uncaptured_error(std::sync::Arc::new(move |error: wgpu::Error| {
+            if let Ok(mut slot) = uncaptured.lock() {
+                slot.get_or_insert_with(|| format!("uncaptured GPU error: {error}"));
+            }
+        }));
         Ok(Self {
             adapter,
             device,
@@ -100,6 +108,7 @@ impl Gpu {
             .add_module(file_path, source)
     }
 
+    /// A device loss or an uncaptured error since the device was opened, as an `Err`.
     pub(crate) fn check_lost(&self) -> Result<(), Error> {
         match self.lost.lock().ok().and_then(|slot| slot.clone()) {
             Some(message) => Err(Error::Gpu(message)),

@@ -340,6 +340,7 @@ impl Kernel {
         let chunk = per_chunk
             .min(self.chunk_elements.unwrap_or(usize::MAX))
             .min(count);
+        let scope = gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let buffers = Buffers::new(gpu, chunk, self.input_floats, self.output_floats);
         let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("candela kernel"),
@@ -359,6 +360,9 @@ impl Kernel {
                 },
             ],
         });
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(Error::Gpu(format!("preparing the buffers: {e}")));
+        }
         for part in inputs.chunks(chunk * self.input_floats) {
             let n = part.len() / self.input_floats;
             let scope = gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
@@ -369,6 +373,7 @@ impl Kernel {
             }
             outputs.extend_from_slice(&result?);
         }
+        gpu.check_lost()?;
         Ok(outputs)
     }
 
