@@ -200,6 +200,14 @@ fn base32_decode(text: &str) -> Option<String> {
     String::from_utf8(bytes).ok().filter(|s| !s.is_empty())
 }
 
+/// Removes what no entry point uses (functions, globals, types, constants that are not named),
+/// then validates again: a pipeline's WGSL then shows exactly what it runs.
+pub fn compact(file_path: &str, composed: Composed) -> Result<Composed, Error> {
+    let mut module = composed.module;
+    naga::compact::compact(&mut module, naga::compact::KeepUnused::No);
+    validate(file_path, module)
+}
+
 fn error_chain(e: &dyn std::error::Error) -> String {
     let mut message = e.to_string();
     let mut source = e.source();

@@ -37,16 +37,20 @@
 
 pub mod accuracy;
 mod compose;
+pub mod cost;
 mod error;
 pub mod gpu;
 mod material;
 pub mod materials;
 mod modules;
+pub mod pipelines;
 pub mod reference;
+pub mod scene;
 pub mod stages;
+pub mod variant;
 pub mod verify;
 
-pub use compose::{Composed, Shaders, parse_def, readable, validate};
+pub use compose::{Composed, Shaders, compact, parse_def, readable, validate};
 pub use error::Error;
 pub use material::{Light, Material};
 pub use modules::{Item, MODULES, Module, find as find_module, items, register};

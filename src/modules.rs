@@ -36,6 +36,8 @@ pub const MODULES: &[Module] = &[
     module!("material"),
     module!("phong"),
     module!("surface"),
+    module!("scene"),
+    module!("uber"),
 ];
 
 /// The module with this import path (`candela::diffuse`) or short name (`diffuse`).

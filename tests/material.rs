@@ -1,70 +1,47 @@
 //! `Material` and `Light` bytes against naga's layouter for the WGSL structs, and the material
 //! table against the lecture's (`tests/data/material_table.tsv`, copied verbatim from it).
 
+mod common;
+
 use std::mem::{offset_of, size_of};
 
 use candela::materials;
 
-fn wgsl_struct(name: &str) -> (u32, Vec<(String, u32)>) {
-    let mut shaders = candela::Shaders::new().unwrap();
-    let composed = shaders
-        .compose(
-            "layout.wgsl",
-            "#import candela::material::{Material, Light}
+fn assert_layout(name: &str, rust_size: usize, rust: &[(&str, usize)]) {
+    common::assert_layout(LAYOUT_SHADER, name, rust_size, rust);
+}
+
+const LAYOUT_SHADER: &str = "#import candela::material::{Material, Light}
 @group(0) @binding(0) var<uniform> material: Material;
 @group(0) @binding(1) var<uniform> light: Light;
-@fragment fn fs() -> @location(0) vec4<f32> { return vec4<f32>(material.ambient + light.position, material.shininess); }",
-            &[],
-        )
-        .unwrap();
-    let module = composed.module;
-    let mut layouter = naga::proc::Layouter::default();
-    layouter.update(module.to_ctx()).unwrap();
-    let (handle, ty) = module
-        .types
-        .iter()
-        .find(|(_, t)| t.name.as_deref().is_some_and(|n| n.starts_with(name)))
-        .unwrap_or_else(|| panic!("no struct {name}"));
-    let naga::TypeInner::Struct { members, .. } = &ty.inner else {
-        panic!("{name} is not a struct")
-    };
-    let members = members
-        .iter()
-        .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
-        .collect();
-    (layouter[handle].size, members)
-}
+@fragment fn fs() -> @location(0) vec4<f32> { return vec4<f32>(material.ambient + light.position, material.shininess); }";
 
 #[test]
 fn material_bytes_match_naga_layout() {
-    let (size, members) = wgsl_struct("Material");
-    assert_eq!(size as usize, size_of::<candela::Material>());
-    let rust = [
-        ("ambient", offset_of!(candela::Material, ambient)),
-        ("diffuse", offset_of!(candela::Material, diffuse)),
-        ("specular", offset_of!(candela::Material, specular)),
-        ("shininess", offset_of!(candela::Material, shininess)),
-    ];
-    assert_eq!(members.len(), rust.len());
-    for ((name, offset), (rust_name, rust_offset)) in members.iter().zip(rust) {
-        assert_eq!((name.as_str(), *offset as usize), (rust_name, rust_offset));
-    }
+    assert_layout(
+        "Material",
+        size_of::<candela::Material>(),
+        &[
+            ("ambient", offset_of!(candela::Material, ambient)),
+            ("diffuse", offset_of!(candela::Material, diffuse)),
+            ("specular", offset_of!(candela::Material, specular)),
+            ("shininess", offset_of!(candela::Material, shininess)),
+        ],
+    );
 }
 
 #[test]
 fn light_bytes_match_naga_layout() {
-    let (size, members) = wgsl_struct("Light");
-    assert_eq!(size as usize, size_of::<candela::Light>());
-    let rust = [
-        ("position", offset_of!(candela::Light, position)),
-        ("ambient", offset_of!(candela::Light, ambient)),
-        ("diffuse", offset_of!(candela::Light, diffuse)),
-        ("specular", offset_of!(candela::Light, specular)),
-    ];
-    assert_eq!(members.len(), rust.len());
-    for ((name, offset), (rust_name, rust_offset)) in members.iter().zip(rust) {
-        assert_eq!((name.as_str(), *offset as usize), (rust_name, rust_offset));
-    }
+    assert_layout(
+        "Light",
+        size_of::<candela::Light>(),
+        &[
+            ("position", offset_of!(candela::Light, position)),
+            ("ambient", offset_of!(candela::Light, ambient)),
+            ("diffuse", offset_of!(candela::Light, diffuse)),
+            ("specular", offset_of!(candela::Light, specular)),
+        ],
+    );
 }
 
 #[test]

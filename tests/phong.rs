@@ -12,6 +12,11 @@ fn shade_matches_twin() {
     common::sweep("candela::phong::shade");
 }
 
+#[test]
+fn direct_light_matches_twin() {
+    common::sweep("candela::phong::direct_light");
+}
+
 fn coral() -> (Material, Light) {
     let stage = candela::stages::basic_lighting(
         candela::stages::CORAL,

@@ -22,6 +22,11 @@ fn blinn_phong_matches_twin() {
 }
 
 #[test]
+fn specular_matches_twin() {
+    common::sweep("candela::specular::specular");
+}
+
+#[test]
 fn degenerate_exponents_and_bases_have_documented_values() {
     // pow(0, 0) is undefined in WGSL: the base 0 gives 0 for every exponent.
     assert_eq!(specular_power(0.0, 0.0), 0.0);

@@ -29,3 +29,24 @@ fn normal_matrix(model: mat3x3<f32>) -> mat3x3<f32> {
 fn transform_normal(normal_matrix: mat3x3<f32>, normal: vec3<f32>) -> vec3<f32> {
     return normalize_or_zero(normal_matrix * normal);
 }
+
+// The object-space normal carried into world space by the scene's normal transform, not yet
+// normalized (shade normalizes, after interpolation):
+//   default                  normal_matrix(M) n   the in-shader cofactor: any M, nothing from the CPU
+//   CANDELA_NORMALS_UNIFORM  N n                  N computed on the CPU (the lecture's advice)
+//   CANDELA_NORMALS_RIGID    M n                  M a rotation times a uniform scale
+//   CANDELA_NORMALS_NONE     n                    M the identity (or a translation)
+//   model:      the upper-left 3x3 of the model matrix
+//   cpu_normal: N, read only with CANDELA_NORMALS_UNIFORM (any positive multiple of (M^-1)^T)
+//   normal:     the object-space normal
+fn world_normal(model: mat3x3<f32>, cpu_normal: mat3x3<f32>, normal: vec3<f32>) -> vec3<f32> {
+#ifdef CANDELA_NORMALS_NONE
+    return normal;
+#else ifdef CANDELA_NORMALS_RIGID
+    return model * normal;
+#else ifdef CANDELA_NORMALS_UNIFORM
+    return cpu_normal * normal;
+#else
+    return normal_matrix(model) * normal;
+#endif // CANDELA_NORMALS_*
+}

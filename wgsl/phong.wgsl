@@ -3,7 +3,7 @@
 #import candela::material::{Material, Light}
 #import candela::vector::normalize_or_zero
 #import candela::diffuse::lambert
-#import candela::specular::phong
+#import candela::specular::specular
 
 // The lecture's final Phong lighting model, per fragment, in world space:
 //   norm       = normalize(Normal)
@@ -24,13 +24,40 @@
 //   - a zero normal, or the light or camera exactly at the fragment, gives a zero direction,
 //     so the terms that need it vanish and the ambient term remains (never NaN);
 //   - directions are normalized with candela::vector, exact over the whole f32 range.
+// A scene that does not use a term leaves it out (see candela::variant):
+//   CANDELA_NO_AMBIENT, CANDELA_NO_DIFFUSE, CANDELA_NO_SPECULAR drop a term;
+//   CANDELA_BLINN_PHONG takes Blinn-Phong's specular term instead of Phong's.
+// Without defs it is the complete model.
 fn shade(material: Material, light: Light, normal: vec3<f32>, frag_pos: vec3<f32>, view_pos: vec3<f32>) -> vec3<f32> {
+    var color = vec3<f32>(0.0);
+#ifndef CANDELA_NO_AMBIENT
+    color += light.ambient * material.ambient;
+#endif // CANDELA_NO_AMBIENT
+#ifdef CANDELA_NO_DIFFUSE
+#ifndef CANDELA_NO_SPECULAR
+    color += direct_light(material, light, normal, frag_pos, view_pos);
+#endif // CANDELA_NO_SPECULAR
+#else
+    color += direct_light(material, light, normal, frag_pos, view_pos);
+#endif // CANDELA_NO_DIFFUSE
+    return color;
+}
+
+// The light's direct contribution, shade without its ambient term:
+//   light.diffuse * (diff * material.diffuse) + light.specular * (spec * material.specular)
+// with diff, spec and the arguments as for shade (and the same defs).
+fn direct_light(material: Material, light: Light, normal: vec3<f32>, frag_pos: vec3<f32>, view_pos: vec3<f32>) -> vec3<f32> {
     let norm = normalize_or_zero(normal);
     let light_dir = normalize_or_zero(light.position - frag_pos);
-    let view_dir = normalize_or_zero(view_pos - frag_pos);
     let diff = lambert(norm, light_dir);
-    let spec = select(0.0, phong(norm, light_dir, view_dir, material.shininess), diff > 0.0);
-    return light.ambient * material.ambient
-        + light.diffuse * (diff * material.diffuse)
-        + light.specular * (spec * material.specular);
+    var color = vec3<f32>(0.0);
+#ifndef CANDELA_NO_DIFFUSE
+    color += light.diffuse * (diff * material.diffuse);
+#endif // CANDELA_NO_DIFFUSE
+#ifndef CANDELA_NO_SPECULAR
+    let view_dir = normalize_or_zero(view_pos - frag_pos);
+    let spec = select(0.0, specular(norm, light_dir, view_dir, material.shininess), diff > 0.0);
+    color += light.specular * (spec * material.specular);
+#endif // CANDELA_NO_SPECULAR
+    return color;
 }

@@ -38,3 +38,13 @@ fn blinn_phong(normal: vec3<f32>, light_dir: vec3<f32>, view_dir: vec3<f32>, shi
     let halfway = normalize_or_zero(light_dir + view_dir);
     return specular_power(dot(normal, halfway), shininess);
 }
+
+// The specular term a scene uses: Blinn-Phong's where CANDELA_BLINN_PHONG is defined, Phong's
+// (the lecture's) otherwise. Arguments as for phong.
+fn specular(normal: vec3<f32>, light_dir: vec3<f32>, view_dir: vec3<f32>, shininess: f32) -> f32 {
+#ifdef CANDELA_BLINN_PHONG
+    return blinn_phong(normal, light_dir, view_dir, shininess);
+#else
+    return phong(normal, light_dir, view_dir, shininess);
+#endif // CANDELA_BLINN_PHONG
+}

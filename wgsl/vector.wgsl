@@ -26,8 +26,9 @@ fn frexp_scale(v: vec3<f32>) -> vec3<f32> {
 //   v / |v| = t * inverseSqrt(t.t).
 // The max(., 0.25) keeps inverseSqrt away from 0 even in the discarded branch.
 fn normalize_or(v: vec3<f32>, fallback: vec3<f32>) -> vec3<f32> {
+    // frexp_scale written out, so that m serves both the scaling and the zero test.
     let m = max(max(abs(v.x), abs(v.y)), abs(v.z));
-    let t = frexp_scale(v);
+    let t = ldexp(v, vec3<i32>(clamp(-frexp(m).exp, -126, 126)));
     let unit = t * inverseSqrt(max(dot(t, t), 0.25));
     return select(fallback, unit, m >= MIN_NORMAL);
 }

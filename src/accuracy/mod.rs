@@ -25,8 +25,10 @@
 mod diffuse;
 mod normal;
 mod phong;
+mod scene;
 mod specular;
 mod surface;
+mod uber;
 mod vector;
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
@@ -34,10 +36,12 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 use glam::{Vec2, Vec3};
 
 pub use diffuse::lambert;
-pub use normal::{normal_matrix, transform_normal};
-pub use phong::shade;
-pub use specular::{blinn_phong, phong, specular_power};
+pub use normal::{normal_matrix, transform_normal, world_normal};
+pub use phong::{direct_light, shade, shade_blinn_phong};
+pub use scene::{lit, lit_view_space};
+pub use specular::{blinn_phong, phong, specular, specular_power};
 pub use surface::{height_field_normal, parametric_normal, ripple, ripple_normal, wrap_angle};
+pub use uber::shade_uber;
 pub use vector::{frexp_scale, normalize_or, normalize_or_zero};
 
 /// Unit roundoff of f32: a correctly rounded result is within `U |x|`.

@@ -42,3 +42,15 @@ pub fn transform_normal(normal_matrix: Mat3, normal: Vec3) -> BVec3 {
     }));
     normalize_zero_bounded(product)
 }
+
+/// `world_normal(M, N, n)` without defs: `normal_matrix(M) n`, each row a three-term dot product
+/// of the bounded cofactor entries with n.
+pub fn world_normal(model: Mat3, cpu_normal: Mat3, normal: Vec3) -> BVec3 {
+    let _ = cpu_normal;
+    let columns = normal_matrix(model);
+    let n = BVec3::input(normal);
+    BVec3(std::array::from_fn(|row| {
+        let terms: [super::Bounded; 3] = std::array::from_fn(|j| columns[j].0[row] * n.0[j]);
+        sum(&terms)
+    }))
+}

@@ -59,6 +59,20 @@ pub(crate) fn phong_bounded(n: BVec3, l: BVec3, v: BVec3, shininess: f32) -> Bou
 /// `blinn_phong(n, l, v, s)`: the half vector `normalize_or_zero(l + v)`, `dot(n, h)`, then
 /// [`specular_power`].
 pub fn blinn_phong(normal: Vec3, light_dir: Vec3, view_dir: Vec3, shininess: f32) -> Bounded {
-    let halfway = normalize_zero_bounded(BVec3::input(light_dir) + BVec3::input(view_dir));
-    specular_power_bounded(BVec3::input(normal).dot(halfway), shininess)
+    blinn_phong_bounded(
+        BVec3::input(normal),
+        BVec3::input(light_dir),
+        BVec3::input(view_dir),
+        shininess,
+    )
+}
+
+pub(crate) fn blinn_phong_bounded(n: BVec3, l: BVec3, v: BVec3, shininess: f32) -> Bounded {
+    let halfway = normalize_zero_bounded(l + v);
+    specular_power_bounded(n.dot(halfway), shininess)
+}
+
+/// `specular(n, l, v, s)` without defs: [`phong`].
+pub fn specular(normal: Vec3, light_dir: Vec3, view_dir: Vec3, shininess: f32) -> Bounded {
+    phong(normal, light_dir, view_dir, shininess)
 }

@@ -25,6 +25,10 @@ pub enum ArgType {
     Vec4,
     /// `mat3x3<f32>`: 9 floats, column by column.
     Mat3x3,
+    /// `mat4x4<f32>`: 16 floats, column by column. Arguments only.
+    Mat4x4,
+    /// `u32`, passed as the bits of one f32 (`f32::from_bits`). Arguments only.
+    U32,
     /// A struct built from its members in order, e.g. `candela::material::Material` with
     /// `[Vec3, Vec3, Vec3, F32]` (10 floats). Arguments only.
     Struct {
@@ -44,6 +48,8 @@ impl ArgType {
             ArgType::Vec3 => 3,
             ArgType::Vec4 => 4,
             ArgType::Mat3x3 => 9,
+            ArgType::Mat4x4 => 16,
+            ArgType::U32 => 1,
             ArgType::Struct { fields, .. } => fields.iter().map(ArgType::floats).sum(),
         }
     }
@@ -53,6 +59,14 @@ impl ArgType {
         ArgType::Struct {
             path: "candela::material::Material".into(),
             fields: vec![ArgType::Vec3, ArgType::Vec3, ArgType::Vec3, ArgType::F32],
+        }
+    }
+
+    /// `candela::scene::Camera`, as its members pack.
+    pub fn camera() -> Self {
+        ArgType::Struct {
+            path: "candela::scene::Camera".into(),
+            fields: vec![ArgType::Mat4x4, ArgType::Mat4x4, ArgType::Vec3],
         }
     }
 
@@ -78,6 +92,8 @@ impl ArgType {
             ArgType::Vec3 => format!("vec3<f32>({})", read(3)),
             ArgType::Vec4 => format!("vec4<f32>({})", read(4)),
             ArgType::Mat3x3 => format!("mat3x3<f32>({})", read(9)),
+            ArgType::Mat4x4 => format!("mat4x4<f32>({})", read(16)),
+            ArgType::U32 => format!("bitcast<u32>({})", read(1)),
             ArgType::Struct { path, fields } => {
                 let members: Vec<String> = fields.iter().map(|f| f.expr(aliases, at)).collect();
                 format!("{}({})", aliases.item(path), members.join(", "))
@@ -98,6 +114,9 @@ impl ArgType {
                 return Err(Error::Input(format!(
                     "a kernel cannot return a struct ({path})"
                 )));
+            }
+            ArgType::Mat4x4 | ArgType::U32 => {
+                return Err(Error::Input(format!("a kernel cannot return {self:?}")));
             }
         })
     }

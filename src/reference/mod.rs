@@ -11,16 +11,22 @@ mod diffuse;
 mod material;
 mod normal;
 mod phong;
+mod scene;
 mod specular;
 mod surface;
+mod uber;
 mod vector;
 
 pub use ambient::ambient;
 pub use color::reflected;
 pub use diffuse::lambert;
 pub use material::{Light, Material};
-pub use normal::{normal_matrix, transform_normal};
-pub use phong::shade;
-pub use specular::{blinn_phong, phong, specular_power};
+pub use normal::{normal_matrix, transform_normal, world_normal};
+pub use phong::{direct_light, shade, shade_blinn_phong};
+pub use scene::{Camera, lit};
+pub use specular::{blinn_phong, phong, specular, specular_power};
 pub use surface::{height_field_normal, parametric_normal, ripple, ripple_normal, wrap_angle};
+pub use uber::{
+    UBER_AMBIENT, UBER_BLINN_PHONG, UBER_DIFFUSE, UBER_SPECULAR, shade_uber, uber_material,
+};
 pub use vector::{MIN_NORMAL, frexp_scale, normalize_or, normalize_or_zero};

@@ -19,3 +19,11 @@ pub fn normal_matrix(model: DMat3) -> DMat3 {
 pub fn transform_normal(normal_matrix: DMat3, normal: DVec3) -> DVec3 {
     normalize_or_zero(normal_matrix * normal)
 }
+
+/// The world-space normal without defs: `normal_matrix(M) n`, not normalized. Twin of
+/// `candela::normal::world_normal` (whose defs pick `N n`, `M n` or `n`, equal in direction for
+/// the matrices each is meant for).
+pub fn world_normal(model: DMat3, cpu_normal: DMat3, normal: DVec3) -> DVec3 {
+    let _ = cpu_normal;
+    normal_matrix(model) * normal
+}

@@ -27,3 +27,9 @@ pub fn blinn_phong(normal: DVec3, light_dir: DVec3, view_dir: DVec3, shininess: 
     let halfway = normalize_or_zero(light_dir + view_dir);
     specular_power(normal.dot(halfway), shininess)
 }
+
+/// The specular term without defs: [`phong`]. Twin of `candela::specular::specular` (which is
+/// [`blinn_phong`] under `CANDELA_BLINN_PHONG`).
+pub fn specular(normal: DVec3, light_dir: DVec3, view_dir: DVec3, shininess: f64) -> f64 {
+    phong(normal, light_dir, view_dir, shininess)
+}

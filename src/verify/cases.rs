@@ -258,6 +258,20 @@ pub fn cases() -> Vec<Case> {
             },
         },
         Case {
+            call: call("candela::specular::specular", &[Vec3, Vec3, Vec3, F32], F32),
+            domain: "as for phong (no defs: specular is phong)",
+            rule: "as for phong",
+            sample: |rng| phong_sample(rng, false),
+            edges: specular_edges,
+            check: |a, g| {
+                one(
+                    g,
+                    reference::specular(d3(a, 0), d3(a, 3), d3(a, 6), f64::from(a[9])),
+                    accuracy::specular(v3(a, 0), v3(a, 3), v3(a, 6), a[9]),
+                )
+            },
+        },
+        Case {
             call: call("candela::normal::normal_matrix", &[Mat3x3], Mat3x3),
             domain: "R1 diag(s) R2, |s_i| in 1e-3..1e3, half mirrored",
             rule: "cross products by their formula (2 products + 1 difference), det γ(3); sign may flip only within det's bound; errors relative to the largest entry",
@@ -322,6 +336,46 @@ pub fn cases() -> Vec<Case> {
         },
         Case {
             call: call(
+                "candela::normal::world_normal",
+                &[Mat3x3, Mat3x3, Vec3],
+                Vec3,
+            ),
+            domain: "random models M (as for normal_matrix), N = normal_matrix(M) in f32, unit normals",
+            rule: "the cofactor's bound, then 3-term dot products γ(3); relative to |normal_matrix(M) n|",
+            sample: |rng| {
+                let m = model_matrix(rng);
+                let n = reference::normal_matrix(m.as_dmat3()).as_mat3();
+                let mut out = Vec::new();
+                push_mat(&mut out, m);
+                push_mat(&mut out, n);
+                push3(&mut out, unit(rng));
+                out
+            },
+            edges: || {
+                let id = Mat3::IDENTITY.to_cols_array();
+                let flat_sheet =
+                    Mat3::from_diagonal(glam::Vec3::new(1.0, 1.0, 0.0)).to_cols_array();
+                vec![
+                    flat(&[&id, &id, &[0.0, 0.0, 1.0]]),
+                    flat(&[&flat_sheet, &id, &[0.0, 0.0, 1.0]]),
+                    flat(&[&flat_sheet, &id, &[1.0, 0.0, 0.0]]),
+                ]
+            },
+            check: |a, g| {
+                let twin =
+                    reference::world_normal(m3(a, 0).as_dmat3(), m3(a, 9).as_dmat3(), d3(a, 18));
+                let bound = accuracy::world_normal(m3(a, 0), m3(a, 9), v3(a, 18));
+                Measure::compare_scaled(
+                    g,
+                    &twin.to_array(),
+                    &bound.error().to_array(),
+                    &bound.value().to_array(),
+                    twin.length(),
+                )
+            },
+        },
+        Case {
+            call: call(
                 "candela::phong::shade",
                 &[ArgType::material(), ArgType::light(), Vec3, Vec3, Vec3],
                 Vec3,
@@ -342,6 +396,76 @@ pub fn cases() -> Vec<Case> {
                         d3(a, 28),
                     ),
                     accuracy::shade(&material, &light, v3(a, 22), v3(a, 25), v3(a, 28)),
+                )
+            },
+        },
+        Case {
+            call: call(
+                "candela::phong::direct_light",
+                &[ArgType::material(), ArgType::light(), Vec3, Vec3, Vec3],
+                Vec3,
+            ),
+            domain: "as for shade",
+            rule: "as for shade, without the ambient term",
+            sample: shade_sample,
+            edges: shade_edges,
+            check: |a, g| {
+                let (material, light) = (material_at(a, 0), light_at(a, 10));
+                three(
+                    g,
+                    reference::direct_light(
+                        material.into(),
+                        light.into(),
+                        d3(a, 22),
+                        d3(a, 25),
+                        d3(a, 28),
+                    ),
+                    accuracy::direct_light(&material, &light, v3(a, 22), v3(a, 25), v3(a, 28)),
+                )
+            },
+        },
+        Case {
+            call: call(
+                "candela::scene::lit",
+                &[
+                    ArgType::material(),
+                    ArgType::light(),
+                    ArgType::camera(),
+                    Vec3,
+                    Vec3,
+                ],
+                Vec3,
+            ),
+            domain: "as for shade, the camera looking from a random point at the origin",
+            rule: "as for shade (without defs lit is shade in world space)",
+            sample: |rng| {
+                let shade = shade_sample(rng);
+                lit_args(&shade, &camera_at(glam::Vec3::from_slice(&shade[28..31])))
+            },
+            edges: || {
+                shade_edges()
+                    .iter()
+                    .map(|s| lit_args(s, &camera_at(glam::Vec3::from_slice(&s[28..31]))))
+                    .collect()
+            },
+            check: |a, g| {
+                let (material, light) = (material_at(a, 0), light_at(a, 10));
+                let camera = camera_from(a, 22);
+                let twin_camera = reference::Camera {
+                    view_proj: glam::Mat4::from_cols_array_2d(&camera.view_proj).as_dmat4(),
+                    view: glam::Mat4::from_cols_array_2d(&camera.view).as_dmat4(),
+                    position: glam::Vec3::from(camera.position).as_dvec3(),
+                };
+                three(
+                    g,
+                    reference::lit(
+                        material.into(),
+                        light.into(),
+                        twin_camera,
+                        d3(a, 57),
+                        d3(a, 60),
+                    ),
+                    accuracy::lit(&material, &light, &camera, v3(a, 57), v3(a, 60)),
                 )
             },
         },
@@ -450,6 +574,42 @@ pub fn cases() -> Vec<Case> {
                     g,
                     reference::parametric_normal(d3(a, 0), d3(a, 3)),
                     accuracy::parametric_normal(v3(a, 0), v3(a, 3)),
+                )
+            },
+        },
+        Case {
+            call: call(
+                "candela::uber::shade_uber",
+                &[ArgType::material(), ArgType::light(), Vec3, Vec3, Vec3, U32],
+                Vec3,
+            ),
+            domain: "as for shade, flags 0..16",
+            rule: "as for shade, with the switched-off terms' colours zero",
+            sample: |rng| {
+                let mut args = shade_sample(rng);
+                args.push(f32::from_bits(rng.random_range(0..16)));
+                args
+            },
+            edges: || {
+                shade_edges()
+                    .into_iter()
+                    .flat_map(|s| [0u32, 7, 15, 12].map(|f| flat(&[&s, &[f32::from_bits(f)]])))
+                    .collect()
+            },
+            check: |a, g| {
+                let (material, light) = (material_at(a, 0), light_at(a, 10));
+                let flags = a[31].to_bits();
+                three(
+                    g,
+                    reference::shade_uber(
+                        material.into(),
+                        light.into(),
+                        d3(a, 22),
+                        d3(a, 25),
+                        d3(a, 28),
+                        flags,
+                    ),
+                    accuracy::shade_uber(&material, &light, v3(a, 22), v3(a, 25), v3(a, 28), flags),
                 )
             },
         },
@@ -600,6 +760,43 @@ fn shade_edges() -> Vec<Vec<f32>> {
             Vec3::new(-1e20, 1e20, 3e20),
         ),
     ]
+}
+
+/// A camera at `eye` looking at the origin.
+fn camera_at(eye: Vec3) -> crate::scene::Camera {
+    let up = if eye.cross(Vec3::Y).length() > 1e-3 * eye.length() {
+        Vec3::Y
+    } else {
+        Vec3::Z
+    };
+    let view = glam::camera::rh::view::look_at_mat4(eye, Vec3::ZERO, up);
+    let projection = glam::camera::rh::proj::directx::perspective(0.8, 1.5, 0.1, 100.0);
+    crate::scene::Camera::new(view, projection, eye)
+}
+
+fn camera_from(a: &[f32], at: usize) -> crate::scene::Camera {
+    let mat = |i: usize| glam::Mat4::from_cols_slice(&a[at + i..at + i + 16]);
+    crate::scene::Camera::new(glam::Mat4::IDENTITY, glam::Mat4::IDENTITY, v3(a, at + 32))
+        .with_matrices(mat(0), mat(16))
+}
+
+/// shade's arguments (material, light, normal, frag, view) rearranged for lit
+/// (material, light, camera, world_pos, world_normal).
+fn lit_args(shade: &[f32], camera: &crate::scene::Camera) -> Vec<f32> {
+    let matrices: Vec<f32> = camera
+        .view_proj
+        .iter()
+        .chain(&camera.view)
+        .flatten()
+        .copied()
+        .collect();
+    flat(&[
+        &shade[..22],
+        &matrices,
+        &camera.position,
+        &shade[25..28],
+        &shade[22..25],
+    ])
 }
 
 fn ripple_sample(rng: &mut StdRng) -> Vec<f32> {

@@ -1,0 +1,56 @@
+//! The pipeline shaders of `wgsl/pipelines/`, composed per [`Variant`] and cached.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use crate::variant::{Pipeline, Variant};
+use crate::{Composed, Error, Shaders};
+
+/// `wgsl/pipelines/lit.wgsl`: the lit object, the surface, world or view space.
+pub const LIT: &str = include_str!("../wgsl/pipelines/lit.wgsl");
+/// `wgsl/pipelines/lamp.wgsl`: the lamp.
+pub const LAMP: &str = include_str!("../wgsl/pipelines/lamp.wgsl");
+
+/// The file name and source of a pipeline's shader.
+pub fn source(pipeline: Pipeline) -> (&'static str, &'static str) {
+    match pipeline {
+        Pipeline::Lamp => ("lamp.wgsl", LAMP),
+        _ => ("lit.wgsl", LIT),
+    }
+}
+
+/// Composed, validated and compacted pipeline shaders, one per distinct (pipeline, variant):
+/// each variant is composed once, however often it is asked for.
+pub struct PipelineShaders {
+    shaders: Shaders,
+    cache: HashMap<(Pipeline, Variant), Arc<Composed>>,
+}
+
+impl PipelineShaders {
+    /// An empty cache with candela's modules registered.
+    pub fn new() -> Result<Self, Error> {
+        Ok(Self {
+            shaders: Shaders::new()?,
+            cache: HashMap::new(),
+        })
+    }
+
+    /// The shader of `pipeline` for `variant` (taken in its canonical form), composed on first
+    /// use. Compaction leaves only what the entry points use.
+    pub fn get(&mut self, pipeline: Pipeline, variant: Variant) -> Result<Arc<Composed>, Error> {
+        let key = (pipeline, variant.canonical(pipeline));
+        if let Some(composed) = self.cache.get(&key) {
+            return Ok(composed.clone());
+        }
+        let (file, source) = source(pipeline);
+        let composed = self.shaders.compose(file, source, &key.1.defs(pipeline))?;
+        let composed = Arc::new(crate::compact(file, composed)?);
+        self.cache.insert(key, composed.clone());
+        Ok(composed)
+    }
+
+    /// How many variants have been composed.
+    pub fn composed(&self) -> usize {
+        self.cache.len()
+    }
+}

@@ -1,0 +1,89 @@
+//! The pipeline shaders' uniforms (`candela::scene`) as uniform-buffer bytes.
+
+use glam::{DMat3, DVec3, Mat4, Vec2, Vec3};
+
+use crate::reference;
+
+/// The WGSL `candela::scene::Camera`: `view_proj` at byte 0, `view` at 64, `position` at 128;
+/// 144 bytes.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct Camera {
+    /// `projection * view`, column-major.
+    pub view_proj: [[f32; 4]; 4],
+    /// The view matrix (a rotation and a translation), column-major.
+    pub view: [[f32; 4]; 4],
+    /// The camera's world-space position.
+    pub position: [f32; 3],
+    /// vec3's 16-byte alignment.
+    pub _pad0: f32,
+}
+
+/// The WGSL `candela::scene::Model`: `model` at byte 0, `normal_matrix` at 64 (three columns
+/// padded to 16 bytes); 112 bytes.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct Model {
+    /// The model matrix, column-major.
+    pub model: [[f32; 4]; 4],
+    /// The normal matrix's columns, each padded to 16 bytes (the fourth float is unused).
+    pub normal_matrix: [[f32; 4]; 3],
+}
+
+/// The WGSL `candela::scene::Wave`: `phase` at byte 0; 8 bytes.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct Wave {
+    /// `(cos 2t, sin 2t)`, from [`crate::phase`].
+    pub phase: [f32; 2],
+}
+
+impl Camera {
+    /// A camera at `position` with the given view and projection matrices.
+    pub fn new(view: Mat4, projection: Mat4, position: Vec3) -> Self {
+        Self {
+            view_proj: (projection * view).to_cols_array_2d(),
+            view: view.to_cols_array_2d(),
+            position: position.into(),
+            _pad0: 0.0,
+        }
+    }
+}
+
+impl Camera {
+    /// The same camera with `view_proj` and `view` replaced as they are.
+    pub fn with_matrices(mut self, view_proj: Mat4, view: Mat4) -> Self {
+        self.view_proj = view_proj.to_cols_array_2d();
+        self.view = view.to_cols_array_2d();
+        self
+    }
+}
+
+impl Model {
+    /// A model matrix and its normal matrix, computed in f64 on the CPU as
+    /// [`reference::normal_matrix`] (`|det M| (M^-1)^T`, finite for singular M) and rounded to f32.
+    /// The scale of the normal matrix does not matter (shaders normalize), so it is divided by its
+    /// largest entry to stay in f32's range.
+    pub fn new(model: Mat4) -> Self {
+        let n = reference::normal_matrix(DMat3::from_mat4(model.as_dmat4()));
+        let largest = n.to_cols_array().iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let n = if largest > 0.0 {
+            n * (1.0 / largest)
+        } else {
+            n
+        };
+        let column = |c: DVec3| [c.x as f32, c.y as f32, c.z as f32, 0.0];
+        Self {
+            model: model.to_cols_array_2d(),
+            normal_matrix: [column(n.x_axis), column(n.y_axis), column(n.z_axis)],
+        }
+    }
+}
+
+impl Wave {
+    /// The wave at time `t` seconds.
+    pub fn at(t: f64) -> Self {
+        let p: Vec2 = crate::phase(t);
+        Self { phase: p.into() }
+    }
+}

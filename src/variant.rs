@@ -1,0 +1,357 @@
+//! What a scene needs, and the shader defs that leave out the rest.
+//!
+//! A [`Variant`] describes which parts of the lighting model a scene uses. It maps to shader defs
+//! ([`Variant::defs`]) that candela's modules and pipeline shaders test, so a scene's pipeline
+//! compiles only what it uses. It can be set by hand or derived from the scene's data
+//! ([`Variant::for_scene`]): materials and lights with no specular colour need no specular code,
+//! rotations with uniform scale need no normal matrix, a static surface needs no phase uniform.
+//! Without defs, every module is the complete model.
+
+use std::fmt;
+
+use glam::{DMat3, DVec3, Mat4};
+use naga_oil::compose::ShaderDefValue;
+
+use crate::{Light, Material};
+
+/// The pipeline shaders of `wgsl/pipelines/`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Pipeline {
+    /// The lit object (`lit.wgsl`), lit in world space.
+    Lit,
+    /// The lit object lit in view space (`lit.wgsl` with `CANDELA_VIEW_SPACE`): the same colours.
+    LitViewSpace,
+    /// The animated parametric surface (`lit.wgsl` with `CANDELA_SURFACE`).
+    Surface,
+    /// The lamp (`lamp.wgsl`): a constant colour, no lighting.
+    Lamp,
+}
+
+impl Pipeline {
+    /// Every pipeline.
+    pub const ALL: [Pipeline; 4] = [
+        Pipeline::Lit,
+        Pipeline::LitViewSpace,
+        Pipeline::Surface,
+        Pipeline::Lamp,
+    ];
+
+    /// The pipeline's short name, as in variant names.
+    pub fn name(self) -> &'static str {
+        match self {
+            Pipeline::Lit => "lit",
+            Pipeline::LitViewSpace => "lit_view",
+            Pipeline::Surface => "surface",
+            Pipeline::Lamp => "lamp",
+        }
+    }
+
+    /// Whether the pipeline lights anything (the lamp does not).
+    pub fn is_lit(self) -> bool {
+        self != Pipeline::Lamp
+    }
+}
+
+/// The specular lobe.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum SpecularModel {
+    /// Phong's, `pow(max(dot(v, reflect(-l, n)), 0), s)`: the lecture's.
+    Phong,
+    /// Blinn-Phong's, `pow(max(dot(n, normalize(l + v)), 0), s)`.
+    BlinnPhong,
+}
+
+/// Where the lighting is computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Shading {
+    /// Per fragment: Phong shading.
+    PerFragment,
+    /// Per vertex, the colour interpolated: Gouraud shading.
+    PerVertex,
+}
+
+/// How normals reach world space.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum NormalTransform {
+    /// Not at all: the model matrix is a translation (or the identity).
+    None,
+    /// `M n`: the model matrix is a rotation times a uniform scale.
+    Rigid,
+    /// `N n` with N computed on the CPU in f64 and sent as a uniform (the lecture's advice).
+    Uniform,
+    /// `normal_matrix(M) n` in the shader: the cofactor, for any M, nothing from the CPU.
+    Cofactor,
+}
+
+/// What a scene's pipeline computes. The complete model is [`Variant::COMPLETE`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Variant {
+    /// The ambient term.
+    pub ambient: bool,
+    /// The diffuse term.
+    pub diffuse: bool,
+    /// The specular term and its lobe, or none.
+    pub specular: Option<SpecularModel>,
+    /// Per fragment or per vertex.
+    pub shading: Shading,
+    /// How normals reach world space.
+    pub normals: NormalTransform,
+    /// Whether the surface moves (a phase uniform); only the surface pipeline reads it.
+    pub animated: bool,
+}
+
+/// The scene data a variant can be derived from.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SceneData<'a> {
+    /// Every material drawn with the pipeline.
+    pub materials: &'a [Material],
+    /// Every light.
+    pub lights: &'a [Light],
+    /// Every model matrix drawn with the pipeline.
+    pub models: &'a [Mat4],
+    /// Whether the surface moves.
+    pub animated: bool,
+}
+
+impl Variant {
+    /// Everything: ambient, diffuse and Phong specular, per fragment, normals by the in-shader
+    /// cofactor, animated. The same as composing without defs.
+    pub const COMPLETE: Variant = Variant {
+        ambient: true,
+        diffuse: true,
+        specular: Some(SpecularModel::Phong),
+        shading: Shading::PerFragment,
+        normals: NormalTransform::Cofactor,
+        animated: true,
+    };
+
+    /// Whether any term needs the light's direction (diffuse or specular).
+    pub fn has_direct_light(&self) -> bool {
+        self.diffuse || self.specular.is_some()
+    }
+
+    /// The same variant with the choices that cannot matter to `pipeline` made the cheapest way,
+    /// so that equal pipelines have equal descriptions: without direct light, normals and shading
+    /// rate do not matter; only the surface moves; the lamp computes nothing.
+    pub fn canonical(mut self, pipeline: Pipeline) -> Variant {
+        if pipeline == Pipeline::Lamp {
+            return Variant {
+                ambient: false,
+                diffuse: false,
+                specular: None,
+                shading: Shading::PerVertex,
+                normals: NormalTransform::None,
+                animated: false,
+            };
+        }
+        if !self.has_direct_light() {
+            self.shading = Shading::PerVertex;
+            self.normals = NormalTransform::None;
+        }
+        if pipeline != Pipeline::Surface {
+            self.animated = false;
+        }
+        self
+    }
+
+    /// The shader defs of this variant for `pipeline`.
+    pub fn defs(&self, pipeline: Pipeline) -> Vec<(String, ShaderDefValue)> {
+        let v = self.canonical(pipeline);
+        let mut defs: Vec<&str> = Vec::new();
+        match pipeline {
+            Pipeline::Lamp => {}
+            Pipeline::Lit => {}
+            // Without direct light no position or normal enters: both spaces are the same.
+            Pipeline::LitViewSpace if v.has_direct_light() => defs.push("CANDELA_VIEW_SPACE"),
+            Pipeline::LitViewSpace => {}
+            Pipeline::Surface => {
+                defs.push("CANDELA_SURFACE");
+                if !v.animated {
+                    defs.push("CANDELA_STATIC_SURFACE");
+                }
+            }
+        }
+        if pipeline.is_lit() {
+            if !v.ambient {
+                defs.push("CANDELA_NO_AMBIENT");
+            }
+            if !v.diffuse {
+                defs.push("CANDELA_NO_DIFFUSE");
+            }
+            match v.specular {
+                None => defs.push("CANDELA_NO_SPECULAR"),
+                Some(SpecularModel::BlinnPhong) => defs.push("CANDELA_BLINN_PHONG"),
+                Some(SpecularModel::Phong) => {}
+            }
+            if v.shading == Shading::PerVertex {
+                defs.push("CANDELA_GOURAUD");
+            }
+            match v.normals {
+                NormalTransform::None => defs.push("CANDELA_NORMALS_NONE"),
+                NormalTransform::Rigid => defs.push("CANDELA_NORMALS_RIGID"),
+                NormalTransform::Uniform => defs.push("CANDELA_NORMALS_UNIFORM"),
+                NormalTransform::Cofactor => {}
+            }
+        }
+        defs.into_iter()
+            .map(|d| (d.to_string(), ShaderDefValue::Bool(true)))
+            .collect()
+    }
+
+    /// Every distinct variant of `pipeline`, canonical, in a stable order.
+    pub fn all(pipeline: Pipeline) -> Vec<Variant> {
+        let speculars = [
+            None,
+            Some(SpecularModel::Phong),
+            Some(SpecularModel::BlinnPhong),
+        ];
+        let shadings = [Shading::PerFragment, Shading::PerVertex];
+        let normals = [
+            NormalTransform::None,
+            NormalTransform::Rigid,
+            NormalTransform::Uniform,
+            NormalTransform::Cofactor,
+        ];
+        let mut all = Vec::new();
+        for ambient in [true, false] {
+            for diffuse in [true, false] {
+                for specular in speculars {
+                    for shading in shadings {
+                        for normals in normals {
+                            for animated in [true, false] {
+                                let v = Variant {
+                                    ambient,
+                                    diffuse,
+                                    specular,
+                                    shading,
+                                    normals,
+                                    animated,
+                                }
+                                .canonical(pipeline);
+                                if !all.contains(&v) {
+                                    all.push(v);
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        all
+    }
+
+    /// The variant a scene needs, from its data: a term whose colour is zero for every
+    /// material and light pair is dropped; normals need no transform under translations, `M n`
+    /// under rotations with uniform scale, and the CPU-computed matrix otherwise; the surface moves
+    /// only if the scene says so. Shading rate and specular lobe come from `base`, and so does
+    /// every term the data keeps.
+    pub fn for_scene(base: Variant, data: &SceneData<'_>) -> Variant {
+        let used = |pick: fn(&Material, &Light) -> bool| {
+            data.materials
+                .iter()
+                .any(|m| data.lights.iter().any(|l| pick(m, l)))
+        };
+        let ambient = base.ambient && used(|m, l| nonzero(m.ambient, l.ambient));
+        let diffuse = base.diffuse && used(|m, l| nonzero(m.diffuse, l.diffuse));
+        let specular = base
+            .specular
+            .filter(|_| used(|m, l| nonzero(m.specular, l.specular)));
+        let normals = if data.models.iter().all(is_translation) {
+            NormalTransform::None
+        } else if data.models.iter().all(is_rigid) {
+            NormalTransform::Rigid
+        } else if base.normals == NormalTransform::Cofactor {
+            NormalTransform::Cofactor
+        } else {
+            NormalTransform::Uniform
+        };
+        Variant {
+            ambient,
+            diffuse,
+            specular,
+            shading: base.shading,
+            normals,
+            animated: data.animated,
+        }
+    }
+
+    /// A name such as `lit.ambient+diffuse+phong.fragment.cofactor`, unique per pipeline.
+    pub fn name(&self, pipeline: Pipeline) -> String {
+        let v = self.canonical(pipeline);
+        if pipeline == Pipeline::Lamp {
+            return "lamp".to_string();
+        }
+        let mut terms = Vec::new();
+        if v.ambient {
+            terms.push("ambient");
+        }
+        if v.diffuse {
+            terms.push("diffuse");
+        }
+        match v.specular {
+            Some(SpecularModel::Phong) => terms.push("phong"),
+            Some(SpecularModel::BlinnPhong) => terms.push("blinn"),
+            None => {}
+        }
+        if terms.is_empty() {
+            terms.push("unlit");
+        }
+        let mut name = format!("{}.{}", pipeline.name(), terms.join("+"));
+        if v.has_direct_light() {
+            let shading = match v.shading {
+                Shading::PerFragment => "fragment",
+                Shading::PerVertex => "vertex",
+            };
+            let normals = match v.normals {
+                NormalTransform::None => "no_normal_transform",
+                NormalTransform::Rigid => "rigid",
+                NormalTransform::Uniform => "cpu_matrix",
+                NormalTransform::Cofactor => "cofactor",
+            };
+            name = format!("{name}.{shading}.{normals}");
+        }
+        if pipeline == Pipeline::Surface {
+            name.push_str(if v.animated { ".animated" } else { ".static" });
+        }
+        name
+    }
+}
+
+impl fmt::Display for Variant {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.name(Pipeline::Lit))
+    }
+}
+
+fn nonzero(a: [f32; 3], b: [f32; 3]) -> bool {
+    (0..3).any(|i| a[i] * b[i] != 0.0)
+}
+
+/// Relative tolerance for recognising translations and rotations with uniform scale: the
+/// rounding of an f32 matrix built from f64 trigonometry, with room to spare. A matrix this close
+/// to rigid gives normals within about this angle of the true ones when taken as rigid.
+const RIGID_TOLERANCE: f64 = 1e-5;
+
+fn upper3(m: &Mat4) -> DMat3 {
+    DMat3::from_mat4(m.as_dmat4())
+}
+
+fn is_translation(m: &Mat4) -> bool {
+    let a = upper3(m);
+    (a - DMat3::IDENTITY)
+        .to_cols_array()
+        .iter()
+        .all(|x| x.abs() <= RIGID_TOLERANCE)
+}
+
+/// `M^T M = s^2 I` with s > 0 (a rotation, possibly mirrored, times a uniform scale).
+fn is_rigid(m: &Mat4) -> bool {
+    let a = upper3(m);
+    let gram = a.transpose() * a;
+    let s2 = (gram.x_axis.x + gram.y_axis.y + gram.z_axis.z) / 3.0;
+    if !(s2 > 0.0 && s2.is_finite()) {
+        return false;
+    }
+    let residual = (gram - DMat3::from_diagonal(DVec3::splat(s2))).to_cols_array();
+    residual.iter().all(|x| x.abs() <= RIGID_TOLERANCE * s2)
+}

@@ -1,0 +1,93 @@
+//! `candela::scene`: the pipeline uniforms' bytes against naga's layouter, the CPU normal matrix,
+//! and `lit` on the GPU against its twin (the sweep; view space is in tests/variant.rs).
+
+mod common;
+
+use std::mem::{offset_of, size_of};
+
+use candela::scene::{Camera, Model, Wave};
+use glam::{DMat3, DVec3, Mat4, Vec3};
+
+const LAYOUT_SHADER: &str = "#import candela::scene::{Camera, Model, Wave}
+@group(0) @binding(0) var<uniform> camera: Camera;
+@group(0) @binding(1) var<uniform> model: Model;
+@group(0) @binding(2) var<uniform> wave: Wave;
+@vertex fn vs() -> @builtin(position) vec4<f32> {
+    return camera.view_proj * camera.view * model.model * vec4<f32>(model.normal_matrix[0] + camera.position, wave.phase.x);
+}";
+
+#[test]
+fn camera_bytes_match_naga_layout() {
+    common::assert_layout(
+        LAYOUT_SHADER,
+        "Camera",
+        size_of::<Camera>(),
+        &[
+            ("view_proj", offset_of!(Camera, view_proj)),
+            ("view", offset_of!(Camera, view)),
+            ("position", offset_of!(Camera, position)),
+        ],
+    );
+}
+
+#[test]
+fn model_bytes_match_naga_layout() {
+    common::assert_layout(
+        LAYOUT_SHADER,
+        "Model",
+        size_of::<Model>(),
+        &[
+            ("model", offset_of!(Model, model)),
+            ("normal_matrix", offset_of!(Model, normal_matrix)),
+        ],
+    );
+}
+
+#[test]
+fn wave_bytes_match_naga_layout() {
+    common::assert_layout(
+        LAYOUT_SHADER,
+        "Wave",
+        size_of::<Wave>(),
+        &[("phase", offset_of!(Wave, phase))],
+    );
+}
+
+#[test]
+fn lit_matches_twin() {
+    common::sweep("candela::scene::lit");
+}
+
+#[test]
+fn the_cpu_normal_matrix_is_the_inverse_transpose_in_direction_and_finite_when_singular() {
+    let m = Mat4::from_scale(Vec3::new(2.0, 0.5, 4.0)) * Mat4::from_rotation_z(0.3);
+    let model = Model::new(m);
+    let n = DMat3::from_cols(
+        Vec3::from_slice(&model.normal_matrix[0][..3]).as_dvec3(),
+        Vec3::from_slice(&model.normal_matrix[1][..3]).as_dvec3(),
+        Vec3::from_slice(&model.normal_matrix[2][..3]).as_dvec3(),
+    );
+    let inverse_transpose = DMat3::from_mat4(m.as_dmat4()).inverse().transpose();
+    for v in [DVec3::X, DVec3::Y, DVec3::Z, DVec3::new(1.0, -2.0, 0.5)] {
+        let a = (n * v).normalize();
+        let b = (inverse_transpose * v).normalize();
+        assert!((a - b).length() < 1e-6, "{a} vs {b}");
+    }
+    // Scaled to its largest entry: in range for any scale.
+    let largest = model
+        .normal_matrix
+        .iter()
+        .flat_map(|c| &c[..3])
+        .fold(0.0f32, |m, x| m.max(x.abs()));
+    assert_eq!(largest, 1.0);
+    let tiny = Model::new(Mat4::from_scale(Vec3::splat(1e-19)));
+    assert!(tiny.normal_matrix.iter().flatten().all(|x| x.is_finite()));
+    let flat = Model::new(Mat4::from_scale(Vec3::new(1.0, 1.0, 0.0)));
+    assert_eq!(flat.normal_matrix[2][2], 1.0);
+    assert!(flat.normal_matrix.iter().flatten().all(|x| x.is_finite()));
+}
+
+#[test]
+fn wave_holds_the_phase() {
+    assert_eq!(Wave::at(0.25).phase, candela::phase(0.25).to_array());
+}

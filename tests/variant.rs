@@ -1,0 +1,630 @@
+//! Specialised pipeline shaders (`src/variant.rs`, `wgsl/pipelines/`): every variant composes,
+//! validates and builds a render pipeline; naga's IR shows that dropped terms are gone; the
+//! variants' colours and normals on the GPU agree with the f64 twin; the uber-shader gives the
+//! same colours as the specialised variants.
+
+mod common;
+
+use candela::cost::{self, Cost};
+use candela::gpu::{ArgType, Call};
+use candela::pipelines::PipelineShaders;
+use candela::variant::{NormalTransform, Pipeline, SceneData, Shading, SpecularModel, Variant};
+use candela::{Light, Material, reference};
+use glam::{DMat3, DVec3, Mat3, Mat4, Vec3};
+use rand::{Rng, SeedableRng};
+
+fn costs(shaders: &mut PipelineShaders, pipeline: Pipeline, v: Variant) -> (Cost, Cost) {
+    let composed = shaders.get(pipeline, v).unwrap();
+    (
+        cost::entry_point(&composed, "vs_main").unwrap(),
+        cost::entry_point(&composed, "fs_main").unwrap(),
+    )
+}
+
+fn all_variants() -> Vec<(Pipeline, Variant)> {
+    Pipeline::ALL
+        .iter()
+        .flat_map(|&p| Variant::all(p).into_iter().map(move |v| (p, v)))
+        .collect()
+}
+
+#[test]
+fn the_enumeration_is_complete_and_canonical() {
+    let all = all_variants();
+    // Lit and view space: 10 lighting combinations with direct light x 2 shading rates x 4 normal
+    // transforms, plus ambient-only and unlit; the surface twice that (animated or not); one lamp.
+    assert_eq!(Variant::all(Pipeline::Lit).len(), 10 * 2 * 4 + 2);
+    assert_eq!(Variant::all(Pipeline::LitViewSpace).len(), 82);
+    assert_eq!(Variant::all(Pipeline::Surface).len(), 164);
+    assert_eq!(Variant::all(Pipeline::Lamp).len(), 1);
+    let mut names: Vec<String> = all.iter().map(|(p, v)| v.name(*p)).collect();
+    names.sort();
+    names.dedup();
+    assert_eq!(names.len(), all.len(), "variant names are unique");
+    for (p, v) in &all {
+        assert_eq!(v.canonical(*p), *v);
+    }
+}
+
+#[test]
+fn every_variant_composes_validates_and_builds_a_render_pipeline() {
+    let gpu = common::gpu();
+    let mut shaders = PipelineShaders::new().unwrap();
+    for (pipeline, variant) in all_variants() {
+        let composed = shaders
+            .get(pipeline, variant)
+            .unwrap_or_else(|e| panic!("{}: {e}", variant.name(pipeline)));
+        let scope = gpu.device().push_error_scope(wgpu::ErrorFilter::Validation);
+        render_pipeline(gpu.device(), pipeline, &composed);
+        let error = pollster::block_on(scope.pop());
+        assert!(error.is_none(), "{}: {error:?}", variant.name(pipeline));
+    }
+    assert_eq!(shaders.composed(), all_variants().len());
+}
+
+fn render_pipeline(
+    device: &wgpu::Device,
+    pipeline: Pipeline,
+    composed: &candela::Composed,
+) -> wgpu::RenderPipeline {
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: None,
+        source: wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(composed.module.clone())),
+    });
+    let cube = [
+        wgpu::VertexAttribute {
+            format: wgpu::VertexFormat::Float32x3,
+            offset: 0,
+            shader_location: 0,
+        },
+        wgpu::VertexAttribute {
+            format: wgpu::VertexFormat::Float32x3,
+            offset: 12,
+            shader_location: 1,
+        },
+    ];
+    let grid = [wgpu::VertexAttribute {
+        format: wgpu::VertexFormat::Float32x2,
+        offset: 0,
+        shader_location: 0,
+    }];
+    let (stride, attributes): (u64, &[wgpu::VertexAttribute]) = match pipeline {
+        Pipeline::Surface => (8, &grid),
+        Pipeline::Lamp => (24, &cube[..1]),
+        _ => (24, &cube),
+    };
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: None,
+        layout: None,
+        vertex: wgpu::VertexState {
+            module: &module,
+            entry_point: Some("vs_main"),
+            compilation_options: Default::default(),
+            buffers: &[Some(wgpu::VertexBufferLayout {
+                array_stride: stride,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes,
+            })],
+        },
+        primitive: Default::default(),
+        depth_stencil: None,
+        multisample: Default::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: &module,
+            entry_point: Some("fs_main"),
+            compilation_options: Default::default(),
+            targets: &[Some(wgpu::TextureFormat::Rgba8UnormSrgb.into())],
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+#[test]
+fn the_complete_variant_is_the_shader_without_defs() {
+    let mut shaders = PipelineShaders::new().unwrap();
+    let complete = shaders.get(Pipeline::Lit, Variant::COMPLETE).unwrap();
+    let plain = candela::Shaders::new()
+        .unwrap()
+        .compose("lit.wgsl", candela::pipelines::LIT, &[])
+        .unwrap();
+    let plain = candela::compact("lit.wgsl", plain).unwrap();
+    assert_eq!(complete.wgsl, plain.wgsl);
+}
+
+#[test]
+fn dropped_terms_leave_no_trace_in_the_ir() {
+    let mut shaders = PipelineShaders::new().unwrap();
+    for (pipeline, v) in all_variants().into_iter().filter(|(p, _)| p.is_lit()) {
+        let name = v.name(pipeline);
+        let (vs, fs) = costs(&mut shaders, pipeline, v);
+        let both = [&vs, &fs];
+        if v.specular.is_none() {
+            for c in both {
+                assert_eq!(c.math_count("Pow"), 0, "{name}: pow without specular");
+                assert_eq!(
+                    c.math_count("Reflect"),
+                    0,
+                    "{name}: reflect without specular"
+                );
+                assert!(!c.reaches("specular_power"), "{name}");
+                assert_eq!(
+                    c.reads("Material", "specular") + c.reads("Light", "specular"),
+                    0,
+                    "{name}"
+                );
+            }
+        } else {
+            let c = if v.shading == Shading::PerVertex {
+                &vs
+            } else {
+                &fs
+            };
+            assert_eq!(c.math_count("Pow"), 1, "{name}");
+            let blinn = v.specular == Some(SpecularModel::BlinnPhong);
+            assert_eq!(c.reaches("::blinn_phong"), blinn, "{name}");
+            assert_eq!(c.reaches("::specular::phong"), !blinn, "{name}");
+            assert_eq!(c.math_count("Reflect"), usize::from(!blinn), "{name}");
+        }
+        if !v.diffuse {
+            for c in both {
+                assert_eq!(
+                    c.reads("Material", "diffuse") + c.reads("Light", "diffuse"),
+                    0,
+                    "{name}: N.L term without diffuse"
+                );
+            }
+        }
+        if !v.ambient {
+            for c in both {
+                assert_eq!(
+                    c.reads("Material", "ambient") + c.reads("Light", "ambient"),
+                    0,
+                    "{name}"
+                );
+            }
+        }
+        if !v.has_direct_light() {
+            for c in both {
+                assert!(
+                    !c.reaches("lambert") && c.reads("Light", "position") == 0,
+                    "{name}: direction code without direct light"
+                );
+                assert!(
+                    !c.reaches("ripple_normal"),
+                    "{name}: a normal nothing reads"
+                );
+            }
+        }
+        // The normal transform: only the cofactor builds a matrix in the shader (three cross
+        // products and a determinant); only the CPU matrix reads one.
+        let cofactor = v.has_direct_light() && v.normals == NormalTransform::Cofactor;
+        assert_eq!(vs.reaches("normal_matrix"), cofactor, "{name}");
+        assert_eq!(
+            vs.math_count("Cross"),
+            if cofactor { 3 } else { 0 },
+            "{name}"
+        );
+        let uniform = v.has_direct_light() && v.normals == NormalTransform::Uniform;
+        assert_eq!(vs.reads("Model", "normal_matrix") > 0, uniform, "{name}");
+        assert_eq!(fs.math_count("Cross"), 0, "{name}");
+        // Where the lighting happens.
+        if v.shading == Shading::PerVertex {
+            assert!(
+                !fs.reaches("shade") && fs.math_total() == 0,
+                "{name}: lighting in the fragment stage: {:?}",
+                fs.math
+            );
+            assert!(vs.reaches("shade"), "{name}");
+        } else {
+            assert!(fs.reaches("shade") && !vs.reaches("shade"), "{name}");
+        }
+        if pipeline == Pipeline::Surface {
+            assert_eq!(
+                vs.reads("Wave", "phase") > 0,
+                v.animated,
+                "{name}: phase uniform"
+            );
+            assert_eq!(vs.reaches("ripple_normal"), v.has_direct_light(), "{name}");
+        }
+    }
+}
+
+#[test]
+fn dropping_terms_costs_less() {
+    let mut shaders = PipelineShaders::new().unwrap();
+    let (_, complete) = costs(&mut shaders, Pipeline::Lit, Variant::COMPLETE);
+    let no_specular = Variant {
+        specular: None,
+        ..Variant::COMPLETE
+    };
+    let (_, fs) = costs(&mut shaders, Pipeline::Lit, no_specular);
+    assert!(fs.expressions < complete.expressions && fs.math_total() < complete.math_total());
+    let (vs_rigid, _) = costs(
+        &mut shaders,
+        Pipeline::Lit,
+        Variant {
+            normals: NormalTransform::Rigid,
+            ..Variant::COMPLETE
+        },
+    );
+    let (vs_cofactor, _) = costs(&mut shaders, Pipeline::Lit, Variant::COMPLETE);
+    assert!(vs_rigid.expressions < vs_cofactor.expressions);
+}
+
+#[test]
+fn each_variant_is_composed_once() {
+    let mut shaders = PipelineShaders::new().unwrap();
+    let a = shaders.get(Pipeline::Lit, Variant::COMPLETE).unwrap();
+    let b = shaders.get(Pipeline::Lit, Variant::COMPLETE).unwrap();
+    assert!(std::sync::Arc::ptr_eq(&a, &b));
+    // Without direct light the normal transform and shading rate cannot matter: one variant.
+    let ambient_only = Variant {
+        diffuse: false,
+        specular: None,
+        ..Variant::COMPLETE
+    };
+    shaders.get(Pipeline::Lit, ambient_only).unwrap();
+    shaders
+        .get(
+            Pipeline::Lit,
+            Variant {
+                normals: NormalTransform::Rigid,
+                shading: Shading::PerVertex,
+                ..ambient_only
+            },
+        )
+        .unwrap();
+    // The lamp ignores everything.
+    shaders.get(Pipeline::Lamp, Variant::COMPLETE).unwrap();
+    shaders.get(Pipeline::Lamp, ambient_only).unwrap();
+    assert_eq!(shaders.composed(), 3);
+}
+
+fn material(specular: [f32; 3]) -> Material {
+    Material::new(
+        Vec3::splat(0.2),
+        Vec3::splat(0.5),
+        Vec3::from(specular),
+        32.0,
+    )
+}
+
+fn light(specular: [f32; 3]) -> Light {
+    Light::new(
+        Vec3::new(1.2, 1.0, 2.0),
+        Vec3::splat(0.2),
+        Vec3::splat(0.5),
+        Vec3::from(specular),
+    )
+}
+
+#[test]
+fn the_variant_follows_the_scene_data() {
+    let rotation = Mat4::from_rotation_y(0.7) * Mat4::from_scale(Vec3::splat(2.0));
+    let stretch = Mat4::from_scale(Vec3::new(1.0, 3.0, 1.0));
+    let moved = Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0));
+    let shiny = [material([0.5; 3])];
+    let matte = [material([0.0; 3])];
+    let white = [light([1.0; 3])];
+    let data = |materials: &'static [Material], models: &'static [Mat4], animated| SceneData {
+        materials,
+        lights: Box::leak(Box::new(white)),
+        models,
+        animated,
+    };
+    let shiny: &'static [Material] = Box::leak(Box::new(shiny));
+    let matte: &'static [Material] = Box::leak(Box::new(matte));
+    let v = Variant::for_scene(
+        Variant::COMPLETE,
+        &data(shiny, Box::leak(Box::new([moved])), false),
+    );
+    assert_eq!(
+        (v.specular, v.normals, v.animated),
+        (Some(SpecularModel::Phong), NormalTransform::None, false)
+    );
+    let v = Variant::for_scene(
+        Variant::COMPLETE,
+        &data(matte, Box::leak(Box::new([rotation, moved])), true),
+    );
+    assert_eq!(
+        (v.specular, v.normals, v.animated),
+        (None, NormalTransform::Rigid, true)
+    );
+    // A general matrix: the CPU-computed normal matrix, unless the base asks for the cofactor.
+    let base = Variant {
+        normals: NormalTransform::Uniform,
+        ..Variant::COMPLETE
+    };
+    let v = Variant::for_scene(
+        base,
+        &data(shiny, Box::leak(Box::new([rotation, stretch])), false),
+    );
+    assert_eq!(v.normals, NormalTransform::Uniform);
+    let v = Variant::for_scene(
+        Variant::COMPLETE,
+        &data(shiny, Box::leak(Box::new([stretch])), false),
+    );
+    assert_eq!(v.normals, NormalTransform::Cofactor);
+    // A light without specular also needs none; ambient and diffuse stay.
+    let dark = SceneData {
+        materials: shiny,
+        lights: Box::leak(Box::new([light([0.0; 3])])),
+        models: &[],
+        animated: false,
+    };
+    let v = Variant::for_scene(Variant::COMPLETE, &dark);
+    assert_eq!((v.ambient, v.diffuse, v.specular), (true, true, None));
+    // The hand-set base wins where it drops more.
+    let v = Variant::for_scene(
+        Variant {
+            ambient: false,
+            ..Variant::COMPLETE
+        },
+        &dark,
+    );
+    assert!(!v.ambient);
+}
+
+/// The twin of shade under a variant's terms: the complete model with the dropped terms' colours
+/// zero, and Blinn-Phong's lobe where chosen (the uber twin says exactly that with flags).
+fn flags(v: &Variant) -> u32 {
+    let mut f = 0;
+    if v.ambient {
+        f |= reference::UBER_AMBIENT;
+    }
+    if v.diffuse {
+        f |= reference::UBER_DIFFUSE;
+    }
+    match v.specular {
+        Some(SpecularModel::Phong) => f |= reference::UBER_SPECULAR,
+        Some(SpecularModel::BlinnPhong) => {
+            f |= reference::UBER_SPECULAR | reference::UBER_BLINN_PHONG
+        }
+        None => {}
+    }
+    f
+}
+
+fn shade_inputs(count: usize, seed: u64) -> Vec<f32> {
+    let cases = candela::verify::cases();
+    let case = cases
+        .iter()
+        .find(|c| c.name() == "candela::phong::shade")
+        .unwrap();
+    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+    (0..count).flat_map(|_| (case.sample)(&mut rng)).collect()
+}
+
+fn shade_args(a: &[f32]) -> (Material, Light, Vec3, Vec3, Vec3) {
+    let v = |i: usize| Vec3::from_slice(&a[i..i + 3]);
+    (
+        Material::new(v(0), v(3), v(6), a[9]),
+        Light::new(v(10), v(13), v(16), v(19)),
+        v(22),
+        v(25),
+        v(28),
+    )
+}
+
+#[test]
+fn each_term_combination_matches_the_twin_and_the_uber_shader() {
+    let shade_call = |defs| {
+        Call::new(
+            "candela::phong::shade",
+            [
+                ArgType::material(),
+                ArgType::light(),
+                ArgType::Vec3,
+                ArgType::Vec3,
+                ArgType::Vec3,
+            ],
+            ArgType::Vec3,
+        )
+        .with_defs(defs)
+    };
+    let uber_call = Call::new(
+        "candela::uber::shade_uber",
+        [
+            ArgType::material(),
+            ArgType::light(),
+            ArgType::Vec3,
+            ArgType::Vec3,
+            ArgType::Vec3,
+            ArgType::U32,
+        ],
+        ArgType::Vec3,
+    );
+    let count = 20_000;
+    let inputs = shade_inputs(count, 17);
+    let terms: Vec<Variant> = Variant::all(Pipeline::Lit)
+        .into_iter()
+        .filter(|v| v.shading == Shading::PerFragment || !v.has_direct_light())
+        .filter(|v| v.normals == NormalTransform::Cofactor || !v.has_direct_light())
+        .collect();
+    assert_eq!(terms.len(), 12);
+    for v in terms {
+        let f = flags(&v);
+        // Only the term defs: the pipeline defs are not tested by the modules.
+        let defs = v
+            .defs(Pipeline::Lit)
+            .into_iter()
+            .filter(|(d, _)| !d.starts_with("CANDELA_GOURAUD") && !d.starts_with("CANDELA_NORMALS"))
+            .collect();
+        let specialised = common::run(&shade_call(defs), &inputs);
+        let uber_inputs: Vec<f32> = inputs
+            .chunks(31)
+            .flat_map(|c| c.iter().copied().chain([f32::from_bits(f)]))
+            .collect();
+        let uber = common::run(&uber_call, &uber_inputs);
+        for (i, a) in inputs.chunks(31).enumerate() {
+            let (m, l, n, p, e) = shade_args(a);
+            let twin = reference::shade_uber(
+                m.into(),
+                l.into(),
+                n.as_dvec3(),
+                p.as_dvec3(),
+                e.as_dvec3(),
+                f,
+            );
+            let bound = candela::accuracy::shade_uber(&m, &l, n, p, e, f).error();
+            for c in 0..3 {
+                let s = f64::from(specialised[3 * i + c]);
+                let u = f64::from(uber[3 * i + c]);
+                let slack = 1e-12;
+                assert!(
+                    (s - twin[c]).abs() <= bound[c] + slack,
+                    "{}: specialised {s} vs twin {} (bound {})",
+                    v.name(Pipeline::Lit),
+                    twin[c],
+                    bound[c]
+                );
+                assert!(
+                    (u - twin[c]).abs() <= bound[c] + slack,
+                    "{}: uber {u} vs twin {}",
+                    v.name(Pipeline::Lit),
+                    twin[c]
+                );
+                assert!(
+                    (u - s).abs() <= 2.0 * bound[c] + slack,
+                    "{}: uber {u} vs specialised {s}",
+                    v.name(Pipeline::Lit)
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn every_normal_transform_gives_the_cofactors_normals_for_the_matrices_it_is_meant_for() {
+    let call = |defs: Vec<(String, candela::ShaderDefValue)>| {
+        Call::new(
+            "candela::normal::world_normal",
+            [ArgType::Mat3x3, ArgType::Mat3x3, ArgType::Vec3],
+            ArgType::Vec3,
+        )
+        .with_defs(defs)
+    };
+    let mut rng = rand::rngs::StdRng::seed_from_u64(23);
+    let rotation = |rng: &mut rand::rngs::StdRng| {
+        let axis = DVec3::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(0.1..1.0),
+        )
+        .normalize();
+        DMat3::from_axis_angle(axis, rng.random_range(0.0..std::f64::consts::TAU))
+    };
+    for normals in [
+        NormalTransform::None,
+        NormalTransform::Rigid,
+        NormalTransform::Uniform,
+        NormalTransform::Cofactor,
+    ] {
+        let defs = Variant {
+            normals,
+            ..Variant::COMPLETE
+        }
+        .defs(Pipeline::Lit)
+        .into_iter()
+        .filter(|(d, _)| d.starts_with("CANDELA_NORMALS"))
+        .collect();
+        let mut inputs = Vec::new();
+        let mut cases = Vec::new();
+        for _ in 0..20_000 {
+            let m = match normals {
+                NormalTransform::None => DMat3::IDENTITY,
+                NormalTransform::Rigid => rotation(&mut rng) * rng.random_range(0.01..100.0),
+                _ => {
+                    rotation(&mut rng)
+                        * DMat3::from_diagonal(DVec3::new(
+                            rng.random_range(0.1..10.0),
+                            rng.random_range(0.1..10.0),
+                            -rng.random_range(0.1..10.0),
+                        ))
+                        * rotation(&mut rng)
+                }
+            };
+            let m = m.as_mat3();
+            let cpu = candela::scene::Model::new(Mat4::from_mat3(m));
+            let cpu_normal = Mat3::from_cols(
+                Vec3::from_slice(&cpu.normal_matrix[0][..3]),
+                Vec3::from_slice(&cpu.normal_matrix[1][..3]),
+                Vec3::from_slice(&cpu.normal_matrix[2][..3]),
+            );
+            let n = Vec3::new(
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+            )
+            .normalize();
+            inputs.extend_from_slice(&m.to_cols_array());
+            inputs.extend_from_slice(&cpu_normal.to_cols_array());
+            inputs.extend_from_slice(&n.to_array());
+            cases.push((m, n));
+        }
+        let out = common::run(&call(defs), &inputs);
+        let mut worst = 0.0f64;
+        for (i, (m, n)) in cases.iter().enumerate() {
+            let got = Vec3::from_slice(&out[3 * i..3 * i + 3])
+                .as_dvec3()
+                .normalize();
+            let exact =
+                reference::transform_normal(reference::normal_matrix(m.as_dmat3()), n.as_dvec3());
+            let angle = got.cross(exact).length().atan2(got.dot(exact));
+            // These matrices have anisotropy at most 100: each path's f32 rounding (of the matrix
+            // entries, u each, and of three 3-term dot products, γ(3)) turns the normal by at most
+            // a few hundred u. 2^-12 rad is that with room.
+            worst = worst.max(angle);
+            assert!(
+                angle <= 1.0 / 4096.0,
+                "{normals:?}: angle {angle:e} for M = {m}, n = {n}"
+            );
+        }
+        eprintln!("{normals:?}: worst angle to the f64 normal {worst:.2e} rad");
+    }
+}
+
+#[test]
+fn view_space_lighting_gives_the_world_space_colours() {
+    let cases = candela::verify::cases();
+    let case = cases
+        .iter()
+        .find(|c| c.name() == "candela::scene::lit")
+        .unwrap();
+    let mut rng = rand::rngs::StdRng::seed_from_u64(29);
+    let inputs: Vec<f32> = (0..20_000).flat_map(|_| (case.sample)(&mut rng)).collect();
+    let defs = vec![(
+        "CANDELA_VIEW_SPACE".to_string(),
+        candela::ShaderDefValue::Bool(true),
+    )];
+    let out = common::run(&case.call.clone().with_defs(defs), &inputs);
+    let floats = case.call.input_floats();
+    for (i, a) in inputs.chunks(floats).enumerate() {
+        let v = |k: usize| Vec3::from_slice(&a[k..k + 3]);
+        let m = Material::new(v(0), v(3), v(6), a[9]);
+        let l = Light::new(v(10), v(13), v(16), v(19));
+        let camera = candela::scene::Camera::new(Mat4::IDENTITY, Mat4::IDENTITY, v(54))
+            .with_matrices(
+                Mat4::from_cols_slice(&a[22..38]),
+                Mat4::from_cols_slice(&a[38..54]),
+            );
+        let bound = candela::accuracy::lit_view_space(&m, &l, &camera, v(57), v(60));
+        let world = reference::shade(
+            m.into(),
+            l.into(),
+            v(60).as_dvec3(),
+            v(57).as_dvec3(),
+            v(54).as_dvec3(),
+        );
+        for c in 0..3 {
+            let got = f64::from(out[3 * i + c]);
+            assert!(
+                (got - world[c]).abs() <= bound.0[c].error,
+                "view space {got} vs world {} (bound {})",
+                world[c],
+                bound.0[c].error
+            );
+        }
+    }
+}

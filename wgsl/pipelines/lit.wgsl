@@ -1,0 +1,106 @@
+// The lecture's lit object, and under CANDELA_SURFACE its animated parametric surface: one
+// vertex + fragment shader for both, so the surface is lit by the same fragment path.
+//
+// Defs (candela::variant derives them from the scene):
+//   CANDELA_SURFACE         the vertex stage evaluates the ripple on a grid point, with its
+//                           analytic normal, instead of reading a position and a normal
+//   CANDELA_STATIC_SURFACE  the surface at t = 0: no Wave uniform
+//   CANDELA_GOURAUD         lighting per vertex, the colour interpolated (Gouraud shading);
+//                           otherwise per fragment (Phong shading)
+//   CANDELA_VIEW_SPACE      lighting in view space (same colours)
+//   CANDELA_NORMALS_*       how normals reach world space (candela::normal::world_normal)
+//   CANDELA_NO_AMBIENT, CANDELA_NO_DIFFUSE, CANDELA_NO_SPECULAR, CANDELA_BLINN_PHONG
+//                           the lighting terms (candela::phong::shade)
+//
+// Bindings: group 0 is the frame (camera, light), group 1 the object (material, model, wave).
+// Vertex input: position @location(0) and normal @location(1) (vec3<f32> each), or for the
+// surface the grid point (x, y) @location(0).
+
+#import candela::material::{Material, Light}
+#import candela::scene::{Camera, Model, Wave, lit}
+#import candela::normal::world_normal
+#import candela::surface::{ripple, ripple_normal}
+
+@group(0) @binding(0) var<uniform> camera: Camera;
+@group(0) @binding(1) var<uniform> light: Light;
+@group(1) @binding(0) var<uniform> material: Material;
+@group(1) @binding(1) var<uniform> model: Model;
+#ifdef CANDELA_SURFACE
+#ifndef CANDELA_STATIC_SURFACE
+@group(1) @binding(2) var<uniform> wave: Wave;
+#endif // CANDELA_STATIC_SURFACE
+#endif // CANDELA_SURFACE
+
+struct VertexOut {
+    @builtin(position) clip: vec4<f32>,
+#ifdef CANDELA_GOURAUD
+    @location(0) color: vec3<f32>,
+#else
+    @location(0) world_pos: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+#endif // CANDELA_GOURAUD
+}
+
+fn vertex_out(object_pos: vec3<f32>, object_normal: vec3<f32>) -> VertexOut {
+    let world_pos = (model.model * vec4<f32>(object_pos, 1.0)).xyz;
+    let m = mat3x3<f32>(model.model[0].xyz, model.model[1].xyz, model.model[2].xyz);
+#ifdef CANDELA_NORMALS_UNIFORM
+    let cpu_normal = model.normal_matrix;
+#else
+    // Not read by world_normal; left out so the uniform's matrix is not even loaded.
+    let cpu_normal = mat3x3<f32>();
+#endif // CANDELA_NORMALS_UNIFORM
+    let normal = world_normal(m, cpu_normal, object_normal);
+    var out: VertexOut;
+    out.clip = camera.view_proj * vec4<f32>(world_pos, 1.0);
+#ifdef CANDELA_GOURAUD
+    out.color = lit(material, light, camera, world_pos, normal);
+#else
+    out.world_pos = world_pos;
+    out.normal = normal;
+#endif // CANDELA_GOURAUD
+    return out;
+}
+
+#ifdef CANDELA_SURFACE
+fn phase() -> vec2<f32> {
+#ifdef CANDELA_STATIC_SURFACE
+    return vec2<f32>(1.0, 0.0);
+#else
+    return wave.phase;
+#endif // CANDELA_STATIC_SURFACE
+}
+
+// The ripple's normal, where a term reads it.
+fn surface_normal(grid: vec2<f32>, phase: vec2<f32>) -> vec3<f32> {
+#ifdef CANDELA_NO_DIFFUSE
+#ifdef CANDELA_NO_SPECULAR
+    return vec3<f32>(0.0, 0.0, 1.0);
+#else
+    return ripple_normal(grid, phase);
+#endif // CANDELA_NO_SPECULAR
+#else
+    return ripple_normal(grid, phase);
+#endif // CANDELA_NO_DIFFUSE
+}
+
+@vertex
+fn vs_main(@location(0) grid: vec2<f32>) -> VertexOut {
+    let phase = phase();
+    return vertex_out(ripple(grid, phase), surface_normal(grid, phase));
+}
+#else
+@vertex
+fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> VertexOut {
+    return vertex_out(position, normal);
+}
+#endif // CANDELA_SURFACE
+
+@fragment
+fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
+#ifdef CANDELA_GOURAUD
+    return vec4<f32>(in.color, 1.0);
+#else
+    return vec4<f32>(lit(material, light, camera, in.world_pos, in.normal), 1.0);
+#endif // CANDELA_GOURAUD
+}
