@@ -148,3 +148,30 @@ fn count_block(block: &Block, statements: &mut usize, calls: &mut Vec<Handle<Fun
         }
     }
 }
+
+/// The header of [`table_row`]'s markdown table.
+pub const TABLE_HEADER: &str = "| variant | vertex expr | vertex stmt | fragment expr | fragment stmt | math built-ins (both stages) |\n|---|---:|---:|---:|---:|---|";
+
+/// One markdown row: the variant's name, each stage's expressions and statements, and its math
+/// built-ins by kind with their counts.
+pub fn table_row(name: &str, composed: &Composed) -> String {
+    let vs = entry_point(composed, "vs_main").unwrap_or_default();
+    let fs = entry_point(composed, "fs_main").unwrap_or_default();
+    let mut math = vs.math.clone();
+    for (k, n) in &fs.math {
+        *math.entry(k.clone()).or_default() += n;
+    }
+    let math: Vec<String> = math.iter().map(|(k, n)| format!("{k} {n}")).collect();
+    format!(
+        "| `{name}` | {} | {} | {} | {} | {} |",
+        vs.expressions,
+        vs.statements,
+        fs.expressions,
+        fs.statements,
+        if math.is_empty() {
+            "none".to_string()
+        } else {
+            math.join(", ")
+        }
+    )
+}

@@ -116,3 +116,32 @@ fn verify_prints_one_passing_row_per_function_with_the_adapter() {
         "{out}"
     );
 }
+
+#[test]
+fn variants_lists_every_variant_with_its_cost() {
+    let (ok, out, err) = candela(&["variants"]);
+    assert!(ok, "{err}");
+    let rows: Vec<&str> = out.lines().filter(|l| l.starts_with("| `")).collect();
+    let expected: usize = candela::variant::Pipeline::ALL
+        .iter()
+        .map(|&p| candela::variant::Variant::all(p).len())
+        .sum();
+    assert_eq!(rows.len(), expected);
+    let complete = rows
+        .iter()
+        .find(|r| r.starts_with("| `lit.ambient+diffuse+phong.fragment.cofactor`"))
+        .unwrap();
+    assert!(
+        complete.contains("Pow 1")
+            && complete.contains("Reflect 1")
+            && complete.contains("Cross 3"),
+        "{complete}"
+    );
+    let (ok, out, _) = candela(&["variants", "--pipeline", "lamp"]);
+    assert!(
+        ok && out.contains("| `lamp` |") && out.contains("| none |"),
+        "{out}"
+    );
+    let (ok, _, err) = candela(&["variants", "--pipeline", "teapot"]);
+    assert!(!ok && err.contains("unknown pipeline `teapot`"), "{err}");
+}
