@@ -561,27 +561,25 @@ fn every_normal_transform_gives_the_cofactors_normals_for_the_matrices_it_is_mea
             inputs.extend_from_slice(&m.to_cols_array());
             inputs.extend_from_slice(&cpu_normal.to_cols_array());
             inputs.extend_from_slice(&n.to_array());
-            cases.push((m, n));
+            cases.push((m, n, cpu_normal));
         }
         let out = common::run(&call(defs), &inputs);
         let mut worst = 0.0f64;
-        for (i, (m, n)) in cases.iter().enumerate() {
+        for (i, (m, n, cpu_normal)) in cases.iter().enumerate() {
             let got = Vec3::from_slice(&out[3 * i..3 * i + 3])
                 .as_dvec3()
                 .normalize();
             let exact =
                 reference::transform_normal(reference::normal_matrix(m.as_dmat3()), n.as_dvec3());
             let angle = got.cross(exact).length().atan2(got.dot(exact));
-            // These matrices have anisotropy at most 100: each path's f32 rounding (of the matrix
-            // entries, u each, and of three 3-term dot products, γ(3)) turns the normal by at most
-            // a few hundred u. 2^-12 rad is that with room.
-            worst = worst.max(angle);
+            let bound = angle_bound(normals, *m, *cpu_normal, *n);
+            worst = worst.max(angle / bound);
             assert!(
-                angle <= 1.0 / 4096.0,
-                "{normals:?}: angle {angle:e} for M = {m}, n = {n}"
+                angle <= bound,
+                "{normals:?}: angle {angle:e} > {bound:e} for M = {m}, n = {n}"
             );
         }
-        eprintln!("{normals:?}: worst angle to the f64 normal {worst:.2e} rad");
+        eprintln!("{normals:?}: worst angle / bound {worst:.3}");
     }
 }
 
@@ -627,4 +625,39 @@ fn view_space_lighting_gives_the_world_space_colours() {
             );
         }
     }
+}
+
+/// The angle by which `world_normal`'s result may miss the exact normal of the f32 model matrix,
+/// from WGSL's rules: each path's matrix-vector product (three 3-term dot products, γ(3) of
+/// `|A| |n|` each) plus, for the CPU matrix, its entries' rounding to f32 (u each) and, for the
+/// rigid path, how far an f32 rotation is from orthogonal: entries off by u |M_ij| make M n and
+/// M^-T n differ by at most 2 |E|_F <= 2 sqrt(3) u of |M n|.
+/// A componentwise error e turns a vector v by at most |e| / |v|.
+fn angle_bound(normals: NormalTransform, m: Mat3, cpu_normal: Mat3, n: Vec3) -> f64 {
+    use candela::accuracy::{BVec3, Bounded, U};
+    let product = |a: Mat3, entry_error: f64| {
+        let columns = [a.x_axis, a.y_axis, a.z_axis].map(|c| {
+            BVec3(
+                c.to_array()
+                    .map(|x| Bounded::input(x).with_error(entry_error * f64::from(x.abs()))),
+            )
+        });
+        let n = BVec3::input(n);
+        BVec3(std::array::from_fn(|row| {
+            let terms: [Bounded; 3] = std::array::from_fn(|j| columns[j].0[row] * n.0[j]);
+            candela::accuracy::sum(&terms)
+        }))
+    };
+    let v = match normals {
+        NormalTransform::None => return 1e-12,
+        NormalTransform::Rigid => product(m, 0.0),
+        NormalTransform::Uniform => product(cpu_normal, U),
+        NormalTransform::Cofactor => candela::accuracy::world_normal(m, cpu_normal, n),
+    };
+    let turn = v.error_norm() / v.value().length();
+    turn + if normals == NormalTransform::Rigid {
+        2.0 * 3f64.sqrt() * U
+    } else {
+        0.0
+    } + 1e-12
 }
