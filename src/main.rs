@@ -144,22 +144,23 @@ fn verify(samples: usize, seed: u64) -> Result<bool, candela::Error> {
     out!("adapter: {adapter}");
     out!("samples per function: {samples} random + edge cases, seed {seed}\n");
     out!(
-        "| function | samples | edge cases | max error | max bound | worst error/bound | result |"
+        "| function | samples | edge cases | max error | max bound | worst error/bound | unresolved | result |"
     );
-    out!("|---|---:|---:|---:|---:|---:|---|");
+    out!("|---|---:|---:|---:|---:|---:|---:|---|");
     let start = Instant::now();
     let mut all_passed = true;
     for (i, case) in candela::verify::cases().iter().enumerate() {
         let report = candela::verify::run_case(&gpu, case, samples, seed.wrapping_add(i as u64))?;
         all_passed &= report.passed();
         out!(
-            "| `{}` | {} | {} | {:.2e} | {:.2e} | {:.3} | {} |",
+            "| `{}` | {} | {} | {:.2e} | {:.2e} | {:.3} | {} | {} |",
             report.function,
             report.samples,
             report.edge_cases,
             report.max_error,
             report.max_bound,
             report.worst_ratio,
+            report.unresolved,
             if report.passed() {
                 "pass".to_string()
             } else {
@@ -167,7 +168,7 @@ fn verify(samples: usize, seed: u64) -> Result<bool, candela::Error> {
             }
         );
         if let Some(failure) = &report.first_failure {
-            out!("|  first failure: {failure} |||||||");
+            out!("|  first failure: {failure} ||||||||");
         }
     }
     out!(

@@ -27,6 +27,10 @@ pub struct Measure {
     pub ratio: f64,
     /// Whether the bound's exact value and the twin disagree (a bug in one of them).
     pub twin_mismatch: bool,
+    /// Whether some component's bound is 1 or more (in the compared scale): WGSL's rules leave
+    /// that result undetermined (a determinant whose sign f32 cannot resolve, a ripple phase
+    /// beyond f32's reach), so passing says only that it is finite.
+    pub unresolved: bool,
 }
 
 impl Measure {
@@ -55,16 +59,18 @@ impl Measure {
             bound: 0.0,
             ratio: 0.0,
             twin_mismatch: false,
+            unresolved: false,
         };
         for i in 0..twin.len() {
             let g = f64::from(gpu[i]);
             let error = (g - twin[i]).abs() / scale;
-            // The twin's own f64 rounding, far below any f32 bound.
-            let bound = (bounds[i] + 1e-12 * (1.0 + twin[i].abs())) / scale;
-            let ratio = if gpu[i].is_finite() {
-                error / bound
-            } else {
-                f64::NAN
+            // The twin's own f64 rounding, relative to its value.
+            let bound = (bounds[i] + 4.0 * f64::EPSILON * twin[i].abs()) / scale;
+            measure.unresolved |= bound >= 1.0;
+            let ratio = match (gpu[i].is_finite(), error == 0.0) {
+                (false, _) => f64::NAN,
+                (true, true) => 0.0,
+                (true, false) => error / bound,
             };
             if !measure.ratio.is_nan() && (ratio.is_nan() || ratio > measure.ratio) {
                 measure.ratio = ratio;
@@ -129,6 +135,9 @@ pub struct Report {
     pub bound_at_worst: f64,
     /// Elements whose result was NaN or infinite.
     pub non_finite: usize,
+    /// Random samples whose bound is 1 or more: WGSL leaves them undetermined, so they pass on
+    /// finiteness alone (see [`Measure::unresolved`]).
+    pub unresolved: usize,
     /// Elements that failed (outside the bound, not finite, or bound and twin disagreeing),
     /// edge cases included.
     pub failures: usize,
@@ -183,6 +192,7 @@ pub fn judge(case: &Case, inputs: &[f32], outputs: &[f32], edge_cases: usize) ->
         worst_ratio: 0.0,
         bound_at_worst: 0.0,
         non_finite: 0,
+        unresolved: 0,
         failures: 0,
         first_failure: None,
         worst: None,
@@ -194,6 +204,7 @@ pub fn judge(case: &Case, inputs: &[f32], outputs: &[f32], edge_cases: usize) ->
             report.non_finite += 1;
         }
         if i >= edge_cases {
+            report.unresolved += usize::from(measure.unresolved);
             report.max_error = report.max_error.max(measure.error);
             if measure.bound.is_finite() {
                 report.max_bound = report.max_bound.max(measure.bound);

@@ -128,7 +128,9 @@ fn transformed_normals_stay_perpendicular_and_outward_under_scales_rotations_and
             .map(|c| c.error().length_squared())
             .sum::<f64>()
             .sqrt();
-        let exact = candela::reference::normal_matrix(m);
+        // The cofactor of M itself; the shader's is of 2^k M, the same up to an exact factor that
+        // the ratio below does not see.
+        let exact = DMat3::from_cols(columns[0].value(), columns[1].value(), columns[2].value());
         let abs_n = DMat3::from_cols(exact.x_axis.abs(), exact.y_axis.abs(), exact.z_axis.abs())
             * n.as_dvec3().abs();
         let nn = (exact * n.as_dvec3()).length();
@@ -144,7 +146,8 @@ fn transformed_normals_stay_perpendicular_and_outward_under_scales_rotations_and
     eprintln!(
         "worst |n'.Mt| / bound: {worst:.3}; determinant sign not resolved by f32 in {sign_unknown} of {count}"
     );
-    assert!(sign_unknown < count / 10);
+    // The sample's anisotropy reaches 1e6; f32 resolves the sign for all but a few percent.
+    assert!(sign_unknown < count / 20, "{sign_unknown}");
 }
 
 #[test]
@@ -164,10 +167,12 @@ fn a_singular_scale_gives_a_finite_normal_matrix_with_the_flattened_normal() {
         &inputs,
     );
     assert!(out.iter().all(|x| x.is_finite()));
-    // cof(diag(1, 1, 0)) = diag(0, 0, 1): the sheet's normal is +z.
-    assert_eq!(
-        &out[..9],
-        &Mat3::from_diagonal(Vec3::new(0.0, 0.0, 1.0)).to_cols_array()
+    // cof(diag(1, 1, 0)) = diag(0, 0, 1) (times the exact power-of-two factor): the sheet's
+    // normal is +z.
+    let sheet = &out[..9];
+    assert!(
+        sheet[8] > 0.0 && sheet[..8].iter().all(|&x| x == 0.0),
+        "{sheet:?}"
     );
     assert_eq!(&out[9..], &[0.0; 9]);
 }
@@ -179,4 +184,69 @@ fn mirrors_keep_outward_normals_outward() {
         candela::reference::transform_normal(candela::reference::normal_matrix(mirror), DVec3::X);
     // The face at +x maps to -x; its outward normal must too.
     assert_eq!(n, -DVec3::X);
+}
+
+#[test]
+fn uniform_scales_across_the_f32_range_keep_normals_outward_even_when_mirrored() {
+    // The determinant of s R is s^3: 1e-54 to 1e54, far outside f32. The power-of-two scaling
+    // in normal_matrix keeps it in range, so the sign (and the mirror) is always resolved.
+    let mut inputs = Vec::new();
+    let mut cases = Vec::new();
+    for exponent in [-19, -18, -12, -6, 0, 6, 12, 18, 19] {
+        let s = 10f64.powi(exponent);
+        for mirror in [
+            DVec3::ONE,
+            DVec3::new(-1.0, 1.0, 1.0),
+            DVec3::new(-1.0, -1.0, -1.0),
+        ] {
+            for angle in [0.0, 0.4, 2.1] {
+                let m = (DMat3::from_axis_angle(DVec3::new(1.0, 2.0, 3.0).normalize(), angle)
+                    * DMat3::from_diagonal(mirror * s))
+                .as_mat3();
+                for n in [
+                    Vec3::X,
+                    Vec3::new(0.0, 0.6, 0.8),
+                    Vec3::new(-0.48, 0.6, -0.64),
+                ] {
+                    inputs.extend_from_slice(&m.to_cols_array());
+                    cases.push((m, n));
+                }
+            }
+        }
+    }
+    let matrices = common::run(
+        &Call::new(
+            "candela::normal::normal_matrix",
+            [ArgType::Mat3x3],
+            ArgType::Mat3x3,
+        ),
+        &inputs,
+    );
+    assert!(
+        matrices.iter().all(|x| x.is_finite()),
+        "a non-finite normal matrix"
+    );
+    let mut second = Vec::new();
+    for (i, (_, n)) in cases.iter().enumerate() {
+        second.extend_from_slice(&matrices[9 * i..9 * i + 9]);
+        second.extend_from_slice(&n.to_array());
+    }
+    let normals = common::run(
+        &Call::new(
+            "candela::normal::transform_normal",
+            [ArgType::Mat3x3, ArgType::Vec3],
+            ArgType::Vec3,
+        ),
+        &second,
+    );
+    for (i, (m, n)) in cases.iter().enumerate() {
+        let out = Vec3::from_slice(&normals[3 * i..3 * i + 3]).as_dvec3();
+        let exact = (m.as_dmat3().inverse().transpose() * n.as_dvec3()).normalize();
+        // A rotation's cofactor is the rotation itself: a handful of rounded products and
+        // sums (u each) and one normalization, so the normal is within 16 u of exact.
+        assert!(
+            (out - exact).length() < 16.0 * candela::accuracy::U,
+            "M = {m}, n = {n}: {out} vs {exact}"
+        );
+    }
 }

@@ -89,7 +89,8 @@ fn ripple_normal_is_unit_and_perpendicular_to_both_tangents() {
             .error()
             .length()
             + 1e-9;
-        assert!((n.length() - 1.0).abs() <= bound, "not unit at {p}: {n}");
+        // Unit to normalize's own rounding (a few u), whatever the gradient's error.
+        assert!((n.length() - 1.0).abs() <= 1e-6, "not unit at {p}: {n}");
         assert!(n.z > 0.0, "not oriented +z at {p}: {n}");
         assert!(
             n.dot(tx.normalize()).abs() <= bound,

@@ -1,6 +1,6 @@
 #define_import_path candela::normal
 
-#import candela::vector::normalize_or_zero
+#import candela::vector::{MIN_NORMAL, normalize_or_zero}
 
 // The normal matrix keeps normals perpendicular to the surface under the model matrix M (its
 // upper-left 3x3): <M t, N n> = 0 for every tangent t of n requires M^T N = Id, N = (M^-1)^T.
@@ -9,16 +9,29 @@
 // for uniform scales outside about [2e-13, 7e12] and is undefined for singular M. The cofactor
 // matrix is the same up to the positive factor |det M| once the determinant's sign is applied:
 //   cof(M) = det(M) (M^-1)^T = [m1 x m2, m2 x m0, m0 x m1]   (columns; m_i are M's columns)
-//   normal_matrix(M) = sign(det M) cof(M) = |det M| (M^-1)^T,   det M = m2 . (m0 x m1)
+//   normal_matrix(M) = sign(det S) cof(S) = |det S| (M^-1)^T / 2^k,   det S = s2 . (s0 x s1)
+// where S = 2^k M, the power of two that brings M's largest entry into [0.5, 1) (exact, a positive
+// factor: the direction and the determinant's sign are M's), so that neither the cross products
+// nor the determinant can overflow, and uniform scales from 2^-126 to 2^127 all work.
 // No division; finite for every finite M. For singular M it is still the right answer where one
-// exists: diag(1, 1, 0) gives diag(0, 0, 1), the normal of the flattened sheet.
-// sign(0) counts as +1 (WGSL's sign() would give 0 and zero the whole matrix).
+// exists: diag(1, 1, 0) gives a positive multiple of diag(0, 0, 1), the normal of the flattened
+// sheet.
+// sign(0) counts as +1 (WGSL's sign() would give 0 and zero the whole matrix). Where M is so
+// anisotropic that f32 cannot resolve the determinant's sign (condition near 1e6 and beyond),
+// the result may be negated: compute such normal matrices on the CPU in f64 instead
+// (candela::scene::Model::new, CANDELA_NORMALS_UNIFORM).
 // The result is not unit-scaled: pass transformed normals through transform_normal.
 fn normal_matrix(model: mat3x3<f32>) -> mat3x3<f32> {
-    let c2 = cross(model[0], model[1]);
-    let det = dot(model[2], c2);
+    let a = max(max(abs(model[0]), abs(model[1])), abs(model[2]));
+    let largest = max(max(a.x, a.y), a.z);
+    let k = vec3<i32>(select(0, clamp(-frexp(largest).exp, -126, 126), largest >= MIN_NORMAL));
+    let s0 = ldexp(model[0], k);
+    let s1 = ldexp(model[1], k);
+    let s2 = ldexp(model[2], k);
+    let c2 = cross(s0, s1);
+    let det = dot(s2, c2);
     let s = select(1.0, -1.0, det < 0.0);
-    return s * mat3x3<f32>(cross(model[1], model[2]), cross(model[2], model[0]), c2);
+    return s * mat3x3<f32>(cross(s1, s2), cross(s2, s0), c2);
 }
 
 // The world-space normal: the normal matrix applied, then normalized.

@@ -23,7 +23,8 @@
 //   - no specular where diff == 0: a light behind the surface puts no highlight on it;
 //   - a zero normal, or the light or camera exactly at the fragment, gives a zero direction,
 //     so the terms that need it vanish and the ambient term remains (never NaN);
-//   - directions are normalized with candela::vector, exact over the whole f32 range.
+//   - directions are normalized with candela::vector, and positions halved before they are
+//     subtracted (exact), so no difference overflows: good over the whole f32 range.
 // A scene that does not use a term leaves it out (see candela::variant):
 //   CANDELA_NO_AMBIENT, CANDELA_NO_DIFFUSE, CANDELA_NO_SPECULAR drop a term;
 //   CANDELA_BLINN_PHONG takes Blinn-Phong's specular term instead of Phong's.
@@ -48,14 +49,14 @@ fn shade(material: Material, light: Light, normal: vec3<f32>, frag_pos: vec3<f32
 // with diff, spec and the arguments as for shade (and the same defs).
 fn direct_light(material: Material, light: Light, normal: vec3<f32>, frag_pos: vec3<f32>, view_pos: vec3<f32>) -> vec3<f32> {
     let norm = normalize_or_zero(normal);
-    let light_dir = normalize_or_zero(light.position - frag_pos);
+    let light_dir = normalize_or_zero(0.5 * light.position - 0.5 * frag_pos);
     let diff = lambert(norm, light_dir);
     var color = vec3<f32>(0.0);
 #ifndef CANDELA_NO_DIFFUSE
     color += light.diffuse * (diff * material.diffuse);
 #endif // CANDELA_NO_DIFFUSE
 #ifndef CANDELA_NO_SPECULAR
-    let view_dir = normalize_or_zero(view_pos - frag_pos);
+    let view_dir = normalize_or_zero(0.5 * view_pos - 0.5 * frag_pos);
     let spec = select(0.0, specular(norm, light_dir, view_dir, material.shininess), diff > 0.0);
     color += light.specular * (spec * material.specular);
 #endif // CANDELA_NO_SPECULAR

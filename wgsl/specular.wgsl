@@ -10,10 +10,10 @@
 //   - cos_angle <= 0 gives 0: pow(0, s) is undefined in WGSL for s <= 0, and drivers differ;
 //   - shininess <= 0 counts as 0: a flat lobe, 1 wherever cos_angle > 0 (a negative exponent
 //     would make the highlight infinite at the lobe's edge);
-//   - cos_angle is clamped to 1 so rounding in the dot product cannot push spec above 1.
+//   - the result is clamped to 1: WGSL lets pow(1, 1e4) come out as exp2(1e4 2^-21) = 1.0033.
 fn specular_power(cos_angle: f32, shininess: f32) -> f32 {
     let x = saturate(cos_angle);
-    return select(0.0, pow(x, max(shininess, 0.0)), x > 0.0);
+    return select(0.0, min(pow(x, max(shininess, 0.0)), 1.0), x > 0.0);
 }
 
 // Phong's specular term: the light mirrored about the normal, compared with the view direction:

@@ -95,7 +95,10 @@ impl Bounded {
     pub fn rounded(value: f64, propagated: f64, ulps: f64) -> Self {
         Self {
             value,
-            error: propagated + ulps * ULP * (value.abs() + propagated) + FLUSH,
+            error: overflow_checked(
+                value,
+                propagated + ulps * ULP * (value.abs() + propagated) + FLUSH,
+            ),
         }
     }
 
@@ -201,7 +204,17 @@ pub fn sum(terms: &[Bounded]) -> Bounded {
     let n = terms.len().saturating_sub(1) as u32;
     Bounded {
         value,
-        error: propagated + gamma(n) * magnitude + FLUSH,
+        error: overflow_checked(value, propagated + gamma(n) * magnitude + FLUSH),
+    }
+}
+
+/// An error bound, or infinity where the computed value could exceed f32's range: WGSL makes an
+/// overflowing result indeterminate.
+fn overflow_checked(value: f64, error: f64) -> f64 {
+    if value.abs() + error > f64::from(f32::MAX) {
+        f64::INFINITY
+    } else {
+        error
     }
 }
 

@@ -1,13 +1,26 @@
 use glam::{Mat3, Vec3};
 
 use super::vector::normalize_zero_bounded;
-use super::{BVec3, sum};
+use super::{BVec3, Bounded, FLUSH, sum};
+use crate::reference::power_of_two_scale;
 
 /// `normal_matrix(M)`, column by column: three cross products, the determinant
 /// `dot(m2, m0 x m1)`, and its sign. Where the determinant's sign is within its error of either
 /// side, the whole matrix may come out negated, and the bound says so.
 pub fn normal_matrix(model: Mat3) -> [BVec3; 3] {
-    let [m0, m1, m2] = [model.x_axis, model.y_axis, model.z_axis].map(BVec3::input);
+    // The power-of-two scaling is exact but for entries it pushes below 2^-126 (flushed).
+    let largest = model
+        .abs()
+        .to_cols_array()
+        .iter()
+        .fold(0.0f32, |m, x| m.max(*x));
+    let scale = power_of_two_scale(f64::from(largest));
+    let [m0, m1, m2] = [model.x_axis, model.y_axis, model.z_axis].map(|c| {
+        BVec3::input(c).map(|x| Bounded {
+            value: x.value * scale,
+            error: x.error * scale + FLUSH,
+        })
+    });
     let columns = [m1.cross(m2), m2.cross(m0), m0.cross(m1)];
     let det = m2.dot(columns[2]);
     let flip = if model.as_dmat3().determinant() < 0.0 {
@@ -19,7 +32,7 @@ pub fn normal_matrix(model: Mat3) -> [BVec3; 3] {
     columns.map(|c| {
         c.map(|x| {
             let extra = if uncertain { 2.0 * x.value.abs() } else { 0.0 };
-            super::Bounded {
+            Bounded {
                 value: flip * x.value,
                 error: x.error + extra,
             }

@@ -94,8 +94,10 @@ pub(crate) fn terms_bounded(
 ) -> [BVec3; 3] {
     let input = |v: [f32; 3]| BVec3::input(Vec3::from(v));
     let norm = normalize_zero_bounded(g.normal);
-    let light_dir = normalize_zero_bounded(g.light_pos - g.frag_pos);
-    let view_dir = normalize_zero_bounded(g.view_pos - g.frag_pos);
+    // Halved before the difference, as the shader does.
+    let half = |v: BVec3| v.map(|x| x * 0.5);
+    let light_dir = normalize_zero_bounded(half(g.light_pos) - half(g.frag_pos));
+    let view_dir = normalize_zero_bounded(half(g.view_pos) - half(g.frag_pos));
     let cosine = norm.dot(light_dir);
     let diff = lambert_bounded(norm, light_dir);
     let lobe = || {

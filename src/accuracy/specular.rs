@@ -4,7 +4,7 @@ use super::vector::normalize_zero_bounded;
 use super::{BVec3, Bounded, U, ULP};
 use crate::reference;
 
-/// `specular_power(cos_angle, shininess) = pow(saturate(x), max(s, 0))`, 0 where x <= 0.
+/// `specular_power(cos_angle, shininess) = min(pow(saturate(x), max(s, 0)), 1)`, 0 where x <= 0.
 ///
 /// The base's error goes through exactly (x^s is monotone on [0, 1]). pow's own error, from
 /// `exp2(s log2 x)` with P = s log2 x <= 0 and r = 2^P:
@@ -35,6 +35,7 @@ pub(crate) fn specular_power_bounded(cos_angle: Bounded, shininess: f32) -> Boun
         // Second-order terms of 2^(P + dP) = 2^P (1 + ln 2 dP + ...).
         1.01 * (first + second)
     };
+    // The final min(., 1) is 1-Lipschitz and the exact value is at most 1: no further error.
     Bounded::exact(value).with_error(propagated + own + super::FLUSH)
 }
 

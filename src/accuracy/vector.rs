@@ -53,7 +53,8 @@ pub(crate) fn normalize_bounded(v: BVec3, fallback: DVec3) -> BVec3 {
     let own = gamma(3) / 2.0 + 2.0 * ULP + U;
     BVec3(std::array::from_fn(|i| {
         let c = value[i];
-        Bounded::exact(c).with_error(direction + own * (c.abs() + direction) + FLUSH)
+        // A flushed scaled component, times inverseSqrt(.) <= 2, loses up to 2^-125.
+        Bounded::exact(c).with_error(direction + own * (c.abs() + direction) + 2.0 * FLUSH)
     }))
 }
 

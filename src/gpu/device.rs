@@ -14,7 +14,10 @@ pub struct Gpu {
     pub(crate) device: wgpu::Device,
     pub(crate) queue: wgpu::Queue,
     pub(crate) shaders: Mutex<Shaders>,
+    /// A device loss: permanent.
     lost: std::sync::Arc<Mutex<Option<String>>>,
+    /// The first error raised outside an error scope since the last check: reported once.
+    uncaptured: std::sync::Arc<Mutex<Option<String>>>,
 }
 
 impl Gpu {
@@ -58,9 +61,10 @@ impl Gpu {
         });
         // Errors outside an error scope (scopes are per thread) would panic by default; keep the
         // first one so the next call returns it.
-        let uncaptured = lost.clone();
+        let uncaptured = std::sync::Arc::new(Mutex::new(None));
+        let slot = uncaptured.clone();
         device.on_uncaptured_error(std::sync::Arc::new(move |error: wgpu::Error| {
-            if let Ok(mut slot) = uncaptured.lock() {
+            if let Ok(mut slot) = slot.lock() {
                 slot.get_or_insert_with(|| format!("uncaptured GPU error: {error}"));
             }
         }));
@@ -70,6 +74,7 @@ impl Gpu {
             queue,
             shaders: Mutex::new(Shaders::new()?),
             lost,
+            uncaptured,
         })
     }
 
@@ -108,9 +113,12 @@ impl Gpu {
             .add_module(file_path, source)
     }
 
-    /// A device loss or an uncaptured error since the device was opened, as an `Err`.
+    /// A device loss (for good) or an uncaptured error since the last check (once), as an `Err`.
     pub(crate) fn check_lost(&self) -> Result<(), Error> {
-        match self.lost.lock().ok().and_then(|slot| slot.clone()) {
+        if let Some(message) = self.lost.lock().ok().and_then(|slot| slot.clone()) {
+            return Err(Error::Gpu(message));
+        }
+        match self.uncaptured.lock().ok().and_then(|mut slot| slot.take()) {
             Some(message) => Err(Error::Gpu(message)),
             None => Ok(()),
         }

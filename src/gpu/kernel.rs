@@ -167,6 +167,12 @@ impl Call {
     /// The generated compute shader: each invocation reads one element's arguments, calls the
     /// function, and writes its result.
     pub fn kernel_source(&self) -> Result<String, Error> {
+        if self.input_floats() == 0 {
+            return Err(Error::Input(format!(
+                "{} takes no arguments: a kernel runs once per input element, so it needs at least one",
+                self.function
+            )));
+        }
         let mut paths = vec![self.function.as_str()];
         self.args.iter().for_each(|a| a.paths(&mut paths));
         let aliases = Aliases::new(&paths)?;

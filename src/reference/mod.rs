@@ -29,4 +29,5 @@ pub use surface::{height_field_normal, parametric_normal, ripple, ripple_normal,
 pub use uber::{
     UBER_AMBIENT, UBER_BLINN_PHONG, UBER_DIFFUSE, UBER_SPECULAR, shade_uber, uber_material,
 };
+pub(crate) use vector::power_of_two_scale;
 pub use vector::{MIN_NORMAL, frexp_scale, normalize_or, normalize_or_zero};

@@ -11,14 +11,18 @@ fn max_abs(v: DVec3) -> f64 {
 /// `v * 2^k`, with the power of two that brings `max_i |v_i|` into [0.5, 1), k clamped to
 /// [-126, 126]; `v` itself where `max_i |v_i| < 2^-126`. Twin of `candela::vector::frexp_scale`.
 pub fn frexp_scale(v: DVec3) -> DVec3 {
-    let m = max_abs(v);
-    if m < MIN_NORMAL {
-        return v;
+    v * power_of_two_scale(max_abs(v))
+}
+
+/// `2^k` with `k = clamp(-e, -126, 126)` for `largest = f 2^e`, f in [0.5, 1); 1 where
+/// `largest < 2^-126`: the scaling of `frexp_scale` and `normal_matrix`.
+pub(crate) fn power_of_two_scale(largest: f64) -> f64 {
+    if largest < MIN_NORMAL {
+        return 1.0;
     }
-    // m = f 2^e with f in [0.5, 1), read off the f64 exponent field (m is normal here).
-    let e = ((m.to_bits() >> 52) & 0x7ff) as i32 - 1022;
-    let k = (-e).clamp(-126, 126);
-    v * 2f64.powi(k)
+    // The exponent read off the f64 bits (largest is normal here).
+    let e = ((largest.to_bits() >> 52) & 0x7ff) as i32 - 1022;
+    2f64.powi((-e).clamp(-126, 126))
 }
 
 /// `v / |v|`, or `fallback` where `max_i |v_i| < 2^-126`. Twin of `candela::vector::normalize_or`.
