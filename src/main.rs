@@ -45,6 +45,10 @@ enum Command {
         /// Seed of the random inputs.
         #[arg(long, default_value_t = 1)]
         seed: u64,
+        /// Also write the accuracy contract with this adapter's results to this markdown file
+        /// (docs/accuracy.md), keeping other adapters' sections.
+        #[arg(long, value_name = "FILE")]
+        write: Option<std::path::PathBuf>,
     },
 }
 
@@ -56,7 +60,11 @@ fn main() -> ExitCode {
             Ok(true)
         }
         Command::Compose { file, defs } => compose(&file, &defs),
-        Command::Verify { samples, seed } => verify(samples, seed),
+        Command::Verify {
+            samples,
+            seed,
+            write,
+        } => verify(samples, seed, write.as_deref()),
         Command::Variants { pipeline } => variants(pipeline.as_deref()),
     };
     match result {
@@ -138,43 +146,53 @@ fn compose(file: &std::path::Path, defs: &[String]) -> Result<bool, candela::Err
     Ok(true)
 }
 
-fn verify(samples: usize, seed: u64) -> Result<bool, candela::Error> {
+fn verify(
+    samples: usize,
+    seed: u64,
+    write: Option<&std::path::Path>,
+) -> Result<bool, candela::Error> {
+    use candela::verify::{self, contract};
     let gpu = candela::gpu::Gpu::new()?;
     let adapter = gpu.describe();
     out!("adapter: {adapter}");
-    out!("samples per function: {samples} random + edge cases, seed {seed}\n");
-    out!(
-        "| function | samples | edge cases | max error | max bound | worst error/bound | unresolved | result |"
-    );
-    out!("|---|---:|---:|---:|---:|---:|---:|---|");
+    out!("samples per function: {samples} random + edge and stress cases, seed {seed}\n");
+    out!("{}", contract::TABLE_HEADER);
     let start = Instant::now();
-    let mut all_passed = true;
-    for (i, case) in candela::verify::cases().iter().enumerate() {
-        let report = candela::verify::run_case(&gpu, case, samples, seed.wrapping_add(i as u64))?;
-        all_passed &= report.passed();
-        out!(
-            "| `{}` | {} | {} | {:.2e} | {:.2e} | {:.3} | {} | {} |",
-            report.function,
-            report.samples,
-            report.edge_cases,
-            report.max_error,
-            report.max_bound,
-            report.worst_ratio,
-            report.unresolved,
-            if report.passed() {
-                "pass".to_string()
-            } else {
-                format!("FAIL ({} of them)", report.failures)
-            }
-        );
+    let cases = verify::cases();
+    let mut reports = Vec::new();
+    for (i, case) in cases.iter().enumerate() {
+        let report = verify::run_case(&gpu, case, samples, seed.wrapping_add(i as u64))?;
+        out!("{}", report.table_row());
         if let Some(failure) = &report.first_failure {
             out!("|  first failure: {failure} ||||||||");
         }
+        reports.push(report);
     }
+    let all_passed = reports.iter().all(|r| r.passed());
     out!(
         "\n{} in {:.1} s on {adapter}",
         if all_passed { "all passed" } else { "FAILED" },
         start.elapsed().as_secs_f64()
     );
+    if let Some(path) = write {
+        let shown = path.display().to_string();
+        let existing = match std::fs::read_to_string(path) {
+            Ok(text) => text,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => String::new(),
+            Err(source) => {
+                return Err(candela::Error::Io {
+                    path: shown,
+                    source,
+                });
+            }
+        };
+        let section = contract::section(&adapter, samples, seed, &reports);
+        let document = contract::document(&cases, &existing, &adapter, &section);
+        std::fs::write(path, document).map_err(|source| candela::Error::Io {
+            path: shown.clone(),
+            source,
+        })?;
+        out!("wrote {shown}");
+    }
     Ok(all_passed)
 }

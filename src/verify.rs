@@ -6,6 +6,7 @@
 //! bound (a shader cannot test for NaN itself; lavapipe folds `x != x` to false).
 
 mod cases;
+pub mod contract;
 mod sample;
 
 use rand::SeedableRng;
@@ -104,6 +105,8 @@ pub struct Case {
     pub sample: fn(&mut StdRng) -> Vec<f32>,
     /// Hand-picked elements: degenerate, extreme and textbook inputs.
     pub edges: fn() -> Vec<Vec<f32>>,
+    /// Stress elements: adversarial sets built from the degenerate cases of each argument.
+    pub stress: fn() -> Vec<Vec<f32>>,
     /// Compares one element's result with the twin: (arguments, GPU result).
     pub check: fn(&[f32], &[f32]) -> Measure,
 }
@@ -122,7 +125,7 @@ pub struct Report {
     pub function: String,
     /// Random samples checked.
     pub samples: usize,
-    /// Hand-picked edge cases checked.
+    /// Hand-picked edge cases and stress inputs checked.
     pub edge_cases: usize,
     /// The largest `|gpu - twin|` over the random samples (edge cases include points where
     /// nothing is promised, such as ripple phases beyond f32's reach).
@@ -158,7 +161,12 @@ impl Report {
 pub fn run_case(gpu: &Gpu, case: &Case, samples: usize, seed: u64) -> Result<Report, Error> {
     let mut rng = StdRng::seed_from_u64(seed);
     let floats = case.call.input_floats();
-    let edges = (case.edges)();
+    // The contract is about finite inputs: stress sets built by arithmetic may overflow.
+    let edges: Vec<Vec<f32>> = (case.edges)()
+        .into_iter()
+        .chain((case.stress)())
+        .filter(|e| e.iter().all(|x| x.is_finite()))
+        .collect();
     let mut inputs = Vec::with_capacity((samples + edges.len()) * floats);
     for edge in &edges {
         if edge.len() != floats {

@@ -5,6 +5,7 @@
 // The lecture uses ambientStrength = 0.1; the result is then multiplied by the object's colour.
 //   strength:    the ambient factor (ambientStrength)
 //   light_color: the light's colour
+// One correctly rounded product per channel; products beyond f32's range (3.4e38) overflow.
 fn ambient(strength: f32, light_color: vec3<f32>) -> vec3<f32> {
     return strength * light_color;
 }

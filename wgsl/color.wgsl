@@ -6,6 +6,7 @@
 // green light (0, 1, 0) gives (0, 0.5, 0).
 //   light:   the light's colour (intensity per channel)
 //   surface: the fraction of each channel the surface reflects
+// One correctly rounded product per channel; products beyond f32's range (3.4e38) overflow.
 fn reflected(light: vec3<f32>, surface: vec3<f32>) -> vec3<f32> {
     return light * surface;
 }

@@ -5,6 +5,10 @@ use rand::Rng;
 use rand::rngs::StdRng;
 
 use super::sample::{
+    STRESS_SCALES, STRESS_SHININESS, STRESS_TIMES, stress_directions, stress_matrices,
+    stress_pairs, stress_ripple_points, stress_vectors,
+};
+use super::sample::{
     color, log_uniform, model_matrix, point, push_mat, push3, shininess, uniform, unit,
 };
 use super::{Case, Measure};
@@ -87,6 +91,7 @@ pub fn cases() -> Vec<Case> {
                     vec![0.5, 0.25, -1.0],
                 ]
             },
+            stress: stress_one_vector,
             check: |a, g| {
                 three(
                     g,
@@ -109,6 +114,7 @@ pub fn cases() -> Vec<Case> {
                     vec![3e38, 3e38, 3e38, 0.0, 0.0, 1.0],
                 ]
             },
+            stress: stress_normalize_or,
             check: |a, g| {
                 three(
                     g,
@@ -123,6 +129,7 @@ pub fn cases() -> Vec<Case> {
             rule: NORMALIZE,
             sample: |rng| wide_vector(rng).to_array().to_vec(),
             edges: || vec![vec![0.0; 3], vec![-1e-39, 0.0, 0.0], vec![0.0, 5e37, 0.0]],
+            stress: stress_one_vector,
             check: |a, g| {
                 three(
                     g,
@@ -149,6 +156,7 @@ pub fn cases() -> Vec<Case> {
                     flat(&[&[0.33, 0.42, 0.18], &coral]),
                 ]
             },
+            stress: stress_two_colors,
             check: |a, g| {
                 three(
                     g,
@@ -163,6 +171,7 @@ pub fn cases() -> Vec<Case> {
             rule: "* correctly rounded",
             sample: |rng| flat(&[&[uniform(rng, 0.0, 1.0)], &color(rng, -1.0, 2.0).to_array()]),
             edges: || vec![vec![0.1, 1.0, 1.0, 1.0], vec![0.0, 1.0, 0.5, 0.31]],
+            stress: stress_ambient,
             check: |a, g| {
                 three(
                     g,
@@ -184,6 +193,7 @@ pub fn cases() -> Vec<Case> {
                     vec![0.0, 0.0, 1.0, 0.0, 0.6, 0.8],
                 ]
             },
+            stress: stress_lambert,
             check: |a, g| {
                 one(
                     g,
@@ -217,6 +227,7 @@ pub fn cases() -> Vec<Case> {
                     vec![0.999, 1e-4],
                 ]
             },
+            stress: stress_specular_power,
             check: |a, g| {
                 one(
                     g,
@@ -231,6 +242,7 @@ pub fn cases() -> Vec<Case> {
             rule: "reflect and dot by their formulas (γ(3)), then pow's rule",
             sample: |rng| phong_sample(rng, false),
             edges: specular_edges,
+            stress: stress_specular,
             check: |a, g| {
                 one(
                     g,
@@ -249,6 +261,7 @@ pub fn cases() -> Vec<Case> {
             rule: "half vector by normalize's rule, dot γ(3), then pow's rule",
             sample: |rng| phong_sample(rng, true),
             edges: specular_edges,
+            stress: stress_specular,
             check: |a, g| {
                 one(
                     g,
@@ -263,6 +276,7 @@ pub fn cases() -> Vec<Case> {
             rule: "as for phong",
             sample: |rng| phong_sample(rng, false),
             edges: specular_edges,
+            stress: stress_specular,
             check: |a, g| {
                 one(
                     g,
@@ -296,6 +310,7 @@ pub fn cases() -> Vec<Case> {
                     diag(1e-19, 1e-19, 1e-19),
                 ]
             },
+            stress: stress_normal_matrix,
             check: |a, g| {
                 let twin = reference::normal_matrix(m3(a, 0).as_dmat3()).to_cols_array();
                 let bound = accuracy::normal_matrix(m3(a, 0));
@@ -326,6 +341,7 @@ pub fn cases() -> Vec<Case> {
                     flat(&[&Mat3::IDENTITY.to_cols_array(), &[0.0, 0.0, 0.0]]),
                 ]
             },
+            stress: stress_transform_normal,
             check: |a, g| {
                 three(
                     g,
@@ -361,6 +377,7 @@ pub fn cases() -> Vec<Case> {
                     flat(&[&flat_sheet, &id, &[1.0, 0.0, 0.0]]),
                 ]
             },
+            stress: stress_world_normal,
             check: |a, g| {
                 let twin =
                     reference::world_normal(m3(a, 0).as_dmat3(), m3(a, 9).as_dmat3(), d3(a, 18));
@@ -384,6 +401,7 @@ pub fn cases() -> Vec<Case> {
             rule: "normalize's rule thrice, Lambert, Phong, sum of 3 terms γ(2) in any order",
             sample: shade_sample,
             edges: shade_edges,
+            stress: stress_shade,
             check: |a, g| {
                 let (material, light) = (material_at(a, 0), light_at(a, 10));
                 three(
@@ -409,6 +427,7 @@ pub fn cases() -> Vec<Case> {
             rule: "as for shade, without the ambient term",
             sample: shade_sample,
             edges: shade_edges,
+            stress: stress_shade,
             check: |a, g| {
                 let (material, light) = (material_at(a, 0), light_at(a, 10));
                 three(
@@ -448,6 +467,7 @@ pub fn cases() -> Vec<Case> {
                     .map(|s| lit_args(s, &camera_at(glam::Vec3::from_slice(&s[28..31]))))
                     .collect()
             },
+            stress: stress_lit,
             check: |a, g| {
                 let (material, light) = (material_at(a, 0), light_at(a, 10));
                 let camera = camera_from(a, 22);
@@ -492,6 +512,7 @@ pub fn cases() -> Vec<Case> {
                     vec![-2.5e4],
                 ]
             },
+            stress: stress_wrap_angle,
             check: |a, g| {
                 let bound = accuracy::wrap_angle(a[0]);
                 let twin = reference::wrap_angle(f64::from(a[0]));
@@ -512,6 +533,7 @@ pub fn cases() -> Vec<Case> {
             rule: "r = dot(q, q/|q|), wrap_angle, sin/cos 2^-11 absolute on [-pi, pi], angle addition",
             sample: |rng| ripple_sample(rng),
             edges: ripple_edges,
+            stress: stress_ripple,
             check: |a, g| {
                 three(
                     g,
@@ -526,6 +548,7 @@ pub fn cases() -> Vec<Case> {
             rule: "sinc series (truncation) or sin/r (2^-11 / r, 2.5 ULP), gradient, normalize's rule",
             sample: |rng| ripple_sample(rng),
             edges: ripple_edges,
+            stress: stress_ripple,
             check: |a, g| {
                 three(
                     g,
@@ -547,6 +570,7 @@ pub fn cases() -> Vec<Case> {
                     vec![1.0, 0.0],
                 ]
             },
+            stress: stress_slopes,
             check: |a, g| {
                 three(
                     g,
@@ -569,6 +593,7 @@ pub fn cases() -> Vec<Case> {
                     vec![1e-30, 0.0, 0.0, 0.0, 1e-30, 0.0],
                 ]
             },
+            stress: stress_tangents,
             check: |a, g| {
                 three(
                     g,
@@ -596,6 +621,7 @@ pub fn cases() -> Vec<Case> {
                     .flat_map(|s| [0u32, 7, 15, 12].map(|f| flat(&[&s, &[f32::from_bits(f)]])))
                     .collect()
             },
+            stress: stress_uber,
             check: |a, g| {
                 let (material, light) = (material_at(a, 0), light_at(a, 10));
                 let flags = a[31].to_bits();
@@ -821,4 +847,237 @@ fn ripple_edges() -> Vec<Vec<f32>> {
         at(1e20, -1e20),
         at(3e38, 3e38),
     ]
+}
+
+// Stress inputs: degenerate, extreme and adversarial, per function (issue list: zero and near-zero
+// vectors, parallel, antiparallel and grazing pairs, coordinates 1e-20 to 1e20, shininess 0 to
+// 1e4, negative light colours, singular, mirrored and anisotropic matrices, uniform scales 1e-19
+// to 1e19, the ripple at r = 0 and times to 1e7 s).
+
+fn stress_one_vector() -> Vec<Vec<f32>> {
+    stress_vectors()
+        .iter()
+        .map(|v| v.to_array().to_vec())
+        .collect()
+}
+
+fn stress_normalize_or() -> Vec<Vec<f32>> {
+    stress_vectors()
+        .iter()
+        .map(|v| flat(&[&v.to_array(), &[0.0, 0.0, 1.0]]))
+        .collect()
+}
+
+fn stress_two_colors() -> Vec<Vec<f32>> {
+    let surfaces = [[1.0, 0.5, 0.31], [0.0; 3], [1.0; 3]];
+    let lights = [[-1.0, 0.5, -0.2], [1e20, -1e20, 1e-20], [1e-40, 0.0, 3e38]];
+    // Surfaces reflect at most all of the light: the products stay within f32's range.
+    lights
+        .iter()
+        .flat_map(|l| surfaces.iter().map(move |s| flat(&[l, s])))
+        .collect()
+}
+
+fn stress_ambient() -> Vec<Vec<f32>> {
+    // Strengths and colours whose products stay within f32's range (beyond it any product
+    // overflows).
+    let colors = [[-1.0, 0.5, -0.2], [1.0, 1.0, 1.0], [1e-20, -1e-20, 0.0]];
+    STRESS_SCALES
+        .iter()
+        .flat_map(|&s| {
+            colors
+                .iter()
+                .flat_map(move |c| [flat(&[&[s], c]), flat(&[&[-s], c])])
+        })
+        .collect()
+}
+
+fn stress_lambert() -> Vec<Vec<f32>> {
+    let mut out: Vec<Vec<f32>> = stress_pairs()
+        .iter()
+        .map(|(n, l)| flat(&[&n.to_array(), &l.to_array()]))
+        .collect();
+    out.push(vec![0.0; 6]);
+    out
+}
+
+fn stress_specular_power() -> Vec<Vec<f32>> {
+    let bases = [
+        -1.0f32,
+        -1e-7,
+        0.0,
+        1e-30,
+        1e-7,
+        0.5,
+        1.0 - 1e-7,
+        1.0,
+        1.000_001,
+    ];
+    bases
+        .iter()
+        .flat_map(|&b| STRESS_SHININESS.map(|s| vec![b, s]))
+        .collect()
+}
+
+fn stress_specular() -> Vec<Vec<f32>> {
+    let mut out = Vec::new();
+    for (n, l) in stress_pairs() {
+        let n64 = n.as_dvec3();
+        let l64 = l.as_dvec3();
+        let mirror = (-l64 + 2.0 * n64.dot(l64) * n64).as_vec3();
+        // The mirror direction, the normal, the light itself and its opposite (l = -v).
+        for v in [mirror, n, l, -l] {
+            for s in STRESS_SHININESS {
+                out.push(flat(&[&n.to_array(), &l.to_array(), &v.to_array(), &[s]]));
+            }
+        }
+    }
+    out
+}
+
+fn stress_normal_matrix() -> Vec<Vec<f32>> {
+    stress_matrices()
+        .iter()
+        .map(|m| m.to_cols_array().to_vec())
+        .collect()
+}
+
+fn stress_transform_normal() -> Vec<Vec<f32>> {
+    let mut out = Vec::new();
+    for m in stress_matrices() {
+        let n = reference::normal_matrix(m.as_dmat3()).as_mat3();
+        for d in stress_directions() {
+            out.push(flat(&[&n.to_cols_array(), &d.to_array()]));
+        }
+    }
+    out
+}
+
+fn stress_world_normal() -> Vec<Vec<f32>> {
+    let mut out = Vec::new();
+    for m in stress_matrices() {
+        for d in stress_directions() {
+            out.push(flat(&[
+                &m.to_cols_array(),
+                &Mat3::IDENTITY.to_cols_array(),
+                &d.to_array(),
+            ]));
+        }
+    }
+    out
+}
+
+/// Scenes at every scale from 1e-20 to 1e20: the light and camera in front, the light at the
+/// fragment, the camera at the fragment, the light opposite the viewer (l = -v), the light behind;
+/// normals of zero, tiny and huge length; every stress shininess; negative light colours.
+fn stress_shade() -> Vec<Vec<f32>> {
+    let mut out = Vec::new();
+    let dirs = [Vec3::new(0.0, 0.6, 0.8), Vec3::new(0.0, -0.6, 0.8)];
+    for scale in [1e-20f32, 1e-10, 1.0, 1e10, 1e20] {
+        let frag = Vec3::new(0.3, -0.2, 0.1) * scale;
+        let configurations = [
+            (frag + dirs[0] * scale, frag + dirs[1] * scale * 2.0),
+            (frag, frag + dirs[1] * scale),
+            (frag + dirs[0] * scale, frag),
+            (frag + dirs[0] * scale, frag - dirs[0] * scale),
+            (frag - dirs[0] * scale, frag + dirs[1] * scale),
+        ];
+        for (i, (light_pos, eye)) in configurations.into_iter().enumerate() {
+            for normal in [
+                Vec3::Z,
+                Vec3::ZERO,
+                Vec3::Z * 1e-30,
+                Vec3::new(0.0, 1.0, 2.0) * 1e30,
+            ] {
+                for (k, shine) in STRESS_SHININESS.into_iter().enumerate() {
+                    let m = Material::new(
+                        Vec3::new(1.0, 0.5, 0.31),
+                        Vec3::new(1.0, 0.5, 0.31),
+                        Vec3::splat(0.5),
+                        shine,
+                    );
+                    let sign = if (i + k) % 2 == 0 { 1.0 } else { -1.0 };
+                    let l = Light::new(
+                        light_pos,
+                        Vec3::splat(0.2 * sign),
+                        Vec3::new(0.5, -0.5, 0.5) * sign,
+                        Vec3::ONE,
+                    );
+                    out.push(shade_args(&m, &l, normal, frag, eye));
+                }
+            }
+        }
+    }
+    out
+}
+
+fn stress_lit() -> Vec<Vec<f32>> {
+    stress_shade()
+        .iter()
+        .map(|s| lit_args(s, &camera_at(glam::Vec3::from_slice(&s[28..31]))))
+        .collect()
+}
+
+fn stress_uber() -> Vec<Vec<f32>> {
+    stress_shade()
+        .into_iter()
+        .enumerate()
+        .map(|(i, s)| flat(&[&s, &[f32::from_bits((i % 16) as u32)]]))
+        .collect()
+}
+
+fn stress_wrap_angle() -> Vec<Vec<f32>> {
+    use std::f32::consts::PI;
+    let xs = [
+        0.0f32,
+        1e-30,
+        PI,
+        2.0 * PI,
+        3.0 * PI,
+        1e3,
+        1e5,
+        1e7,
+        1e10,
+        3e38,
+    ];
+    xs.iter().flat_map(|&x| [vec![x], vec![-x]]).collect()
+}
+
+fn stress_ripple() -> Vec<Vec<f32>> {
+    let mut out = Vec::new();
+    for p in stress_ripple_points() {
+        for t in STRESS_TIMES {
+            let phase = crate::phase(t);
+            out.push(vec![p.x, p.y, phase.x, phase.y]);
+        }
+    }
+    out
+}
+
+fn stress_slopes() -> Vec<Vec<f32>> {
+    let mut out = Vec::new();
+    for &a in &STRESS_SCALES {
+        for &b in &STRESS_SCALES {
+            out.push(vec![a, -b]);
+        }
+    }
+    out
+}
+
+fn stress_tangents() -> Vec<Vec<f32>> {
+    let mut out = Vec::new();
+    let vectors = stress_vectors();
+    for (i, du) in vectors.iter().enumerate() {
+        // Perpendicular, parallel and nearly parallel partners at other scales.
+        let other = vectors[(i * 7 + 3) % vectors.len()];
+        for dv in [
+            du.any_orthonormal_vector() * other.length().max(1e-30),
+            *du * 3.0,
+            *du + du.any_orthonormal_vector() * du.length() * 1e-6,
+            other,
+        ] {
+            out.push(flat(&[&du.to_array(), &dv.to_array()]));
+        }
+    }
+    out
 }

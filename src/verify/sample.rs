@@ -87,3 +87,119 @@ pub fn push3(out: &mut Vec<f32>, v: Vec3) {
 pub fn push_mat(out: &mut Vec<f32>, m: Mat3) {
     out.extend_from_slice(&m.to_cols_array());
 }
+
+/// Magnitudes of the stress inputs: zero, subnormal, the smallest normal, and 1e-20 to 1e20.
+pub const STRESS_SCALES: [f32; 11] = [
+    0.0,
+    1e-40,
+    f32::MIN_POSITIVE,
+    1e-20,
+    1e-10,
+    1e-5,
+    1.0,
+    1e5,
+    1e10,
+    1e20,
+    3e38,
+];
+
+/// The shininess values of the stress inputs: 0, tiny, the lecture's and huge, and below 0.
+pub const STRESS_SHININESS: [f32; 8] = [0.0, 1e-4, 1.0, 10.0, 32.0, 128.0, 1e4, -1.0];
+
+/// Directions for stress inputs: the axes both ways, a diagonal, and two unit vectors.
+pub fn stress_directions() -> Vec<Vec3> {
+    let mut out = vec![
+        Vec3::X,
+        -Vec3::X,
+        Vec3::Y,
+        -Vec3::Y,
+        Vec3::Z,
+        -Vec3::Z,
+        Vec3::ONE.normalize(),
+    ];
+    out.push(Vec3::new(0.0, 0.6, 0.8));
+    out.push(Vec3::new(-0.48, 0.6, -0.64));
+    out
+}
+
+/// Vectors of every stress scale in every stress direction, plus mixed magnitudes.
+pub fn stress_vectors() -> Vec<Vec3> {
+    let mut out = Vec::new();
+    for d in stress_directions() {
+        for s in STRESS_SCALES {
+            out.push(d * s);
+        }
+    }
+    out.push(Vec3::new(1e20, 1e-20, 1.0));
+    out.push(Vec3::new(-3e38, 1e-40, 0.0));
+    out.push(Vec3::new(1e-40, -1e-40, 1e-40));
+    out
+}
+
+/// Pairs (n, l) that are parallel, antiparallel, perpendicular, grazing from either side (by
+/// 1e-3 and 1e-7 rad) and behind.
+pub fn stress_pairs() -> Vec<(Vec3, Vec3)> {
+    let mut out = Vec::new();
+    for n in stress_directions() {
+        let t = n.any_orthonormal_vector();
+        out.push((n, n));
+        out.push((n, -n));
+        out.push((n, t));
+        for eps in [1e-3f32, 1e-7, -1e-3, -1e-7] {
+            out.push((n, (t + eps * n).normalize()));
+        }
+        out.push((n, (-n + 0.3 * t).normalize()));
+    }
+    out
+}
+
+/// Model matrices: singular (a zero scale on each axis, rank 1, zero), mirrored, anisotropy up to
+/// 1e6, and uniform scales from 1e-19 to 1e19, each under two rotations.
+pub fn stress_matrices() -> Vec<Mat3> {
+    let rotations = [
+        DMat3::IDENTITY,
+        DMat3::from_axis_angle(DVec3::new(1.0, 2.0, 3.0).normalize(), 0.9),
+    ];
+    let mut diagonals = vec![
+        DVec3::new(0.0, 1.0, 1.0),
+        DVec3::new(1.0, 0.0, 1.0),
+        DVec3::new(1.0, 1.0, 0.0),
+        DVec3::new(1.0, 0.0, 0.0),
+        DVec3::ZERO,
+        DVec3::new(-1.0, 1.0, 1.0),
+        DVec3::new(-1.0, -1.0, -1.0),
+        DVec3::new(1.0, 1e-2, 1e-4),
+        DVec3::new(1.0, 1e-3, 1e-6),
+        DVec3::new(-1.0, 1e-3, 1e-6),
+        DVec3::new(1e3, 1.0, 1e-3),
+    ];
+    for e in [-19, -15, -13, -10, -5, 0, 5, 10, 12, 13, 15, 19] {
+        diagonals.push(DVec3::splat(10f64.powi(e)));
+        diagonals.push(DVec3::new(-1.0, 1.0, 1.0) * 10f64.powi(e));
+    }
+    let mut out = Vec::new();
+    for r in rotations {
+        for d in &diagonals {
+            out.push((r * DMat3::from_diagonal(*d) * r.transpose()).as_mat3());
+        }
+    }
+    out
+}
+
+/// Grid points at radii 0, 1e-40, 1e-30, 1e-20, 1e-10, around the series switch at 0.1, on the
+/// lecture's grid, and far out, in two directions.
+pub fn stress_ripple_points() -> Vec<glam::Vec2> {
+    let radii = [
+        0.0f32, 1e-40, 1e-30, 1e-20, 1e-10, 1e-3, 0.099_999, 0.1, 0.100_001, 1.0, 3.3, 5.0, 1e3,
+        1e6, 1e20,
+    ];
+    let mut out = Vec::new();
+    for r in radii {
+        out.push(glam::Vec2::new(r, 0.0));
+        out.push(glam::Vec2::new(-0.6 * r, 0.8 * r));
+    }
+    out
+}
+
+/// Times for the ripple's phase, out to 1e7 s.
+pub const STRESS_TIMES: [f64; 7] = [0.0, 0.3, 1.0, 1e3, 1e5, 1e6, 1e7];
