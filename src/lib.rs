@@ -45,6 +45,7 @@ pub mod materials;
 mod modules;
 pub mod pipelines;
 pub mod reference;
+pub mod render;
 pub mod scene;
 pub mod stages;
 pub mod variant;

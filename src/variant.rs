@@ -275,6 +275,24 @@ impl Variant {
         }
     }
 
+    /// The flags of `candela::uber::shade_uber` that switch on this variant's terms.
+    pub fn uber_flags(&self) -> u32 {
+        use crate::reference::{UBER_AMBIENT, UBER_BLINN_PHONG, UBER_DIFFUSE, UBER_SPECULAR};
+        let mut flags = 0;
+        if self.ambient {
+            flags |= UBER_AMBIENT;
+        }
+        if self.diffuse {
+            flags |= UBER_DIFFUSE;
+        }
+        match self.specular {
+            Some(SpecularModel::Phong) => flags |= UBER_SPECULAR,
+            Some(SpecularModel::BlinnPhong) => flags |= UBER_SPECULAR | UBER_BLINN_PHONG,
+            None => {}
+        }
+        flags
+    }
+
     /// A name such as `lit.ambient+diffuse+phong.fragment.cofactor`, unique per pipeline.
     pub fn name(&self, pipeline: Pipeline) -> String {
         let v = self.canonical(pipeline);

@@ -1,0 +1,11 @@
+//! Drawing the lecture's scenes with the pipeline shaders: meshes, an orbit camera, the scenes
+//! themselves, a renderer for windows and offscreen targets, and a CPU probe that says what
+//! colour a pixel must have.
+
+pub mod camera;
+pub mod mesh;
+pub mod probe;
+mod renderer;
+pub mod scenes;
+
+pub use renderer::{DEPTH_FORMAT, Image, OFFSCREEN_FORMAT, Renderer, render};

@@ -1,0 +1,406 @@
+//! The lecture's scenes, as data a [`super::Renderer`] draws and the tests probe.
+
+use glam::{DVec3, Mat4, Vec2, Vec3};
+
+use super::camera::OrbitCamera;
+use crate::variant::{NormalTransform, Pipeline, SceneData, Shading, SpecularModel, Variant};
+use crate::{Light, Material, materials, stages};
+
+/// Which mesh an object draws (the renderer keeps one GPU copy of each).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum MeshKind {
+    /// The lecture's 36-vertex cube.
+    Cube,
+    /// A UV sphere with this many rings and segments.
+    Sphere(u32, u32),
+    /// The lecture's n x n grid over [-5, 5]^2, for the surface pipeline.
+    Grid(u32),
+}
+
+impl MeshKind {
+    /// The mesh itself.
+    pub fn build(self) -> super::mesh::Mesh {
+        match self {
+            MeshKind::Cube => super::mesh::cube(),
+            MeshKind::Sphere(r, s) => super::mesh::sphere(r, s),
+            MeshKind::Grid(n) => super::mesh::grid(n),
+        }
+    }
+}
+
+/// One drawn object.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Object {
+    /// Its mesh.
+    pub mesh: MeshKind,
+    /// Its pipeline shader.
+    pub pipeline: Pipeline,
+    /// What its shader computes.
+    pub variant: Variant,
+    /// Its material.
+    pub material: Material,
+    /// Its model matrix.
+    pub model: Mat4,
+    /// A label for the viewer's overlay.
+    pub label: Option<String>,
+}
+
+/// A frame's worth of scene: camera, light, objects, background, and the wave's phase.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    /// The camera.
+    pub camera: OrbitCamera,
+    /// The one light.
+    pub light: Light,
+    /// What is drawn.
+    pub objects: Vec<Object>,
+    /// The clear colour, linear RGBA.
+    pub clear: [f64; 4],
+    /// The surface's phase `(cos 2t, sin 2t)`.
+    pub phase: Vec2,
+}
+
+/// The lecture's background, `glClearColor(0.1, 0.1, 0.1, 1.0)`.
+pub const CLEAR: [f64; 4] = [0.1, 0.1, 0.1, 1.0];
+
+fn lamp(position: Vec3) -> Object {
+    Object {
+        mesh: MeshKind::Cube,
+        pipeline: Pipeline::Lamp,
+        variant: Variant::COMPLETE,
+        material: Material::default(),
+        model: Mat4::from_translation(position) * Mat4::from_scale(Vec3::splat(0.2)),
+        label: Some("lamp".into()),
+    }
+}
+
+fn lit(mesh: MeshKind, variant: Variant, material: Material, model: Mat4, label: &str) -> Object {
+    Object {
+        mesh,
+        pipeline: Pipeline::Lit,
+        variant,
+        material,
+        model,
+        label: Some(label.into()),
+    }
+}
+
+/// The variant each lit object needs, derived from its data (`base` supplies the shading rate
+/// and the lobe).
+fn needs(base: Variant, material: &Material, light: &Light, model: &Mat4) -> Variant {
+    Variant::for_scene(
+        base,
+        &SceneData {
+            materials: std::slice::from_ref(material),
+            lights: std::slice::from_ref(light),
+            models: std::slice::from_ref(model),
+            animated: false,
+        },
+    )
+}
+
+fn default_camera() -> OrbitCamera {
+    OrbitCamera::looking_at(Vec3::new(-1.6, 1.8, 4.6), Vec3::new(0.5, 0.45, 0.8))
+}
+
+fn scene(light: Light, objects: Vec<Object>, camera: OrbitCamera) -> Scene {
+    Scene {
+        camera,
+        light,
+        objects,
+        clear: CLEAR,
+        phase: crate::phase(0.0),
+    }
+}
+
+/// A Lighting Scene: the coral cube in white light (`lightColor * objectColor`) and the lamp at
+/// (1.2, 1, 2), scaled 0.2, drawn with its own white shader from the same vertex buffer.
+pub fn colors() -> Scene {
+    let stage = stages::colors(stages::CORAL, DVec3::ONE);
+    let (material, light) = stage.gpu();
+    let model = Mat4::IDENTITY;
+    let variant = needs(Variant::COMPLETE, &material, &light, &model);
+    scene(
+        light,
+        vec![
+            lit(MeshKind::Cube, variant, material, model, "coral"),
+            lamp(Vec3::from(light.position)),
+        ],
+        default_camera(),
+    )
+}
+
+/// The parameters of [`basic_lighting`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BasicLighting {
+    /// The ambient term.
+    pub ambient: bool,
+    /// The diffuse term.
+    pub diffuse: bool,
+    /// The specular term.
+    pub specular: bool,
+    /// The exponent (the lecture shows 2, 4, 16, 32, 64, 128).
+    pub shininess: f64,
+    /// `ambientStrength`, 0.1 in the lecture.
+    pub ambient_strength: f64,
+    /// `specularStrength`, 0.5 in the lecture.
+    pub specular_strength: f64,
+}
+
+impl Default for BasicLighting {
+    fn default() -> Self {
+        Self {
+            ambient: true,
+            diffuse: true,
+            specular: true,
+            shininess: stages::BASIC_SHININESS,
+            ambient_strength: stages::AMBIENT_STRENGTH,
+            specular_strength: stages::SPECULAR_STRENGTH,
+        }
+    }
+}
+
+/// Basic Lighting: the coral cube with ambient, diffuse and specular switched on and off and the
+/// shininess and strengths adjustable.
+pub fn basic_lighting(p: &BasicLighting) -> Scene {
+    let mut stage = stages::basic_lighting(stages::CORAL, DVec3::ONE, stages::LIGHT_POS);
+    stage.material.shininess = p.shininess;
+    stage.light.ambient = DVec3::splat(p.ambient_strength);
+    stage.light.specular = DVec3::splat(p.specular_strength);
+    let (material, light) = stage.gpu();
+    let base = Variant {
+        ambient: p.ambient,
+        diffuse: p.diffuse,
+        specular: p.specular.then_some(SpecularModel::Phong),
+        ..Variant::COMPLETE
+    };
+    let model = Mat4::IDENTITY;
+    let variant = needs(base, &material, &light, &model);
+    scene(
+        light,
+        vec![
+            lit(MeshKind::Cube, variant, material, model, "coral"),
+            lamp(Vec3::from(light.position)),
+        ],
+        default_camera(),
+    )
+}
+
+/// The lecture's Light Properties light at the lamp's position.
+fn white_light() -> Light {
+    stages::light_properties(materials::GOLD.material, stages::LIGHT_POS)
+        .gpu()
+        .1
+}
+
+/// The normal matrix: the same non-uniformly scaled sphere lit without the normal matrix (left:
+/// `M n`, which tilts the normals) and with it (right: `(M^-1)^T n`).
+pub fn normal_matrix() -> Scene {
+    let material = Material::from(
+        stages::materials_full_intensity(materials::WHITE_PLASTIC.material, stages::LIGHT_POS)
+            .material,
+    );
+    let light = white_light();
+    let stretch = Mat4::from_scale(Vec3::new(1.6, 0.5, 1.0));
+    let left = Mat4::from_translation(Vec3::new(-0.9, 0.0, 0.0)) * stretch;
+    let right = Mat4::from_translation(Vec3::new(0.9, 0.0, 0.0)) * stretch;
+    let without = Variant {
+        normals: NormalTransform::Rigid,
+        ..Variant::COMPLETE
+    };
+    let with = Variant {
+        normals: NormalTransform::Uniform,
+        ..Variant::COMPLETE
+    };
+    scene(
+        light,
+        vec![
+            lit(
+                MeshKind::Sphere(32, 64),
+                without,
+                material,
+                left,
+                "without the normal matrix",
+            ),
+            lit(
+                MeshKind::Sphere(32, 64),
+                with,
+                material,
+                right,
+                "with the normal matrix",
+            ),
+            lamp(Vec3::from(light.position)),
+        ],
+        OrbitCamera::looking_at(Vec3::new(0.0, 0.6, 3.6), Vec3::ZERO),
+    )
+}
+
+/// Gouraud against Phong shading: a coarse and a fine sphere (rows), each lit per vertex (left)
+/// and per fragment (right). The coarse mesh's highlight falls between its vertices, where
+/// Gouraud shading cannot show it.
+pub fn gouraud_vs_phong() -> Scene {
+    let material = Material::new(
+        Vec3::new(1.0, 0.5, 0.31),
+        Vec3::new(1.0, 0.5, 0.31),
+        Vec3::splat(0.5),
+        32.0,
+    );
+    let light = Light::new(
+        Vec3::new(0.6, 1.5, 3.0),
+        Vec3::splat(0.1),
+        Vec3::splat(0.8),
+        Vec3::ONE,
+    );
+    let mut objects = Vec::new();
+    for (row, (mesh, name)) in [
+        (MeshKind::Sphere(6, 8), "coarse"),
+        (MeshKind::Sphere(48, 96), "fine"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        for (col, shading) in [Shading::PerVertex, Shading::PerFragment]
+            .into_iter()
+            .enumerate()
+        {
+            let model = Mat4::from_translation(Vec3::new(
+                -0.6 + 1.2 * col as f32,
+                0.6 - 1.2 * row as f32,
+                0.0,
+            ));
+            let base = Variant {
+                shading,
+                ..Variant::COMPLETE
+            };
+            let variant = needs(base, &material, &light, &model);
+            let label = format!(
+                "{name}, {}",
+                if shading == Shading::PerVertex {
+                    "Gouraud"
+                } else {
+                    "Phong"
+                }
+            );
+            objects.push(lit(mesh, variant, material, model, &label));
+        }
+    }
+    scene(
+        light,
+        objects,
+        OrbitCamera::looking_at(Vec3::new(0.0, 0.0, 3.4), Vec3::ZERO),
+    )
+}
+
+/// The 24 materials of the table as spheres, six by four, under a white light (teapots.c's look:
+/// ambient 0.2, diffuse 1, specular 1), with Blinn-Phong (the table's exponents are GL's) or
+/// Phong.
+pub fn materials(blinn: bool) -> Scene {
+    let light = Light::new(
+        Vec3::new(2.0, 3.0, 6.0),
+        Vec3::splat(0.2),
+        Vec3::ONE,
+        Vec3::ONE,
+    );
+    let lobe = if blinn {
+        SpecularModel::BlinnPhong
+    } else {
+        SpecularModel::Phong
+    };
+    let objects = materials::TABLE
+        .iter()
+        .enumerate()
+        .map(|(i, entry)| {
+            let (col, row) = ((i % 6) as f32, (i / 6) as f32);
+            let model = Mat4::from_translation(Vec3::new(-2.75 + 1.1 * col, 2.0 - 1.35 * row, 0.0));
+            let material = entry.gpu();
+            let base = Variant {
+                specular: Some(lobe),
+                ..Variant::COMPLETE
+            };
+            let variant = needs(base, &material, &light, &model);
+            lit(
+                MeshKind::Sphere(24, 48),
+                variant,
+                material,
+                model,
+                entry.name,
+            )
+        })
+        .collect();
+    scene(
+        light,
+        objects,
+        OrbitCamera::looking_at(Vec3::new(0.0, -0.1, 8.2), Vec3::new(0.0, -0.1, 0.0)),
+    )
+}
+
+/// The lecture's material of Setting Materials: coral, a grey highlight, shininess 32.
+fn coral_material() -> Material {
+    Material::new(
+        Vec3::new(1.0, 0.5, 0.31),
+        Vec3::new(1.0, 0.5, 0.31),
+        Vec3::splat(0.5),
+        32.0,
+    )
+}
+
+/// Different Light Colors at time `t`: `lightColor = (sin 2t, sin 0.7t, sin 1.3t)`, diffuse 0.5
+/// of it, ambient 0.2 of that; the lamp stays white.
+pub fn light_colors(t: f64) -> Scene {
+    let stage = stages::light_colors(coral_material().into(), stages::LIGHT_POS, t);
+    let (material, light) = stage.gpu();
+    let model = Mat4::IDENTITY;
+    let variant = needs(Variant::COMPLETE, &material, &light, &model);
+    scene(
+        light,
+        vec![
+            lit(MeshKind::Cube, variant, material, model, "coral"),
+            lamp(Vec3::from(light.position)),
+        ],
+        default_camera(),
+    )
+}
+
+/// The model matrix of the waves: the surface's z axis turned up and the whole made smaller, as
+/// the lecture "rotated the surface".
+pub fn waves_model() -> Mat4 {
+    Mat4::from_rotation_x(-std::f32::consts::FRAC_PI_2) * Mat4::from_scale(Vec3::new(0.3, 0.3, 0.3))
+}
+
+/// Animated Waves at time `t`: the ripple on an `n x n` grid, normals analytic, lit per fragment.
+pub fn waves(t: f64, n: u32, shading: Shading) -> Scene {
+    let material = Material::new(
+        Vec3::new(0.1, 0.3, 0.6),
+        Vec3::new(0.2, 0.5, 0.9),
+        Vec3::splat(0.6),
+        64.0,
+    );
+    let light = Light::new(
+        Vec3::new(1.0, 2.5, 2.0),
+        Vec3::splat(0.2),
+        Vec3::splat(0.8),
+        Vec3::ONE,
+    );
+    let model = waves_model();
+    let base = Variant {
+        shading,
+        ..Variant::COMPLETE
+    };
+    let mut variant = needs(base, &material, &light, &model);
+    variant.animated = true;
+    let surface = Object {
+        mesh: MeshKind::Grid(n),
+        pipeline: Pipeline::Surface,
+        variant,
+        material,
+        model,
+        label: Some("ripple".into()),
+    };
+    let mut s = scene(
+        light,
+        vec![surface, lamp(Vec3::from(light.position))],
+        OrbitCamera::looking_at(Vec3::new(0.0, 2.6, 4.4), Vec3::new(0.0, -0.2, 0.0)),
+    );
+    s.phase = crate::phase(t);
+    s
+}

@@ -1,0 +1,320 @@
+//! Every lecture scene rendered headless on the GPU and checked pixel by pixel against the f64
+//! twin: the CPU probe (`candela::render::probe`) rasterises the same geometry, interpolates as
+//! the GPU does and shades with `candela::reference`; after the sRGB encode each probed pixel is
+//! within 2/255 per channel. The lamp is exactly white and the background exactly the clear colour.
+
+mod common;
+
+use candela::render::probe::{Expected, Probe};
+use candela::render::scenes::{self, Scene};
+use candela::render::{self, Image, Renderer};
+use candela::variant::{Pipeline, Shading};
+
+const W: u32 = 320;
+const H: u32 = 240;
+
+fn draw(scene: &Scene) -> Image {
+    draw_sized(scene, W, H)
+}
+
+fn draw_sized(scene: &Scene, width: u32, height: u32) -> Image {
+    let gpu = common::gpu();
+    let mut renderer = Renderer::new(gpu.device(), render::OFFSCREEN_FORMAT).unwrap();
+    render::render(gpu, &mut renderer, scene, width, height).unwrap()
+}
+
+/// Whether the twin's colour is steady around (x, y): the pixel and its eight neighbours show the
+/// same object with colours within 1/255, so the rasteriser's choice between triangles that meet
+/// there cannot matter. Pixels well inside a triangle always qualify.
+fn steady(probe: &Probe<'_>, e: &Expected, x: u32, y: u32) -> bool {
+    if e.edge_distance >= 1.5 {
+        return true;
+    }
+    let (w, h) = probe.size();
+    if x == 0 || y == 0 || x + 1 >= w || y + 1 >= h {
+        return false;
+    }
+    (-1i32..=1).all(|dy| {
+        (-1i32..=1).all(|dx| {
+            let n = probe.expected((x as i32 + dx) as u32, (y as i32 + dy) as u32);
+            n.object == e.object && (0..3).all(|c| n.srgb[c].abs_diff(e.srgb[c]) <= 1)
+        })
+    })
+}
+
+/// Probes every 3rd pixel where the expected colour is steady; returns the probes per object.
+fn check(name: &str, scene: &Scene) -> Vec<usize> {
+    check_sized(name, scene, W, H)
+}
+
+fn check_sized(name: &str, scene: &Scene, w: u32, h: u32) -> Vec<usize> {
+    let image = draw_sized(scene, w, h);
+    let probe = Probe::new(scene, w, h);
+    let mut per_object = vec![0; scene.objects.len()];
+    let mut background = 0;
+    let mut worst = 0;
+    for y in (1..h).step_by(3) {
+        for x in (1..w).step_by(3) {
+            let e: Expected = probe.expected(x, y);
+            if !steady(&probe, &e, x, y) {
+                continue;
+            }
+            let got = image.pixel(x, y);
+            let diff = (0..3)
+                .map(|c| (i32::from(got[c]) - i32::from(e.srgb[c])).abs())
+                .max()
+                .unwrap();
+            match e.object {
+                None => {
+                    background += 1;
+                    assert_eq!(&got[..3], &e.srgb, "{name}: background at ({x}, {y})");
+                }
+                Some(i) if scene.objects[i].pipeline == Pipeline::Lamp => {
+                    per_object[i] += 1;
+                    assert_eq!(
+                        &got[..3],
+                        &[255, 255, 255],
+                        "{name}: the lamp at ({x}, {y})"
+                    );
+                }
+                Some(i) => {
+                    per_object[i] += 1;
+                    worst = worst.max(diff);
+                    assert!(
+                        diff <= 2,
+                        "{name}: ({x}, {y}) on object {i} is {got:?}, the twin says {:?} (linear {})",
+                        e.srgb,
+                        e.linear
+                    );
+                }
+            }
+        }
+    }
+    eprintln!(
+        "{name}: {per_object:?} probes per object, {background} background, worst {worst}/255"
+    );
+    assert!(background > 100, "{name}: too little background probed");
+    // Every lit object is probed (lamps where they are in view).
+    for (i, n) in per_object.iter().enumerate() {
+        if scene.objects[i].pipeline != Pipeline::Lamp {
+            assert!(
+                *n >= 10,
+                "{name}: object {i} ({:?}) barely probed: {n}",
+                scene.objects[i].label
+            );
+        }
+    }
+    per_object
+}
+
+#[test]
+fn colors() {
+    check("colors", &scenes::colors());
+}
+
+#[test]
+fn basic_lighting_with_each_term_alone_and_together() {
+    let all = scenes::BasicLighting::default();
+    for p in [
+        all,
+        scenes::BasicLighting {
+            diffuse: false,
+            specular: false,
+            ..all
+        },
+        scenes::BasicLighting {
+            ambient: false,
+            specular: false,
+            ..all
+        },
+        scenes::BasicLighting {
+            ambient: false,
+            diffuse: false,
+            ..all
+        },
+        scenes::BasicLighting {
+            shininess: 2.0,
+            ..all
+        },
+        scenes::BasicLighting {
+            shininess: 256.0,
+            ..all
+        },
+    ] {
+        check(
+            &format!("basic_lighting {p:?}"),
+            &scenes::basic_lighting(&p),
+        );
+    }
+}
+
+#[test]
+fn normal_matrix() {
+    check("normal_matrix", &scenes::normal_matrix());
+}
+
+#[test]
+fn gouraud_vs_phong() {
+    check("gouraud_vs_phong", &scenes::gouraud_vs_phong());
+}
+
+#[test]
+fn materials() {
+    // Small spheres: a larger image gives each enough steady pixels.
+    check_sized(
+        "materials (Blinn-Phong)",
+        &scenes::materials(true),
+        800,
+        600,
+    );
+    check_sized("materials (Phong)", &scenes::materials(false), 800, 600);
+}
+
+#[test]
+fn light_colors() {
+    for t in [0.0, 1.0, 2.5, 4.0] {
+        check(&format!("light_colors t = {t}"), &scenes::light_colors(t));
+    }
+}
+
+#[test]
+fn waves() {
+    check("waves", &scenes::waves(0.5, 100, Shading::PerFragment));
+    check(
+        "waves (Gouraud)",
+        &scenes::waves(0.5, 40, Shading::PerVertex),
+    );
+}
+
+#[test]
+fn the_centre_of_the_cubes_front_face_is_the_lectures_colour() {
+    // The coral cube's +z face centre, (0, 0, 0.5) with normal +z, lit as in Basic Lighting.
+    let scene = scenes::basic_lighting(&scenes::BasicLighting::default());
+    let camera = scene.camera.uniform(W as f32 / H as f32);
+    let clip =
+        glam::Mat4::from_cols_array_2d(&camera.view_proj) * glam::Vec4::new(0.0, 0.0, 0.5, 1.0);
+    let x = ((clip.x / clip.w + 1.0) * 0.5 * W as f32) as u32;
+    let y = ((1.0 - clip.y / clip.w) * 0.5 * H as f32) as u32;
+    let image = draw(&scene);
+    let e = Probe::new(&scene, W, H).expected(x, y);
+    assert!(
+        (e.position - glam::DVec3::new(0.0, 0.0, 0.5)).length() < 0.05,
+        "{}",
+        e.position
+    );
+    // The lecture's formula at that point, written out.
+    let n = glam::DVec3::Z;
+    let l = (candela::stages::LIGHT_POS - e.position).normalize();
+    let v = (glam::Vec3::from(camera.position).as_dvec3() - e.position).normalize();
+    let diff = n.dot(l).max(0.0);
+    let spec = v.dot(-l + 2.0 * n.dot(l) * n).max(0.0).powf(32.0);
+    let lecture = (0.1 + diff + 0.5 * spec) * candela::stages::CORAL;
+    // (The scene's uniforms are f32: coral's 0.31 and the light's 1.2 are rounded.)
+    assert!(
+        (lecture - e.linear).abs().max_element() < 1e-6,
+        "{lecture} vs {}",
+        e.linear
+    );
+    let got = image.pixel(x, y);
+    for c in 0..3 {
+        let want = candela::render::probe::srgb_encode(lecture[c]) * 255.0;
+        assert!(
+            (f64::from(got[c]) - want).abs() <= 2.0,
+            "channel {c}: {} vs {want}",
+            got[c]
+        );
+    }
+}
+
+/// The largest channel difference between two images over the pixels of `object`, by the probe.
+fn differences(a: &Image, b: &Image, probe: &Probe<'_>, object: usize) -> (i32, usize) {
+    let mut worst = 0;
+    let mut count = 0;
+    for y in 0..H {
+        for x in 0..W {
+            let e = probe.expected(x, y);
+            if e.object != Some(object) || !steady(probe, &e, x, y) {
+                continue;
+            }
+            count += 1;
+            let (p, q) = (a.pixel(x, y), b.pixel(x, y));
+            worst = worst.max(
+                (0..3)
+                    .map(|c| (i32::from(p[c]) - i32::from(q[c])).abs())
+                    .max()
+                    .unwrap(),
+            );
+        }
+    }
+    (worst, count)
+}
+
+#[test]
+fn gouraud_and_phong_agree_on_flat_faces_and_differ_where_the_highlight_falls_between_vertices() {
+    // Flat faces: the cube without its highlight, where the colour varies slowly across a face.
+    let mut matte = scenes::basic_lighting(&scenes::BasicLighting {
+        specular: false,
+        ..Default::default()
+    });
+    let phong = draw(&matte);
+    matte.objects[0].variant.shading = Shading::PerVertex;
+    let gouraud = draw(&matte);
+    let probe = Probe::new(&matte, W, H);
+    let (flat, count) = differences(&phong, &gouraud, &probe, 0);
+    eprintln!("cube faces: Gouraud and Phong differ by at most {flat}/255 over {count} pixels");
+    assert!(count > 1000 && flat <= 4, "{flat}");
+    // The coarse sphere: its highlight sits between vertices, so per-vertex shading loses it.
+    let scene = scenes::gouraud_vs_phong();
+    let image = draw(&scene);
+    let probe = Probe::new(&scene, W, H);
+    let peak = |object: usize| {
+        let mut best = 0;
+        for y in 0..H {
+            for x in 0..W {
+                let e = probe.expected(x, y);
+                if e.object == Some(object) {
+                    best = best.max(image.pixel(x, y)[1]);
+                }
+            }
+        }
+        best
+    };
+    let (coarse_gouraud, coarse_phong) = (peak(0), peak(1));
+    eprintln!("coarse sphere's brightest green: Gouraud {coarse_gouraud}, Phong {coarse_phong}");
+    assert!(
+        coarse_phong >= coarse_gouraud + 20,
+        "Gouraud {coarse_gouraud} vs Phong {coarse_phong}"
+    );
+    // On the fine mesh the two nearly agree.
+    let (fine_gouraud, fine_phong) = (peak(2), peak(3));
+    assert!(
+        fine_phong.abs_diff(fine_gouraud) <= 8,
+        "fine: Gouraud {fine_gouraud} vs Phong {fine_phong}"
+    );
+}
+
+#[test]
+fn waves_move_with_time_and_repeat_at_the_same_time() {
+    let a = draw(&scenes::waves(1.0, 100, Shading::PerFragment));
+    let b = draw(&scenes::waves(1.0, 100, Shading::PerFragment));
+    let c = draw(&scenes::waves(1.4, 100, Shading::PerFragment));
+    assert_eq!(a, b, "the same time gives the same image");
+    let changed = a
+        .rgba
+        .chunks(4)
+        .zip(c.rgba.chunks(4))
+        .filter(|(p, q)| p != q)
+        .count();
+    assert!(
+        changed > 1000,
+        "only {changed} pixels changed between t = 1 and t = 1.4"
+    );
+}
+
+#[test]
+fn an_impossible_size_is_an_error() {
+    let gpu = common::gpu();
+    let mut renderer = Renderer::new(gpu.device(), render::OFFSCREEN_FORMAT).unwrap();
+    let e = render::render(gpu, &mut renderer, &scenes::colors(), 0, 10).unwrap_err();
+    assert!(e.to_string().contains("cannot render 0 x 10"), "{e}");
+}
