@@ -51,7 +51,6 @@ fn model(rng: &mut rand::rngs::StdRng) -> Mat3 {
 fn transformed_normals_stay_perpendicular_and_outward_under_scales_rotations_and_mirrors() {
     let mut rng = rand::rngs::StdRng::seed_from_u64(7);
     let count = 20_000;
-    let mut inputs = Vec::new();
     let mut cases = Vec::new();
     for _ in 0..count {
         let m = model(&mut rng);
@@ -63,35 +62,11 @@ fn transformed_normals_stay_perpendicular_and_outward_under_scales_rotations_and
         .normalize();
         // A tangent of n: any vector perpendicular to it.
         let t = n.as_dvec3().any_orthonormal_vector();
-        inputs.extend_from_slice(&m.to_cols_array());
-        inputs.extend_from_slice(&n.to_array());
         cases.push((m, n, t));
     }
     // The shader computes both: normal_matrix(M), then transform_normal.
-    let matrices = common::run(
-        &Call::new(
-            "candela::normal::normal_matrix",
-            [ArgType::Mat3x3],
-            ArgType::Mat3x3,
-        ),
-        &inputs
-            .chunks(12)
-            .flat_map(|c| c[..9].to_vec())
-            .collect::<Vec<_>>(),
-    );
-    let mut second = Vec::new();
-    for (i, (_, n, _)) in cases.iter().enumerate() {
-        second.extend_from_slice(&matrices[9 * i..9 * i + 9]);
-        second.extend_from_slice(&n.to_array());
-    }
-    let normals = common::run(
-        &Call::new(
-            "candela::normal::transform_normal",
-            [ArgType::Mat3x3, ArgType::Vec3],
-            ArgType::Vec3,
-        ),
-        &second,
-    );
+    let pairs: Vec<(Mat3, Vec3)> = cases.iter().map(|(m, n, _)| (*m, *n)).collect();
+    let (_, normals) = gpu_normals(&pairs);
     let mut worst = 0.0f64;
     let mut sign_unknown = 0;
     for (i, (m, n, t)) in cases.iter().enumerate() {
@@ -190,7 +165,6 @@ fn mirrors_keep_outward_normals_outward() {
 fn uniform_scales_across_the_f32_range_keep_normals_outward_even_when_mirrored() {
     // The determinant of s R is s^3: 1e-54 to 1e54, far outside f32. The power-of-two scaling
     // in normal_matrix keeps it in range, so the sign (and the mirror) is always resolved.
-    let mut inputs = Vec::new();
     let mut cases = Vec::new();
     for exponent in [-19, -18, -12, -6, 0, 6, 12, 18, 19] {
         let s = 10f64.powi(exponent);
@@ -208,12 +182,32 @@ fn uniform_scales_across_the_f32_range_keep_normals_outward_even_when_mirrored()
                     Vec3::new(0.0, 0.6, 0.8),
                     Vec3::new(-0.48, 0.6, -0.64),
                 ] {
-                    inputs.extend_from_slice(&m.to_cols_array());
                     cases.push((m, n));
                 }
             }
         }
     }
+    let (matrices, normals) = gpu_normals(&cases);
+    assert!(
+        matrices.iter().all(|x| x.is_finite()),
+        "a non-finite normal matrix"
+    );
+    for (i, (m, n)) in cases.iter().enumerate() {
+        let out = Vec3::from_slice(&normals[3 * i..3 * i + 3]).as_dvec3();
+        let exact = (m.as_dmat3().inverse().transpose() * n.as_dvec3()).normalize();
+        // A rotation's cofactor is the rotation itself: a handful of rounded products and
+        // sums (u each) and one normalization, so the normal is within 16 u of exact.
+        assert!(
+            (out - exact).length() < 16.0 * candela::accuracy::U,
+            "M = {m}, n = {n}: {out} vs {exact}"
+        );
+    }
+}
+
+/// The shader's two steps on the GPU: `normal_matrix(M)`, then `transform_normal(N, n)`, for each
+/// (M, n); returns the matrices and the normals.
+fn gpu_normals(cases: &[(Mat3, Vec3)]) -> (Vec<f32>, Vec<f32>) {
+    let inputs: Vec<f32> = cases.iter().flat_map(|(m, _)| m.to_cols_array()).collect();
     let matrices = common::run(
         &Call::new(
             "candela::normal::normal_matrix",
@@ -221,10 +215,6 @@ fn uniform_scales_across_the_f32_range_keep_normals_outward_even_when_mirrored()
             ArgType::Mat3x3,
         ),
         &inputs,
-    );
-    assert!(
-        matrices.iter().all(|x| x.is_finite()),
-        "a non-finite normal matrix"
     );
     let mut second = Vec::new();
     for (i, (_, n)) in cases.iter().enumerate() {
@@ -239,14 +229,5 @@ fn uniform_scales_across_the_f32_range_keep_normals_outward_even_when_mirrored()
         ),
         &second,
     );
-    for (i, (m, n)) in cases.iter().enumerate() {
-        let out = Vec3::from_slice(&normals[3 * i..3 * i + 3]).as_dvec3();
-        let exact = (m.as_dmat3().inverse().transpose() * n.as_dvec3()).normalize();
-        // A rotation's cofactor is the rotation itself: a handful of rounded products and
-        // sums (u each) and one normalization, so the normal is within 16 u of exact.
-        assert!(
-            (out - exact).length() < 16.0 * candela::accuracy::U,
-            "M = {m}, n = {n}: {out} vs {exact}"
-        );
-    }
+    (matrices, normals)
 }

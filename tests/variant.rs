@@ -8,6 +8,7 @@ mod common;
 use candela::cost::{self, Cost};
 use candela::gpu::{ArgType, Call};
 use candela::pipelines::PipelineShaders;
+use candela::render::Renderer;
 use candela::variant::{NormalTransform, Pipeline, SceneData, Shading, SpecularModel, Variant};
 use candela::{Light, Material, reference};
 use glam::{DMat3, DVec3, Mat3, Mat4, Vec3};
@@ -49,75 +50,13 @@ fn the_enumeration_is_complete_and_canonical() {
 #[test]
 fn every_variant_composes_validates_and_builds_a_render_pipeline() {
     let gpu = common::gpu();
-    let mut shaders = PipelineShaders::new().unwrap();
+    let mut renderer = Renderer::new(gpu.device(), candela::render::OFFSCREEN_FORMAT).unwrap();
     for (pipeline, variant) in all_variants() {
-        let composed = shaders
-            .get(pipeline, variant)
+        renderer
+            .prepare(gpu.device(), pipeline, variant)
             .unwrap_or_else(|e| panic!("{}: {e}", variant.name(pipeline)));
-        let scope = gpu.device().push_error_scope(wgpu::ErrorFilter::Validation);
-        render_pipeline(gpu.device(), pipeline, &composed);
-        let error = pollster::block_on(scope.pop());
-        assert!(error.is_none(), "{}: {error:?}", variant.name(pipeline));
     }
-    assert_eq!(shaders.composed(), all_variants().len());
-}
-
-fn render_pipeline(
-    device: &wgpu::Device,
-    pipeline: Pipeline,
-    composed: &candela::Composed,
-) -> wgpu::RenderPipeline {
-    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: None,
-        source: wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(composed.module.clone())),
-    });
-    let cube = [
-        wgpu::VertexAttribute {
-            format: wgpu::VertexFormat::Float32x3,
-            offset: 0,
-            shader_location: 0,
-        },
-        wgpu::VertexAttribute {
-            format: wgpu::VertexFormat::Float32x3,
-            offset: 12,
-            shader_location: 1,
-        },
-    ];
-    let grid = [wgpu::VertexAttribute {
-        format: wgpu::VertexFormat::Float32x2,
-        offset: 0,
-        shader_location: 0,
-    }];
-    let (stride, attributes): (u64, &[wgpu::VertexAttribute]) = match pipeline {
-        Pipeline::Surface => (8, &grid),
-        Pipeline::Lamp => (24, &cube[..1]),
-        _ => (24, &cube),
-    };
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: None,
-        layout: None,
-        vertex: wgpu::VertexState {
-            module: &module,
-            entry_point: Some("vs_main"),
-            compilation_options: Default::default(),
-            buffers: &[Some(wgpu::VertexBufferLayout {
-                array_stride: stride,
-                step_mode: wgpu::VertexStepMode::Vertex,
-                attributes,
-            })],
-        },
-        primitive: Default::default(),
-        depth_stencil: None,
-        multisample: Default::default(),
-        fragment: Some(wgpu::FragmentState {
-            module: &module,
-            entry_point: Some("fs_main"),
-            compilation_options: Default::default(),
-            targets: &[Some(wgpu::TextureFormat::Rgba8UnormSrgb.into())],
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
+    assert_eq!(renderer.pipelines_built(), all_variants().len());
 }
 
 #[test]

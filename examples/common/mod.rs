@@ -151,6 +151,38 @@ pub fn screenshot(
     Ok(())
 }
 
+/// Records egui's paint jobs into `view` over what it holds; returns the command buffers egui's
+/// renderer needs submitted first.
+pub fn paint_egui(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    encoder: &mut wgpu::CommandEncoder,
+    view: &wgpu::TextureView,
+    renderer: &mut egui_wgpu::Renderer,
+    jobs: &[egui::ClippedPrimitive],
+    screen: &egui_wgpu::ScreenDescriptor,
+) -> Vec<wgpu::CommandBuffer> {
+    let extra = renderer.update_buffers(device, queue, encoder, jobs, screen);
+    let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some("egui"),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations {
+                load: wgpu::LoadOp::Load,
+                store: wgpu::StoreOp::Store,
+            },
+        })],
+        depth_stencil_attachment: None,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    });
+    renderer.render(&mut pass.forget_lifetime(), jobs, screen);
+    extra
+}
+
 /// Installs egui's usual fonts (Ubuntu Light, Hack) in `ctx`.
 pub fn fonts(ctx: &egui::Context) {
     let mut fonts = egui::FontDefinitions::empty();
@@ -314,74 +346,17 @@ pub mod overlay {
         };
         let view = texture.create_view(&Default::default());
         let mut encoder = device.create_command_encoder(&Default::default());
-        let extra = renderer.update_buffers(device, queue, &mut encoder, &jobs, &screen);
-        {
-            let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("labels"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Load,
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            renderer.render(&mut pass.forget_lifetime(), &jobs, &screen);
-        }
-        let row = (4 * w).div_ceil(256) * 256;
-        let readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("labels readback"),
-            size: u64::from(row) * u64::from(h),
-            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        encoder.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture: &texture,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &readback,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(row),
-                    rows_per_image: Some(h),
-                },
-            },
-            wgpu::Extent3d {
-                width: w,
-                height: h,
-                depth_or_array_layers: 1,
-            },
+        let extra = super::paint_egui(
+            device,
+            queue,
+            &mut encoder,
+            &view,
+            &mut renderer,
+            &jobs,
+            &screen,
         );
-        queue.submit(extra.into_iter().chain([encoder.finish()]));
-        let slice = readback.slice(..);
-        let (tx, rx) = std::sync::mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |r| {
-            let _ = tx.send(r);
-        });
-        device
-            .poll(wgpu::PollType::wait_indefinitely())
+        image.rgba = candela::render::read_texture(gpu, &texture, encoder, extra)
             .map_err(|e| e.to_string())?;
-        rx.recv()
-            .map_err(|e| e.to_string())?
-            .map_err(|e| e.to_string())?;
-        {
-            let data = slice.get_mapped_range().map_err(|e| e.to_string())?;
-            for y in 0..h as usize {
-                let src = &data[y * row as usize..y * row as usize + 4 * w as usize];
-                image.rgba[y * 4 * w as usize..(y + 1) * 4 * w as usize].copy_from_slice(src);
-            }
-        }
-        readback.unmap();
         Ok(())
     }
 }

@@ -228,29 +228,15 @@ impl<E: Example> App<E> {
             size_in_pixels: [size.0, size.1],
             pixels_per_point: output.pixels_per_point,
         };
-        let extra =
-            gfx.egui_renderer
-                .update_buffers(&gfx.device, &gfx.queue, &mut encoder, &jobs, &screen);
-        {
-            let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("egui"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Load,
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            gfx.egui_renderer
-                .render(&mut pass.forget_lifetime(), &jobs, &screen);
-        }
+        let extra = super::paint_egui(
+            &gfx.device,
+            &gfx.queue,
+            &mut encoder,
+            &view,
+            &mut gfx.egui_renderer,
+            &jobs,
+            &screen,
+        );
         for id in &output.textures_delta.free {
             gfx.egui_renderer.free_texture(id);
         }

@@ -8,4 +8,4 @@ pub mod probe;
 mod renderer;
 pub mod scenes;
 
-pub use renderer::{DEPTH_FORMAT, Image, OFFSCREEN_FORMAT, Renderer, render};
+pub use renderer::{DEPTH_FORMAT, Image, OFFSCREEN_FORMAT, Renderer, read_texture, render};

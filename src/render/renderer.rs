@@ -106,7 +106,18 @@ impl Renderer {
     }
 
     fn pipeline(&mut self, device: &wgpu::Device, object: &Object) -> Result<(), Error> {
-        let key = (object.pipeline, object.variant.canonical(object.pipeline));
+        self.prepare(device, object.pipeline, object.variant)
+    }
+
+    /// Builds the render pipeline of `pipeline` for `variant` now rather than at its first draw
+    /// (composed once, cached); a shader or pipeline error comes back as `Err`.
+    pub fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        pipeline: Pipeline,
+        variant: Variant,
+    ) -> Result<(), Error> {
+        let key = (pipeline, variant.canonical(pipeline));
         if self.pipelines.contains_key(&key) {
             return Ok(());
         }
@@ -383,18 +394,38 @@ pub fn render(
         view_formats: &[],
     });
     let view = texture.create_view(&Default::default());
+    let mut encoder = device.create_command_encoder(&Default::default());
+    renderer.draw(device, &mut encoder, &view, (width, height), scene)?;
+    let rgba = read_texture(gpu, &texture, encoder, Vec::new());
+    if let Some(e) = pollster::block_on(scope.pop()) {
+        return Err(Error::Gpu(format!("rendering: {e}")));
+    }
+    Ok(Image {
+        width,
+        height,
+        rgba: rgba?,
+    })
+}
+
+/// Copies `texture` (RGBA8, `width x height`) into a new buffer and reads it back, rows top to
+/// bottom without padding, after the work already submitted (and `commands`) are done.
+pub fn read_texture(
+    gpu: &Gpu,
+    texture: &wgpu::Texture,
+    mut encoder: wgpu::CommandEncoder,
+    commands: Vec<wgpu::CommandBuffer>,
+) -> Result<Vec<u8>, Error> {
+    let (width, height) = (texture.width(), texture.height());
     let row = (4 * width).div_ceil(256) * 256;
-    let readback = device.create_buffer(&wgpu::BufferDescriptor {
+    let readback = gpu.device().create_buffer(&wgpu::BufferDescriptor {
         label: Some("candela readback"),
         size: u64::from(row) * u64::from(height),
         usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     });
-    let mut encoder = device.create_command_encoder(&Default::default());
-    renderer.draw(device, &mut encoder, &view, (width, height), scene)?;
     encoder.copy_texture_to_buffer(
         wgpu::TexelCopyTextureInfo {
-            texture: &texture,
+            texture,
             mip_level: 0,
             origin: wgpu::Origin3d::ZERO,
             aspect: wgpu::TextureAspect::All,
@@ -413,10 +444,19 @@ pub fn render(
             depth_or_array_layers: 1,
         },
     );
-    gpu.queue().submit([encoder.finish()]);
-    if let Some(e) = pollster::block_on(scope.pop()) {
-        return Err(Error::Gpu(format!("rendering: {e}")));
-    }
+    gpu.queue()
+        .submit(commands.into_iter().chain([encoder.finish()]));
+    read_rows(gpu, &readback, row, width, height)
+}
+
+fn read_rows(
+    gpu: &Gpu,
+    readback: &wgpu::Buffer,
+    row: u32,
+    width: u32,
+    height: u32,
+) -> Result<Vec<u8>, Error> {
+    let device = gpu.device();
     let slice = readback.slice(..);
     let (tx, rx) = std::sync::mpsc::channel();
     slice.map_async(wgpu::MapMode::Read, move |r| {
@@ -439,9 +479,5 @@ pub fn render(
         }
     }
     readback.unmap();
-    Ok(Image {
-        width,
-        height,
-        rgba,
-    })
+    Ok(rgba)
 }
