@@ -24,7 +24,10 @@ fn the_module_table_lists_every_item_with_its_signature() {
 #[test]
 fn ci_runs_the_readmes_commands() {
     let ci = include_str!("../.ci/run");
-    assert!(README.contains("cargo test                       # the tests"));
+    assert!(
+        README.lines().any(|l| l == "cargo test"),
+        "the README's test command is not `cargo test`"
+    );
     assert!(
         ci.lines().any(|l| l.trim() == "cargo test"),
         "CI does not run `cargo test`"
