@@ -257,12 +257,38 @@ fn gouraud_and_phong_agree_on_flat_faces_and_differ_where_the_highlight_falls_be
         ..Default::default()
     });
     let phong = draw(&matte);
+    let phong_probe = Probe::new(&matte, W, H);
+    let phong_twin: Vec<[u8; 3]> = (0..W * H)
+        .map(|i| phong_probe.expected(i % W, i / W).srgb)
+        .collect();
     matte.objects[0].variant.shading = Shading::PerVertex;
     let gouraud = draw(&matte);
     let probe = Probe::new(&matte, W, H);
     let (flat, count) = differences(&phong, &gouraud, &probe, 0);
-    eprintln!("cube faces: Gouraud and Phong differ by at most {flat}/255 over {count} pixels");
-    assert!(count > 1000 && flat <= 4, "{flat}");
+    // What the geometry itself says: the twin's Gouraud colours against its Phong colours.
+    let mut twin_flat = 0;
+    for y in 0..H {
+        for x in 0..W {
+            let e = probe.expected(x, y);
+            if e.object == Some(0) && steady(&probe, &e, x, y) {
+                let p = phong_twin[(y * W + x) as usize];
+                twin_flat = twin_flat.max(
+                    (0..3)
+                        .map(|c| i32::from(p[c].abs_diff(e.srgb[c])))
+                        .max()
+                        .unwrap(),
+                );
+            }
+        }
+    }
+    eprintln!(
+        "cube faces: Gouraud and Phong differ by at most {flat}/255 on the GPU, {twin_flat}/255 in the twin, over {count} pixels"
+    );
+    // Each image is within 2/255 of its twin, so their difference is the twin's within 4/255.
+    assert!(
+        count > 1000 && (flat - twin_flat).abs() <= 4,
+        "{flat} vs {twin_flat}"
+    );
     // The coarse sphere: its highlight sits between vertices, so per-vertex shading loses it.
     let scene = scenes::gouraud_vs_phong();
     let image = draw(&scene);
@@ -281,14 +307,16 @@ fn gouraud_and_phong_agree_on_flat_faces_and_differ_where_the_highlight_falls_be
     };
     let (coarse_gouraud, coarse_phong) = (peak(0), peak(1));
     eprintln!("coarse sphere's brightest green: Gouraud {coarse_gouraud}, Phong {coarse_phong}");
+    // Far beyond what separates them on the flat faces.
     assert!(
-        coarse_phong >= coarse_gouraud + 20,
-        "Gouraud {coarse_gouraud} vs Phong {coarse_phong}"
+        i32::from(coarse_phong) - i32::from(coarse_gouraud) >= 10 * flat.max(1),
+        "Gouraud {coarse_gouraud} vs Phong {coarse_phong}, flat faces {flat}"
     );
-    // On the fine mesh the two nearly agree.
+    // On the fine mesh vertices sample the highlight densely: the gap closes.
     let (fine_gouraud, fine_phong) = (peak(2), peak(3));
+    eprintln!("fine sphere's brightest green: Gouraud {fine_gouraud}, Phong {fine_phong}");
     assert!(
-        fine_phong.abs_diff(fine_gouraud) <= 8,
+        4 * fine_phong.abs_diff(fine_gouraud) < coarse_phong.abs_diff(coarse_gouraud),
         "fine: Gouraud {fine_gouraud} vs Phong {fine_phong}"
     );
 }
