@@ -103,6 +103,18 @@ fn default_camera() -> OrbitCamera {
     OrbitCamera::looking_at(Vec3::new(-1.6, 1.8, 4.6), Vec3::new(0.5, 0.45, 0.8))
 }
 
+/// The lecture's set: the lit cube at the origin and the lamp at the light, from the default camera.
+fn cube_and_lamp(variant: Variant, material: Material, light: Light) -> Scene {
+    scene(
+        light,
+        vec![
+            lit(MeshKind::Cube, variant, material, Mat4::IDENTITY, "coral"),
+            lamp(Vec3::from(light.position)),
+        ],
+        default_camera(),
+    )
+}
+
 fn scene(light: Light, objects: Vec<Object>, camera: OrbitCamera) -> Scene {
     Scene {
         camera,
@@ -120,14 +132,7 @@ pub fn colors() -> Scene {
     let (material, light) = stage.gpu();
     let model = Mat4::IDENTITY;
     let variant = needs(Variant::COMPLETE, &material, &light, &model);
-    scene(
-        light,
-        vec![
-            lit(MeshKind::Cube, variant, material, model, "coral"),
-            lamp(Vec3::from(light.position)),
-        ],
-        default_camera(),
-    )
+    cube_and_lamp(variant, material, light)
 }
 
 /// The parameters of [`basic_lighting`].
@@ -176,14 +181,7 @@ pub fn basic_lighting(p: &BasicLighting) -> Scene {
     };
     let model = Mat4::IDENTITY;
     let variant = needs(base, &material, &light, &model);
-    scene(
-        light,
-        vec![
-            lit(MeshKind::Cube, variant, material, model, "coral"),
-            lamp(Vec3::from(light.position)),
-        ],
-        default_camera(),
-    )
+    cube_and_lamp(variant, material, light)
 }
 
 /// The lecture's Light Properties light at the lamp's position.
@@ -239,12 +237,7 @@ pub fn normal_matrix() -> Scene {
 /// and per fragment (right). The coarse mesh's highlight falls between its vertices, where
 /// Gouraud shading cannot show it.
 pub fn gouraud_vs_phong() -> Scene {
-    let material = Material::new(
-        Vec3::new(1.0, 0.5, 0.31),
-        Vec3::new(1.0, 0.5, 0.31),
-        Vec3::splat(0.5),
-        32.0,
-    );
+    let material = coral_material();
     let light = Light::new(
         Vec3::new(0.6, 1.5, 3.0),
         Vec3::splat(0.1),
@@ -351,14 +344,7 @@ pub fn light_colors(t: f64) -> Scene {
     let (material, light) = stage.gpu();
     let model = Mat4::IDENTITY;
     let variant = needs(Variant::COMPLETE, &material, &light, &model);
-    scene(
-        light,
-        vec![
-            lit(MeshKind::Cube, variant, material, model, "coral"),
-            lamp(Vec3::from(light.position)),
-        ],
-        default_camera(),
-    )
+    cube_and_lamp(variant, material, light)
 }
 
 /// The model matrix of the waves: the surface's z axis turned up and the whole made smaller, as
