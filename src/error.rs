@@ -61,6 +61,14 @@ pub enum Error {
         /// The operating system's error.
         source: std::io::Error,
     },
+    /// A file could not be written.
+    #[error("cannot write `{path}`: {source}")]
+    Write {
+        /// The path as given.
+        path: String,
+        /// The operating system's error.
+        source: std::io::Error,
+    },
 }
 
 struct KnownList<'a>(&'a [String]);

@@ -36,6 +36,9 @@
 #![warn(missing_docs)]
 
 pub mod accuracy;
+pub mod baselines;
+#[cfg(feature = "bench")]
+pub mod bench;
 mod compose;
 pub mod cost;
 mod error;

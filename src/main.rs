@@ -50,6 +50,34 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         write: Option<std::path::PathBuf>,
     },
+    /// Time every variant against its error on the current adapter (what `cargo bench` runs);
+    /// write a markdown table and a time-against-error plot (SVG and PNG beside it).
+    #[cfg(feature = "bench")]
+    Bench {
+        /// The markdown file to write; the plot goes beside it as .svg and .png
+        /// [default: target/candela-bench/<adapter>-<backend>.md].
+        #[arg(long, value_name = "FILE")]
+        out: Option<std::path::PathBuf>,
+        /// A quick run (64 Ki elements, 3 rounds, small grids) that checks the benchmark works.
+        #[arg(long)]
+        quick: bool,
+        /// Elements per dispatch [default: 4194304, or 65536 with --quick].
+        #[arg(long)]
+        elements: Option<usize>,
+        /// Interleaved rounds [default: 11, or 3 with --quick].
+        #[arg(long)]
+        rounds: Option<usize>,
+        /// Seed of the inputs.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Leave out the waves frame-time sweep.
+        #[arg(long)]
+        no_frames: bool,
+        /// Also rewrite the benchmark block of this markdown file (README.md) with the summary,
+        /// the plot and a link to the full tables.
+        #[arg(long, value_name = "FILE")]
+        readme: Option<std::path::PathBuf>,
+    },
 }
 
 fn main() -> ExitCode {
@@ -66,6 +94,30 @@ fn main() -> ExitCode {
             write,
         } => verify(samples, seed, write.as_deref()),
         Command::Variants { pipeline } => variants(pipeline.as_deref()),
+        #[cfg(feature = "bench")]
+        Command::Bench {
+            out,
+            quick,
+            elements,
+            rounds,
+            seed,
+            no_frames,
+            readme,
+        } => {
+            let mut config = if quick {
+                candela::bench::Config::quick()
+            } else {
+                candela::bench::Config::full()
+            };
+            config.elements = elements.unwrap_or(config.elements);
+            config.rounds = rounds.unwrap_or(config.rounds);
+            config.seed = seed;
+            if no_frames {
+                config.grids.clear();
+            }
+            config.progress = std::io::IsTerminal::is_terminal(&std::io::stderr());
+            bench(&config, out, readme)
+        }
     };
     match result {
         Ok(true) => ExitCode::SUCCESS,
@@ -94,6 +146,89 @@ fn emit(line: impl Display) {
         eprintln!("error: cannot write to stdout: {e}");
         std::process::exit(2);
     }
+}
+
+#[cfg(feature = "bench")]
+fn bench(
+    config: &candela::bench::Config,
+    out: Option<std::path::PathBuf>,
+    readme: Option<std::path::PathBuf>,
+) -> Result<bool, candela::Error> {
+    // A README that cannot take the table is refused before the run, not after it.
+    let readme_text = match &readme {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|source| candela::Error::Io {
+                path: path.display().to_string(),
+                source,
+            })?;
+            candela::bench::replace_readme_block(&text, "")?;
+            Some(text)
+        }
+        None => None,
+    };
+    let gpu = candela::gpu::Gpu::new()?;
+    eprintln!("benchmarking on {}", gpu.describe());
+    let report = candela::bench::run(&gpu, config)?;
+    let path = out.unwrap_or_else(|| {
+        std::path::Path::new("target/candela-bench")
+            .join(candela::bench::file_stem(&report))
+            .with_extension("md")
+    });
+    let written = report.write(&path)?;
+    emit(report.markdown());
+    for path in &written {
+        eprintln!("wrote {}", path.display());
+    }
+    if let (Some(readme), Some(text)) = (readme, readme_text) {
+        let shown = readme.display().to_string();
+        let base = readme.parent().unwrap_or(std::path::Path::new(""));
+        let link = |p: &std::path::Path| relative_link(base, p);
+        let block = format!(
+            "{}\n![time against error on {}]({})\n\nEvery table, with composition and frame \
+             times: [{}]({}).\n",
+            report.summary(),
+            report.name,
+            link(&written[2]),
+            link(&written[0]),
+            link(&written[0]),
+        );
+        let updated = candela::bench::replace_readme_block(&text, &block)?;
+        std::fs::write(&readme, updated).map_err(|source| candela::Error::Write {
+            path: shown.clone(),
+            source,
+        })?;
+        eprintln!("updated {shown}");
+    }
+    Ok(true)
+}
+
+/// `to` as a markdown link from the folder `from`: relative (`../docs/x.png`) where both
+/// resolve, the path as given otherwise.
+#[cfg(feature = "bench")]
+fn relative_link(from: &std::path::Path, to: &std::path::Path) -> String {
+    let absolute = |p: &std::path::Path| {
+        let p = if p.as_os_str().is_empty() {
+            std::path::Path::new(".")
+        } else {
+            p
+        };
+        std::fs::canonicalize(p).ok()
+    };
+    let text = match (absolute(from), absolute(to)) {
+        (Some(from), Some(to)) => {
+            let (a, b): (Vec<_>, Vec<_>) = (from.components().collect(), to.components().collect());
+            let common = a.iter().zip(&b).take_while(|(x, y)| x == y).count();
+            let mut parts: Vec<String> = vec!["..".to_string(); a.len() - common];
+            parts.extend(
+                b[common..]
+                    .iter()
+                    .map(|c| c.as_os_str().to_string_lossy().into_owned()),
+            );
+            parts.join("/")
+        }
+        _ => to.display().to_string(),
+    };
+    text.replace('\\', "/")
 }
 
 fn modules() {
@@ -188,7 +323,7 @@ fn verify(
         };
         let section = contract::section(&adapter, samples, seed, &reports);
         let document = contract::document(&cases, &existing, &adapter, &section);
-        std::fs::write(path, document).map_err(|source| candela::Error::Io {
+        std::fs::write(path, document).map_err(|source| candela::Error::Write {
             path: shown.clone(),
             source,
         })?;

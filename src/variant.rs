@@ -242,8 +242,11 @@ impl Variant {
 
     /// The variant a scene needs, from its data: a term whose colour is zero for every
     /// material and light pair is dropped; normals need no transform under translations, `M n`
-    /// under rotations with uniform scale, and the CPU-computed matrix otherwise; the surface moves
-    /// only if the scene says so. Shading rate and specular lobe come from `base`, and so does
+    /// under rotations with uniform scale, and otherwise the in-shader cofactor where `base` asks
+    /// for it (as [`Variant::COMPLETE`] does) or the CPU-computed matrix (any other `base`). The
+    /// CPU matrix is as accurate and cheaper per vertex (`docs/bench/`) where the CPU has each
+    /// object's model matrix; the cofactor needs nothing from the CPU. The surface moves only if
+    /// the scene says so. Shading rate and specular lobe come from `base`, and so does
     /// every term the data keeps.
     pub fn for_scene(base: Variant, data: &SceneData<'_>) -> Variant {
         let used = |pick: fn(&Material, &Light) -> bool| {

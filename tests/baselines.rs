@@ -1,4 +1,4 @@
-//! The naive formulas (tests/baselines/naive.wgsl) fail where the numerics notes say, on the GPU,
+//! The naive formulas (wgsl/baselines/naive.wgsl) fail where the numerics notes say, on the GPU,
 //! and candela's stable formulations do not: the improvement is shown, not claimed.
 
 mod common;
@@ -10,7 +10,7 @@ fn naive() -> &'static candela::gpu::Gpu {
     let gpu = common::gpu();
     static ADDED: std::sync::Once = std::sync::Once::new();
     ADDED.call_once(|| {
-        gpu.add_module("naive.wgsl", include_str!("baselines/naive.wgsl"))
+        gpu.add_module("naive.wgsl", candela::baselines::NAIVE)
             .unwrap()
     });
     gpu

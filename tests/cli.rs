@@ -145,3 +145,67 @@ fn variants_lists_every_variant_with_its_cost() {
     let (ok, _, err) = candela(&["variants", "--pipeline", "teapot"]);
     assert!(!ok && err.contains("unknown pipeline `teapot`"), "{err}");
 }
+
+#[test]
+fn bench_writes_the_table_and_the_plot_and_rewrites_the_readme_block() {
+    let dir = std::env::temp_dir().join(format!("candela-cli-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let readme = dir.join("README.md");
+    let (begin, end) = (candela::bench::README_BEGIN, candela::bench::README_END);
+    std::fs::write(&readme, format!("# mine\n{begin}\nold\n{end}\nkept\n")).unwrap();
+    let out_md = dir.join("bench/run.md");
+    let (ok, out, err) = candela(&[
+        "bench",
+        "--quick",
+        "--no-frames",
+        "--elements",
+        "4096",
+        "--rounds",
+        "2",
+        "--out",
+        out_md.to_str().unwrap(),
+        "--readme",
+        readme.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    assert!(
+        out.contains("## Targets") && out.contains("## Normal transforms"),
+        "{out}"
+    );
+    for ext in ["md", "svg", "png"] {
+        assert!(
+            out_md.with_extension(ext).is_file(),
+            "{ext} not written: {err}"
+        );
+    }
+    let text = std::fs::read_to_string(&readme).unwrap();
+    assert!(text.starts_with("# mine\n") && text.ends_with(&format!("{end}\nkept\n")));
+    assert!(
+        text.contains("](bench/run.png)") && !text.contains("\nold\n"),
+        "{text}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bench_refuses_an_empty_run_and_a_readme_without_its_markers() {
+    let (ok, _, err) = candela(&["bench", "--elements", "0", "--no-frames"]);
+    assert!(!ok && err.contains("at least one element"), "{err}");
+    let readme = temp_file("no-markers.md", "# nothing to replace\n");
+    let dir = std::env::temp_dir().join(format!("candela-cli-bench-x-{}", std::process::id()));
+    let (ok, _, err) = candela(&[
+        "bench",
+        "--quick",
+        "--no-frames",
+        "--elements",
+        "1024",
+        "--rounds",
+        "1",
+        "--out",
+        dir.join("x.md").to_str().unwrap(),
+        "--readme",
+        readme.to_str().unwrap(),
+    ]);
+    assert!(!ok && err.contains(candela::bench::README_BEGIN), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -24,10 +24,14 @@
 fn normal_matrix(model: mat3x3<f32>) -> mat3x3<f32> {
     let a = max(max(abs(model[0]), abs(model[1])), abs(model[2]));
     let largest = max(max(a.x, a.y), a.z);
-    let k = vec3<i32>(select(0, clamp(-frexp(largest).exp, -126, 126), largest >= MIN_NORMAL));
-    let s0 = ldexp(model[0], k);
-    let s1 = ldexp(model[1], k);
-    let s2 = ldexp(model[2], k);
+    // 2^k from the largest entry's biased exponent, applied by multiplying (see
+    // candela::vector::frexp_scale); 1 for a zero or subnormal M.
+    let e = i32((bitcast<u32>(largest) >> 23u) & 0xffu);
+    let pow2 = bitcast<f32>(u32(clamp(126 - e, -126, 126) + 127) << 23u);
+    let scale = select(1.0, pow2, largest >= MIN_NORMAL);
+    let s0 = model[0] * scale;
+    let s1 = model[1] * scale;
+    let s2 = model[2] * scale;
     let c2 = cross(s0, s1);
     let det = dot(s2, c2);
     let s = select(1.0, -1.0, det < 0.0);

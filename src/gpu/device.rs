@@ -46,7 +46,8 @@ impl Gpu {
         let (device, queue) = adapter
             .request_device(&wgpu::DeviceDescriptor {
                 label: Some("candela"),
-                required_features: wgpu::Features::empty(),
+                // Timestamps where the adapter has them, for the benchmarks' GPU clock.
+                required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
                 required_limits: adapter.limits(),
                 ..Default::default()
             })
@@ -95,6 +96,13 @@ impl Gpu {
         format!("{} ({:?}, {})", info.name, info.backend, driver)
     }
 
+    /// Whether the device can write GPU timestamps (`Features::TIMESTAMP_QUERY`).
+    pub fn has_timestamps(&self) -> bool {
+        self.device
+            .features()
+            .contains(wgpu::Features::TIMESTAMP_QUERY)
+    }
+
     /// The device, for your own pipelines.
     pub fn device(&self) -> &wgpu::Device {
         &self.device
@@ -111,6 +119,29 @@ impl Gpu {
             .lock()
             .map_err(|_| Error::Gpu("the shader composer was poisoned by a panic".into()))?
             .add_module(file_path, source)
+    }
+
+    /// Waits for the work submitted so far, then maps the first `bytes` of `buffer` (which must
+    /// have `MAP_READ` usage and be unmapped) and returns them; the buffer is unmapped again.
+    pub fn read_buffer(&self, buffer: &wgpu::Buffer, bytes: u64) -> Result<Vec<u8>, Error> {
+        let slice = buffer.slice(..bytes);
+        let (tx, rx) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |r| {
+            let _ = tx.send(r);
+        });
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| Error::Gpu(format!("waiting for the GPU: {e}")))?;
+        self.check_lost()?;
+        rx.recv()
+            .map_err(|_| Error::Gpu("the readback was dropped".into()))?
+            .map_err(|e| Error::Gpu(format!("mapping the results: {e}")))?;
+        let data = slice
+            .get_mapped_range()
+            .map_err(|e| Error::Gpu(format!("reading the results: {e}")))?
+            .to_vec();
+        buffer.unmap();
+        Ok(data)
     }
 
     /// A device loss (for good) or an uncaptured error since the last check (once), as an `Err`.

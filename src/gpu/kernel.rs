@@ -1,6 +1,5 @@
 use std::borrow::Cow;
 use std::fmt::Write as _;
-use std::sync::mpsc;
 
 use naga_oil::compose::ShaderDefValue;
 
@@ -367,24 +366,12 @@ impl Kernel {
             .min(count);
         let scope = gpu.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let buffers = Buffers::new(gpu, chunk, self.input_floats, self.output_floats);
-        let bind_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("candela kernel"),
-            layout: &self.layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: buffers.input.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: buffers.output.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: buffers.uniform.as_entire_binding(),
-                },
-            ],
-        });
+        let bind_group = super::bind_buffers(
+            &gpu.device,
+            &self.layout,
+            "candela kernel",
+            &[&buffers.input, &buffers.output, &buffers.uniform],
+        );
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(Error::Gpu(format!("preparing the buffers: {e}")));
         }
@@ -472,25 +459,7 @@ impl Buffers {
     }
 
     fn read(&self, gpu: &Gpu, floats: usize) -> Result<Vec<f32>, Error> {
-        let slice = self.readback.slice(..4 * floats as u64);
-        let (tx, rx) = mpsc::channel();
-        slice.map_async(wgpu::MapMode::Read, move |r| {
-            let _ = tx.send(r);
-        });
-        gpu.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| Error::Gpu(format!("waiting for the kernel: {e}")))?;
-        gpu.check_lost()?;
-        rx.recv()
-            .map_err(|_| Error::Gpu("the readback was dropped".into()))?
-            .map_err(|e| Error::Gpu(format!("mapping the results: {e}")))?;
-        let values = {
-            let view = slice
-                .get_mapped_range()
-                .map_err(|e| Error::Gpu(format!("reading the results: {e}")))?;
-            bytemuck::cast_slice::<u8, f32>(&view).to_vec()
-        };
-        self.readback.unmap();
-        Ok(values)
+        let bytes = gpu.read_buffer(&self.readback, 4 * floats as u64)?;
+        Ok(bytemuck::pod_collect_to_vec(&bytes))
     }
 }

@@ -456,28 +456,11 @@ fn read_rows(
     width: u32,
     height: u32,
 ) -> Result<Vec<u8>, Error> {
-    let device = gpu.device();
-    let slice = readback.slice(..);
-    let (tx, rx) = std::sync::mpsc::channel();
-    slice.map_async(wgpu::MapMode::Read, move |r| {
-        let _ = tx.send(r);
-    });
-    device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .map_err(|e| Error::Gpu(format!("waiting for the frame: {e}")))?;
-    rx.recv()
-        .map_err(|_| Error::Gpu("the readback was dropped".into()))?
-        .map_err(|e| Error::Gpu(format!("mapping the frame: {e}")))?;
+    let data = gpu.read_buffer(readback, readback.size())?;
     let mut rgba = Vec::with_capacity((4 * width * height) as usize);
-    {
-        let data = slice
-            .get_mapped_range()
-            .map_err(|e| Error::Gpu(format!("reading the frame: {e}")))?;
-        for y in 0..height as usize {
-            let start = y * row as usize;
-            rgba.extend_from_slice(&data[start..start + 4 * width as usize]);
-        }
+    for y in 0..height as usize {
+        let start = y * row as usize;
+        rgba.extend_from_slice(&data[start..start + 4 * width as usize]);
     }
-    readback.unmap();
     Ok(rgba)
 }

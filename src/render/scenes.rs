@@ -353,14 +353,19 @@ pub fn waves_model() -> Mat4 {
     Mat4::from_rotation_x(-std::f32::consts::FRAC_PI_2) * Mat4::from_scale(Vec3::new(0.3, 0.3, 0.3))
 }
 
-/// Animated Waves at time `t`: the ripple on an `n x n` grid, normals analytic, lit per fragment.
-pub fn waves(t: f64, n: u32, shading: Shading) -> Scene {
-    let material = Material::new(
+/// The waves' water: dark blue ambient, blue diffuse, a grey highlight of shininess 64.
+pub fn waves_material() -> Material {
+    Material::new(
         Vec3::new(0.1, 0.3, 0.6),
         Vec3::new(0.2, 0.5, 0.9),
         Vec3::splat(0.6),
         64.0,
-    );
+    )
+}
+
+/// Animated Waves at time `t`: the ripple on an `n x n` grid, normals analytic, lit per fragment.
+pub fn waves(t: f64, n: u32, shading: Shading) -> Scene {
+    let material = waves_material();
     let light = Light::new(
         Vec3::new(1.0, 2.5, 2.0),
         Vec3::splat(0.2),

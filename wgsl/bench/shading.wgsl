@@ -1,0 +1,37 @@
+// Benchmark kernel: the waves' lighting, one surface point an element, as the surface pipeline's
+// fragment stage computes it: the ripple's position and analytic normal, then Phong shading.
+// Input: the point (x, y). Output: its colour.
+//
+// Defs (src/bench/groups.rs names them):
+//   BENCH_UBER            candela::uber::shade_uber, the terms chosen by params.flags at run time
+//   BENCH_POWER           baselines::specular::shade, with the specular power that
+//                         BENCH_POWER_EXP2, BENCH_POWER_SQUARING or BENCH_POWER_SCHLICK picks
+//   CANDELA_NO_SPECULAR, CANDELA_BLINN_PHONG
+//                         candela::phong::shade's own specialisations
+
+#import bench::layout::{params, element, read2, write3}
+#import candela::surface::{ripple, ripple_normal}
+#import candela::phong::shade
+#import candela::uber::shade_uber
+#import baselines::specular as alternative
+
+fn color(p: vec2<f32>) -> vec3<f32> {
+    let position = ripple(p, params.phase);
+    let normal = ripple_normal(p, params.phase);
+#ifdef BENCH_UBER
+    return shade_uber(params.material, params.light, normal, position, params.view_pos, params.flags);
+#else ifdef BENCH_POWER
+    return alternative::shade(params.material, params.light, normal, position, params.view_pos);
+#else
+    return shade(params.material, params.light, normal, position, params.view_pos);
+#endif // BENCH_UBER, BENCH_POWER
+}
+
+@compute @workgroup_size(64)
+fn main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let i = element(id);
+    if i >= params.count {
+        return;
+    }
+    write3(i, color(read2(i)));
+}
