@@ -135,6 +135,8 @@ pub(crate) struct VariantSpec {
     pub truth: Truth,
     /// Whether the finite-difference step is searched for before timing.
     pub step_search: bool,
+    /// Whether the kernel is built from its composed WGSL text rather than the naga module.
+    pub as_text: bool,
     /// What the table says about it.
     pub about: &'static str,
 }
@@ -165,6 +167,7 @@ fn variant(key: &'static str, name: &'static str, truth: Truth) -> VariantSpec {
         flags: 0,
         truth,
         step_search: false,
+        as_text: false,
         about: "",
     }
 }
@@ -237,8 +240,9 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
             title: "Specular power",
             about: "The waves' lighting, one surface point an element: the ripple's position and \
                     analytic normal, then ambient + Lambert diffuse + Phong specular (shininess 64). \
-                    Only the way the lobe's cosine is raised to the shininess differs, and the \
-                    tutorial's shader written by hand in one file.",
+                    Only the way the lobe's cosine is raised to the shininess differs; beside \
+                    them, candela's composed text compiled as one file, and the tutorial's \
+                    shader written by hand in one file.",
             file: "shading.wgsl",
             source: SHADING,
             input: Input::Points,
@@ -265,6 +269,15 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
                     defs: &["BENCH_POWER", "BENCH_POWER_SCHLICK"],
                     about: "x / (s - s x + x): a wider lobe, not pow",
                     ..variant("schlick", "Schlick", Truth::Phong)
+                },
+                VariantSpec {
+                    as_text: true,
+                    about: "the default's composed WGSL text, compiled as one file",
+                    ..variant(
+                        "one-file",
+                        "pow(x, s) (candela) as one WGSL file",
+                        Truth::Phong,
+                    )
                 },
                 VariantSpec {
                     source: Some(("tutorial.wgsl", TUTORIAL)),

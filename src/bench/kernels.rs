@@ -174,8 +174,16 @@ impl<'g> Harness<'g> {
         self.fallbacks.get()
     }
 
-    /// Composes `source` with `defs` and builds its compute pipeline (entry point `main`).
-    pub fn kernel(&mut self, file: &str, source: &str, defs: &[&str]) -> Result<Kernel, Error> {
+    /// Composes `source` with `defs` and builds its compute pipeline (entry point `main`) from
+    /// the composed naga module, or with `as_text` from the composed WGSL text, compiled as one
+    /// file the way a project that copies candela's output would.
+    pub fn kernel(
+        &mut self,
+        file: &str,
+        source: &str,
+        defs: &[&str],
+        as_text: bool,
+    ) -> Result<Kernel, Error> {
         let defs: Vec<(String, ShaderDefValue)> = defs
             .iter()
             .map(|d| (d.to_string(), ShaderDefValue::Bool(true)))
@@ -184,9 +192,14 @@ impl<'g> Harness<'g> {
         let device = self.gpu.device();
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let start = Instant::now();
+        let source = if as_text {
+            wgpu::ShaderSource::Wgsl(Cow::Owned(composed.wgsl))
+        } else {
+            wgpu::ShaderSource::Naga(Cow::Owned(composed.module))
+        };
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some(file),
-            source: wgpu::ShaderSource::Naga(Cow::Owned(composed.module)),
+            source,
         });
         let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
             label: Some(file),

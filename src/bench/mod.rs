@@ -367,7 +367,7 @@ fn run_group(
     let mut kernels = Vec::new();
     for v in &spec.variants {
         let (file, source) = v.source.unwrap_or((spec.file, spec.source));
-        kernels.push(harness.kernel(file, source, v.defs)?);
+        kernels.push(harness.kernel(file, source, v.defs, v.as_text)?);
     }
     let steps: Vec<Option<f32>> = spec
         .variants
@@ -628,7 +628,9 @@ mod tests {
     fn the_floor_kernel_moves_every_input_and_writes_every_result() {
         let gpu = Gpu::shared().expect("a GPU adapter");
         let mut harness = Harness::new(gpu).unwrap();
-        let kernel = harness.kernel("floor.wgsl", groups::FLOOR, &[]).unwrap();
+        let kernel = harness
+            .kernel("floor.wgsl", groups::FLOOR, &[], false)
+            .unwrap();
         // 8 points in (16 floats, 4 vec4s), 8 colours out (24 floats, 6 vec4s).
         let inputs: Vec<f32> = (0..16).map(|i| i as f32 + 0.5).collect();
         let buffers = harness.buffers(&inputs, 2, 3).unwrap();

@@ -80,13 +80,19 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
                 .and_then(|g| g.row("tutorial"))
                 .and_then(|r| r.errors)
                 .map_or("-".into(), |e| sci(e.max));
+            let one_file = ratio("specular", "one-file", "pow").map_or(String::new(), |r| {
+                format!(
+                    " (the same kernel compiled from its composed WGSL text as one file takes \
+                     {:.2}x the composed module's time)",
+                    r.median
+                )
+            });
             format!(
-                "composition adds nothing at run time (naga_oil produces one module, as a \
-                 hand-written file is); the difference is what candela computes and the \
-                 tutorial does not: the scaling before each normalize, the halved position \
-                 differences, the angle reduction, the series near r = 0 and the guards of pow \
-                 ({}). The tutorial pays in error: {tutorial} at most, from the 0/0 of its \
-                 normal at the origin and its f32 time",
+                "composition is not the cost{one_file}; the difference is what candela \
+                 computes and the tutorial does not: the scaling before each normalize, the \
+                 halved position differences, the angle reduction, the series near r = 0 and \
+                 the guards of pow ({}). The tutorial pays in error: {tutorial} at most, from \
+                 the 0/0 of its normal at the origin and its f32 time",
                 parts.join("; ")
             )
         },
