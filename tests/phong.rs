@@ -3,7 +3,6 @@
 
 mod common;
 
-use candela::gpu::{ArgType, Call};
 use candela::reference::{self, Light, Material};
 use glam::DVec3;
 
@@ -99,17 +98,7 @@ fn shade_on_the_gpu_is_finite_for_degenerate_and_huge_inputs() {
     push([0.0, 0.0, 1.0], gl.position, gl.position);
     push([1e-30, 0.0, 1e-30], [1e20, 1e20, -1e20], [-1e20, 0.0, 1e20]);
     push([3e38, 3e38, 3e38], [-1e-20, 1e-20, 0.0], [1e-20, 0.0, 0.0]);
-    let call = Call::new(
-        "candela::phong::shade",
-        [
-            ArgType::material(),
-            ArgType::light(),
-            ArgType::Vec3,
-            ArgType::Vec3,
-            ArgType::Vec3,
-        ],
-        ArgType::Vec3,
-    );
+    let call = common::call("candela::phong::shade");
     let out = common::run(&call, &inputs);
     assert!(out.iter().all(|x| x.is_finite()), "{out:?}");
     let ambient = (l.ambient * m.ambient).as_vec3();

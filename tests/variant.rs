@@ -305,26 +305,6 @@ fn the_variant_follows_the_scene_data() {
     assert!(!v.ambient);
 }
 
-/// The twin of shade under a variant's terms: the complete model with the dropped terms' colours
-/// zero, and Blinn-Phong's lobe where chosen (the uber twin says exactly that with flags).
-fn flags(v: &Variant) -> u32 {
-    let mut f = 0;
-    if v.ambient {
-        f |= reference::UBER_AMBIENT;
-    }
-    if v.diffuse {
-        f |= reference::UBER_DIFFUSE;
-    }
-    match v.specular {
-        Some(SpecularModel::Phong) => f |= reference::UBER_SPECULAR,
-        Some(SpecularModel::BlinnPhong) => {
-            f |= reference::UBER_SPECULAR | reference::UBER_BLINN_PHONG
-        }
-        None => {}
-    }
-    f
-}
-
 fn shade_inputs(count: usize, seed: u64) -> Vec<f32> {
     let cases = candela::verify::cases();
     let case = cases
@@ -348,32 +328,8 @@ fn shade_args(a: &[f32]) -> (Material, Light, Vec3, Vec3, Vec3) {
 
 #[test]
 fn each_term_combination_matches_the_twin_and_the_uber_shader() {
-    let shade_call = |defs| {
-        Call::new(
-            "candela::phong::shade",
-            [
-                ArgType::material(),
-                ArgType::light(),
-                ArgType::Vec3,
-                ArgType::Vec3,
-                ArgType::Vec3,
-            ],
-            ArgType::Vec3,
-        )
-        .with_defs(defs)
-    };
-    let uber_call = Call::new(
-        "candela::uber::shade_uber",
-        [
-            ArgType::material(),
-            ArgType::light(),
-            ArgType::Vec3,
-            ArgType::Vec3,
-            ArgType::Vec3,
-            ArgType::U32,
-        ],
-        ArgType::Vec3,
-    );
+    let shade_call = |defs| common::call("candela::phong::shade").with_defs(defs);
+    let uber_call = common::call("candela::uber::shade_uber");
     let count = 20_000;
     let inputs = shade_inputs(count, 17);
     let terms: Vec<Variant> = Variant::all(Pipeline::Lit)
@@ -383,7 +339,9 @@ fn each_term_combination_matches_the_twin_and_the_uber_shader() {
         .collect();
     assert_eq!(terms.len(), 12);
     for v in terms {
-        let f = flags(&v);
+        // The uber twin with these flags is the twin of shade under the variant's terms: the
+        // dropped terms' colours zero, Blinn-Phong's lobe where chosen.
+        let f = v.uber_flags();
         // Only the term defs: the pipeline defs are not tested by the modules.
         let defs = v
             .defs(Pipeline::Lit)

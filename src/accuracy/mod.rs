@@ -13,7 +13,7 @@
 //! | `inverseSqrt` | 2 ULP |
 //! | `sin`, `cos` | 2^-11 absolute on [-pi, pi] (nothing is promised outside, so candela wraps first) |
 //! | `pow(x, y)` | inherited from `exp2(y * log2(x))`: log2 2^-21 absolute on [0.5, 2] and 3 ULP elsewhere, exp2 `3 + 2|x|` ULP |
-//! | `frexp`, `ldexp`, `abs`, `max`, `min`, `clamp`, `select`, `saturate` | exact |
+//! | `frexp`, `ldexp`, `bitcast` and integer operations, a product with a power of two, `abs`, `max`, `min`, `clamp`, `select`, `saturate` | exact (a power-of-two product that falls below 2^-126 is the subnormal case below) |
 //! | subnormals | may be flushed: every result carries an extra 2^-126 |
 //!
 //! ULP is bounded by `2^-23 |x|`. Errors of inputs are propagated to first order with the exact

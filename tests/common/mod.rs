@@ -16,6 +16,15 @@ pub fn gpu() -> &'static Gpu {
     }
 }
 
+/// The call of `function`'s verify case: its path and argument types, as the sweeps run it.
+pub fn call(function: &str) -> candela::gpu::Call {
+    verify::cases()
+        .into_iter()
+        .find(|c| c.name() == function)
+        .unwrap_or_else(|| panic!("no verify case for {function}"))
+        .call
+}
+
 /// Runs the verify case of `function` (100k random inputs plus its edge cases) and asserts that
 /// every result is finite and within the bound from WGSL's accuracy rules.
 pub fn sweep(function: &str) -> Report {
