@@ -6,7 +6,7 @@
 
 mod common;
 
-use candela::render::scenes::{self, BasicLighting, Scene};
+use candela::render::lecture::{self, BasicLighting, Scene};
 
 struct Basic(BasicLighting);
 
@@ -16,7 +16,7 @@ impl common::Example for Basic {
     }
 
     fn scene(&self, _time: f64) -> Scene {
-        scenes::basic_lighting(&self.0)
+        lecture::basic_lighting(&self.0)
     }
 
     fn ui(&mut self, ui: &mut egui::Ui) {

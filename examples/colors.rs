@@ -4,7 +4,7 @@
 
 mod common;
 
-use candela::render::scenes::{self, Scene};
+use candela::render::lecture::{self, Scene};
 
 struct Colors;
 
@@ -14,7 +14,7 @@ impl common::Example for Colors {
     }
 
     fn scene(&self, _time: f64) -> Scene {
-        scenes::colors()
+        lecture::colors()
     }
 
     fn ui(&mut self, ui: &mut egui::Ui) {

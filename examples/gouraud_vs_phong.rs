@@ -5,7 +5,7 @@
 
 mod common;
 
-use candela::render::scenes::{self, Scene};
+use candela::render::lecture::{self, Scene};
 
 struct GouraudVsPhong;
 
@@ -15,7 +15,7 @@ impl common::Example for GouraudVsPhong {
     }
 
     fn scene(&self, _time: f64) -> Scene {
-        scenes::gouraud_vs_phong()
+        lecture::gouraud_vs_phong()
     }
 
     fn ui(&mut self, ui: &mut egui::Ui) {

@@ -5,7 +5,7 @@
 
 mod common;
 
-use candela::render::scenes::{self, Scene};
+use candela::render::lecture::{self, Scene};
 
 struct LightColors;
 
@@ -15,7 +15,7 @@ impl common::Example for LightColors {
     }
 
     fn scene(&self, time: f64) -> Scene {
-        scenes::light_colors(time)
+        lecture::light_colors(time)
     }
 
     fn ui(&mut self, ui: &mut egui::Ui) {

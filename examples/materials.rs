@@ -5,7 +5,7 @@
 
 mod common;
 
-use candela::render::scenes::{self, Scene};
+use candela::render::lecture::{self, Scene};
 
 struct Materials {
     blinn: bool,
@@ -17,7 +17,7 @@ impl common::Example for Materials {
     }
 
     fn scene(&self, _time: f64) -> Scene {
-        scenes::materials(self.blinn)
+        lecture::materials(self.blinn)
     }
 
     fn ui(&mut self, ui: &mut egui::Ui) {

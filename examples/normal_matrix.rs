@@ -5,7 +5,7 @@
 
 mod common;
 
-use candela::render::scenes::{self, Scene};
+use candela::render::lecture::{self, Scene};
 
 struct NormalMatrix;
 
@@ -15,7 +15,7 @@ impl common::Example for NormalMatrix {
     }
 
     fn scene(&self, _time: f64) -> Scene {
-        scenes::normal_matrix()
+        lecture::normal_matrix()
     }
 
     fn ui(&mut self, ui: &mut egui::Ui) {

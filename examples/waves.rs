@@ -6,7 +6,7 @@
 
 mod common;
 
-use candela::render::scenes::{self, Scene};
+use candela::render::lecture::{self, Scene};
 use candela::variant::Shading;
 
 struct Waves {
@@ -25,7 +25,7 @@ impl common::Example for Waves {
         } else {
             Shading::PerFragment
         };
-        scenes::waves(time, self.grid, shading)
+        lecture::waves(time, self.grid, shading)
     }
 
     fn ui(&mut self, ui: &mut egui::Ui) {

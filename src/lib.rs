@@ -9,10 +9,20 @@
 //!   with [`Shaders`] and take its validated `naga::Module` or WGSL text.
 //! - [`reference`](mod@reference) is the f64 twin of every public WGSL function, the truth they are measured
 //!   against; [`accuracy`] gives each function's error bound from WGSL's accuracy rules.
-//! - [`gpu`] runs any WGSL function once per input element on a GPU, so you can test your own
-//!   shaders the same way; [`verify`] is candela's own GPU-against-twin sweep.
-//! - [`Material`] and [`Light`] are the uniform-buffer layouts; [`materials`] is the lecture's
-//!   table; [`stages`] rebuilds the lecture's earlier steps from the one final model.
+//! - [`Material`] and [`Light`] (and the rest of [`layout`]) are the uniform-buffer layouts;
+//!   [`material_table`] is the lecture's table; [`variant`] and [`pipelines`] compile for each
+//!   scene only what it uses, with the shader defs of [`defs`]; [`stages`] rebuilds the
+//!   lecture's earlier steps from the one final model.
+//!
+//! That is the core, and all a shader library needs: it depends on naga, naga_oil, glam,
+//! bytemuck and thiserror, not on wgpu. The rest is opt-in, by feature:
+//!
+//! | feature | adds |
+//! |---|---|
+//! | `gpu` | `candela::gpu`, which runs any WGSL function once per input element on a GPU (wgpu 30), so you can test your own shaders the same way, and `candela::verify`, candela's own GPU-against-twin sweep |
+//! | `render` | `candela::render`: the lecture's scenes, a renderer and its CPU probe (the example viewers) |
+//! | `bench` | `candela::bench`: run time against error for every variant, with its plot |
+//! | `cli` | the `candela` program |
 //!
 //! ```
 //! let mut shaders = candela::Shaders::new()?;
@@ -41,25 +51,27 @@ pub mod baselines;
 pub mod bench;
 mod compose;
 pub mod cost;
+pub mod defs;
 mod error;
+#[cfg(feature = "gpu")]
 pub mod gpu;
-mod material;
-pub mod materials;
+pub mod layout;
+pub mod material_table;
 mod modules;
 pub mod pipelines;
 pub mod reference;
+#[cfg(feature = "render")]
 pub mod render;
-pub mod scene;
 pub mod stages;
 pub mod variant;
+#[cfg(feature = "gpu")]
 pub mod verify;
 
 pub use compose::{Composed, Shaders, compact, parse_def, readable, validate};
 pub use error::Error;
-pub use material::{Light, Material};
+pub use layout::{Light, Material, phase};
 pub use modules::{Item, MODULES, Module, find as find_module, items, register};
 pub use naga_oil::compose::ShaderDefValue;
-pub use stages::phase;
 
 /// The README's code compiles.
 #[cfg(doctest)]

@@ -123,7 +123,13 @@ fn main() -> ExitCode {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::FAILURE,
         Err(e) => {
-            eprintln!("error: {e}");
+            // naga_oil's reports already start with `error:`.
+            let message = e.to_string();
+            if message.starts_with("error") {
+                eprintln!("{message}");
+            } else {
+                eprintln!("error: {message}");
+            }
             ExitCode::from(2)
         }
     }
@@ -169,11 +175,7 @@ fn bench(
     let gpu = candela::gpu::Gpu::new()?;
     eprintln!("benchmarking on {}", gpu.describe());
     let report = candela::bench::run(&gpu, config)?;
-    let path = out.unwrap_or_else(|| {
-        std::path::Path::new("target/candela-bench")
-            .join(candela::bench::file_stem(&report))
-            .with_extension("md")
-    });
+    let path = out.unwrap_or_else(|| candela::bench::default_path(&report));
     let written = report.write(&path)?;
     emit(report.markdown());
     for path in &written {

@@ -15,7 +15,7 @@
 //! `diff == 0` (the lecture's Basic Lighting shader can light a back face with specular when the
 //! viewer is behind it too).
 
-use glam::{DVec3, Vec2};
+use glam::DVec3;
 
 use crate::reference::{Light, Material};
 
@@ -142,18 +142,4 @@ pub fn light_colors(material: Material, light_pos: DVec3, t: f64) -> Lighting {
         material,
         light: light(light_pos, diffuse * 0.2, diffuse, DVec3::ONE),
     }
-}
-
-/// The ripple's phase uniform `(cos 2t, sin 2t)`, computed in f64 and rounded to f32.
-///
-/// An f32 time inside the shader loses the phase by itself (ulp(1e5 s) is 8 ms, an error of
-/// 8e-3 in the height); in f64 the phase is good to f32 rounding for any t below about 1e15 s.
-///
-/// ```
-/// let p = candela::phase(0.0);
-/// assert_eq!((p.x, p.y), (1.0, 0.0));
-/// ```
-pub fn phase(t: f64) -> Vec2 {
-    let (s, c) = (2.0 * t).sin_cos();
-    Vec2::new(c as f32, s as f32)
 }

@@ -12,7 +12,7 @@ use std::fmt;
 use glam::{DMat3, DVec3, Mat4};
 use naga_oil::compose::ShaderDefValue;
 
-use crate::{Light, Material};
+use crate::{Light, Material, defs};
 
 /// The pipeline shaders of `wgsl/pipelines/`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -78,7 +78,7 @@ pub enum NormalTransform {
     /// `M n`: the model matrix is a rotation times a uniform scale.
     Rigid,
     /// `N n` with N computed on the CPU in f64 and sent as a uniform (the lecture's advice).
-    Uniform,
+    CpuMatrix,
     /// `normal_matrix(M) n` in the shader: the cofactor, for any M, nothing from the CPU.
     Cofactor,
 }
@@ -157,43 +157,44 @@ impl Variant {
     /// The shader defs of this variant for `pipeline`.
     pub fn defs(&self, pipeline: Pipeline) -> Vec<(String, ShaderDefValue)> {
         let v = self.canonical(pipeline);
-        let mut defs: Vec<&str> = Vec::new();
+        let mut names: Vec<&str> = Vec::new();
         match pipeline {
             Pipeline::Lamp => {}
             Pipeline::Lit => {}
             // Without direct light no position or normal enters: both spaces are the same.
-            Pipeline::LitViewSpace if v.has_direct_light() => defs.push("CANDELA_VIEW_SPACE"),
+            Pipeline::LitViewSpace if v.has_direct_light() => names.push(defs::VIEW_SPACE),
             Pipeline::LitViewSpace => {}
             Pipeline::Surface => {
-                defs.push("CANDELA_SURFACE");
+                names.push(defs::SURFACE);
                 if !v.animated {
-                    defs.push("CANDELA_STATIC_SURFACE");
+                    names.push(defs::STATIC_SURFACE);
                 }
             }
         }
         if pipeline.is_lit() {
             if !v.ambient {
-                defs.push("CANDELA_NO_AMBIENT");
+                names.push(defs::NO_AMBIENT);
             }
             if !v.diffuse {
-                defs.push("CANDELA_NO_DIFFUSE");
+                names.push(defs::NO_DIFFUSE);
             }
             match v.specular {
-                None => defs.push("CANDELA_NO_SPECULAR"),
-                Some(SpecularModel::BlinnPhong) => defs.push("CANDELA_BLINN_PHONG"),
+                None => names.push(defs::NO_SPECULAR),
+                Some(SpecularModel::BlinnPhong) => names.push(defs::BLINN_PHONG),
                 Some(SpecularModel::Phong) => {}
             }
             if v.shading == Shading::PerVertex {
-                defs.push("CANDELA_GOURAUD");
+                names.push(defs::PER_VERTEX);
             }
             match v.normals {
-                NormalTransform::None => defs.push("CANDELA_NORMALS_NONE"),
-                NormalTransform::Rigid => defs.push("CANDELA_NORMALS_RIGID"),
-                NormalTransform::Uniform => defs.push("CANDELA_NORMALS_UNIFORM"),
+                NormalTransform::None => names.push(defs::NORMALS_NONE),
+                NormalTransform::Rigid => names.push(defs::NORMALS_RIGID),
+                NormalTransform::CpuMatrix => names.push(defs::NORMALS_CPU_MATRIX),
                 NormalTransform::Cofactor => {}
             }
         }
-        defs.into_iter()
+        names
+            .into_iter()
             .map(|d| (d.to_string(), ShaderDefValue::Bool(true)))
             .collect()
     }
@@ -209,7 +210,7 @@ impl Variant {
         let normals = [
             NormalTransform::None,
             NormalTransform::Rigid,
-            NormalTransform::Uniform,
+            NormalTransform::CpuMatrix,
             NormalTransform::Cofactor,
         ];
         let mut all = Vec::new();
@@ -266,7 +267,7 @@ impl Variant {
         } else if base.normals == NormalTransform::Cofactor {
             NormalTransform::Cofactor
         } else {
-            NormalTransform::Uniform
+            NormalTransform::CpuMatrix
         };
         Variant {
             ambient,
@@ -320,13 +321,13 @@ impl Variant {
         let mut name = format!("{}.{}", pipeline.name(), terms.join("+"));
         if v.has_direct_light() {
             let shading = match v.shading {
-                Shading::PerFragment => "fragment",
-                Shading::PerVertex => "vertex",
+                Shading::PerFragment => "per_fragment",
+                Shading::PerVertex => "per_vertex",
             };
             let normals = match v.normals {
                 NormalTransform::None => "no_normal_transform",
                 NormalTransform::Rigid => "rigid",
-                NormalTransform::Uniform => "cpu_matrix",
+                NormalTransform::CpuMatrix => "cpu_matrix",
                 NormalTransform::Cofactor => "cofactor",
             };
             name = format!("{name}.{shading}.{normals}");

@@ -99,7 +99,7 @@ fn candela_defaults_are_finite_everywhere_and_the_baselines_fail_where_the_maths
     // colour 0.6.
     assert!(max_error("specular", "schlick") > 0.02);
     // Without the normal matrix, a (3, 1, 1/4) scale turns normals by up to about 1.4 rad.
-    let exact = max_error("normals", "cpu").max(max_error("normals", "cofactor"));
+    let exact = max_error("normals", "cpu_matrix").max(max_error("normals", "cofactor"));
     for wrong in ["none", "rigid"] {
         assert!(max_error("normals", wrong) > 0.5, "{wrong}");
         assert!(

@@ -88,7 +88,14 @@ fn bad_arguments_are_explained_and_exit_non_zero() {
 #[test]
 fn every_example_opens_a_window_under_xvfb_and_exits_cleanly() {
     if Command::new("xvfb-run").arg("--help").output().is_err() {
-        eprintln!("skipped: xvfb-run is not installed (apt-get install xvfb); CI installs it");
+        // CI installs Xvfb, so there a missing one is a failure, not a skip.
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "xvfb-run is not installed (apt-get install xvfb): the window test cannot run"
+        );
+        eprintln!(
+            "SKIPPED: xvfb-run is not installed (apt-get install xvfb); the windows were not opened"
+        );
         return;
     }
     for name in EXAMPLES {

@@ -5,7 +5,7 @@ mod common;
 
 use std::mem::{offset_of, size_of};
 
-use candela::materials;
+use candela::material_table;
 
 fn assert_layout(name: &str, rust_size: usize, rust: &[(&str, usize)]) {
     common::assert_layout(LAYOUT_SHADER, name, rust_size, rust);
@@ -68,8 +68,8 @@ fn table_matches_the_lecture() {
         .map(|l| l.split('\t').collect())
         .collect();
     assert_eq!(rows.len(), 24);
-    assert_eq!(materials::TABLE.len(), 24);
-    for (row, entry) in rows.iter().zip(materials::TABLE.iter()) {
+    assert_eq!(material_table::TABLE.len(), 24);
+    for (row, entry) in rows.iter().zip(material_table::TABLE.iter()) {
         let v: Vec<f64> = row[1..].iter().map(|x| x.parse().unwrap()).collect();
         assert_eq!(row[0], entry.name);
         let m = entry.material;
@@ -84,7 +84,7 @@ fn table_matches_the_lecture() {
 
 #[test]
 fn shininess_is_the_exponent() {
-    let exponent = |name| materials::by_name(name).unwrap().material.shininess;
+    let exponent = |name| material_table::by_name(name).unwrap().material.shininess;
     assert!((exponent("emerald") - 76.8).abs() < 1e-12);
     assert_eq!(exponent("black plastic"), 32.0);
     assert_eq!(exponent("red rubber"), 10.0);
@@ -99,13 +99,13 @@ fn lookup_ignores_case_spaces_and_separators() {
         "black-plastic",
         "BLACKPLASTIC",
     ] {
-        assert_eq!(materials::by_name(name).unwrap().name, "black plastic");
+        assert_eq!(material_table::by_name(name).unwrap().name, "black plastic");
     }
 }
 
 #[test]
 fn an_unknown_material_is_an_error_that_names_it() {
-    let e = materials::by_name("unobtainium").unwrap_err();
+    let e = material_table::by_name("unobtainium").unwrap_err();
     let message = e.to_string();
     assert!(
         message.contains("unknown material `unobtainium`"),

@@ -5,8 +5,8 @@
 
 mod common;
 
+use candela::render::lecture::{self, Scene};
 use candela::render::probe::{Expected, Probe};
-use candela::render::scenes::{self, Scene};
 use candela::render::{self, Image, Renderer};
 use candela::variant::{Pipeline, Shading};
 
@@ -109,53 +109,53 @@ fn check_sized(name: &str, scene: &Scene, w: u32, h: u32) -> Vec<usize> {
 
 #[test]
 fn colors() {
-    check("colors", &scenes::colors());
+    check("colors", &lecture::colors());
 }
 
 #[test]
 fn basic_lighting_with_each_term_alone_and_together() {
-    let all = scenes::BasicLighting::default();
+    let all = lecture::BasicLighting::default();
     for p in [
         all,
-        scenes::BasicLighting {
+        lecture::BasicLighting {
             diffuse: false,
             specular: false,
             ..all
         },
-        scenes::BasicLighting {
+        lecture::BasicLighting {
             ambient: false,
             specular: false,
             ..all
         },
-        scenes::BasicLighting {
+        lecture::BasicLighting {
             ambient: false,
             diffuse: false,
             ..all
         },
-        scenes::BasicLighting {
+        lecture::BasicLighting {
             shininess: 2.0,
             ..all
         },
-        scenes::BasicLighting {
+        lecture::BasicLighting {
             shininess: 256.0,
             ..all
         },
     ] {
         check(
             &format!("basic_lighting {p:?}"),
-            &scenes::basic_lighting(&p),
+            &lecture::basic_lighting(&p),
         );
     }
 }
 
 #[test]
 fn normal_matrix() {
-    check("normal_matrix", &scenes::normal_matrix());
+    check("normal_matrix", &lecture::normal_matrix());
 }
 
 #[test]
 fn gouraud_vs_phong() {
-    check("gouraud_vs_phong", &scenes::gouraud_vs_phong());
+    check("gouraud_vs_phong", &lecture::gouraud_vs_phong());
 }
 
 #[test]
@@ -163,33 +163,33 @@ fn materials() {
     // Small spheres: a larger image gives each enough steady pixels.
     check_sized(
         "materials (Blinn-Phong)",
-        &scenes::materials(true),
+        &lecture::materials(true),
         800,
         600,
     );
-    check_sized("materials (Phong)", &scenes::materials(false), 800, 600);
+    check_sized("materials (Phong)", &lecture::materials(false), 800, 600);
 }
 
 #[test]
 fn light_colors() {
     for t in [0.0, 1.0, 2.5, 4.0] {
-        check(&format!("light_colors t = {t}"), &scenes::light_colors(t));
+        check(&format!("light_colors t = {t}"), &lecture::light_colors(t));
     }
 }
 
 #[test]
 fn waves() {
-    check("waves", &scenes::waves(0.5, 100, Shading::PerFragment));
+    check("waves", &lecture::waves(0.5, 100, Shading::PerFragment));
     check(
         "waves (Gouraud)",
-        &scenes::waves(0.5, 40, Shading::PerVertex),
+        &lecture::waves(0.5, 40, Shading::PerVertex),
     );
 }
 
 #[test]
 fn the_centre_of_the_cubes_front_face_is_the_lectures_colour() {
     // The coral cube's +z face centre, (0, 0, 0.5) with normal +z, lit as in Basic Lighting.
-    let scene = scenes::basic_lighting(&scenes::BasicLighting::default());
+    let scene = lecture::basic_lighting(&lecture::BasicLighting::default());
     let camera = scene.camera.uniform(W as f32 / H as f32);
     let clip =
         glam::Mat4::from_cols_array_2d(&camera.view_proj) * glam::Vec4::new(0.0, 0.0, 0.5, 1.0);
@@ -252,7 +252,7 @@ fn differences(a: &Image, b: &Image, probe: &Probe<'_>, object: usize) -> (i32, 
 #[test]
 fn gouraud_and_phong_agree_on_flat_faces_and_differ_where_the_highlight_falls_between_vertices() {
     // Flat faces: the cube without its highlight, where the colour varies slowly across a face.
-    let mut matte = scenes::basic_lighting(&scenes::BasicLighting {
+    let mut matte = lecture::basic_lighting(&lecture::BasicLighting {
         specular: false,
         ..Default::default()
     });
@@ -290,7 +290,7 @@ fn gouraud_and_phong_agree_on_flat_faces_and_differ_where_the_highlight_falls_be
         "{flat} vs {twin_flat}"
     );
     // The coarse sphere: its highlight sits between vertices, so per-vertex shading loses it.
-    let scene = scenes::gouraud_vs_phong();
+    let scene = lecture::gouraud_vs_phong();
     let image = draw(&scene);
     let probe = Probe::new(&scene, W, H);
     let peak = |object: usize| {
@@ -323,9 +323,9 @@ fn gouraud_and_phong_agree_on_flat_faces_and_differ_where_the_highlight_falls_be
 
 #[test]
 fn waves_move_with_time_and_repeat_at_the_same_time() {
-    let a = draw(&scenes::waves(1.0, 100, Shading::PerFragment));
-    let b = draw(&scenes::waves(1.0, 100, Shading::PerFragment));
-    let c = draw(&scenes::waves(1.4, 100, Shading::PerFragment));
+    let a = draw(&lecture::waves(1.0, 100, Shading::PerFragment));
+    let b = draw(&lecture::waves(1.0, 100, Shading::PerFragment));
+    let c = draw(&lecture::waves(1.4, 100, Shading::PerFragment));
     assert_eq!(a, b, "the same time gives the same image");
     let changed = a
         .rgba
@@ -343,6 +343,6 @@ fn waves_move_with_time_and_repeat_at_the_same_time() {
 fn an_impossible_size_is_an_error() {
     let gpu = common::gpu();
     let mut renderer = Renderer::new(gpu.device(), render::OFFSCREEN_FORMAT).unwrap();
-    let e = render::render(gpu, &mut renderer, &scenes::colors(), 0, 10).unwrap_err();
+    let e = render::render(gpu, &mut renderer, &lecture::colors(), 0, 10).unwrap_err();
     assert!(e.to_string().contains("cannot render 0 x 10"), "{e}");
 }

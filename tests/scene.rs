@@ -5,7 +5,7 @@ mod common;
 
 use std::mem::{offset_of, size_of};
 
-use candela::scene::{Camera, Model, Wave};
+use candela::layout::{Camera, Model, Wave};
 use glam::{DMat3, DVec3, Mat4, Vec3};
 
 const LAYOUT_SHADER: &str = "#import candela::scene::{Camera, Model, Wave}
@@ -62,11 +62,7 @@ fn lit_matches_twin() {
 fn the_cpu_normal_matrix_is_the_inverse_transpose_in_direction_and_finite_when_singular() {
     let m = Mat4::from_scale(Vec3::new(2.0, 0.5, 4.0)) * Mat4::from_rotation_z(0.3);
     let model = Model::new(m);
-    let n = DMat3::from_cols(
-        Vec3::from_slice(&model.normal_matrix[0][..3]).as_dvec3(),
-        Vec3::from_slice(&model.normal_matrix[1][..3]).as_dvec3(),
-        Vec3::from_slice(&model.normal_matrix[2][..3]).as_dvec3(),
-    );
+    let n = model.normal_mat3().as_dmat3();
     let inverse_transpose = DMat3::from_mat4(m.as_dmat4()).inverse().transpose();
     for v in [DVec3::X, DVec3::Y, DVec3::Z, DVec3::new(1.0, -2.0, 0.5)] {
         let a = (n * v).normalize();

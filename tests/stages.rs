@@ -116,7 +116,7 @@ fn lecture_material(
 
 #[test]
 fn material_stages_match_the_lectures_shaders() {
-    let gold = candela::materials::by_name("gold").unwrap().material;
+    let gold = candela::material_table::by_name("gold").unwrap().material;
     let [a, d, s] = stages::LIGHT_INTENSITIES;
     for f in &fragments() {
         let full = shade(stages::materials_full_intensity(gold, LIGHT_POS), f);
@@ -134,7 +134,7 @@ fn material_stages_match_the_lectures_shaders() {
 
 #[test]
 fn light_colors_follow_the_lectures_sines() {
-    let m = candela::materials::by_name("white plastic")
+    let m = candela::material_table::by_name("white plastic")
         .unwrap()
         .material;
     for t in [0.0, 0.5, 1.7, 12.3, 1e3] {

@@ -10,7 +10,7 @@ use candela::gpu::{ArgType, Call};
 use candela::pipelines::PipelineShaders;
 use candela::render::Renderer;
 use candela::variant::{NormalTransform, Pipeline, SceneData, Shading, SpecularModel, Variant};
-use candela::{Light, Material, reference};
+use candela::{Light, Material, defs, reference};
 use glam::{DMat3, DVec3, Mat3, Mat4, Vec3};
 use rand::{Rng, SeedableRng};
 
@@ -144,7 +144,7 @@ fn dropped_terms_leave_no_trace_in_the_ir() {
             if cofactor { 3 } else { 0 },
             "{name}"
         );
-        let uniform = v.has_direct_light() && v.normals == NormalTransform::Uniform;
+        let uniform = v.has_direct_light() && v.normals == NormalTransform::CpuMatrix;
         assert_eq!(vs.reads("Model", "normal_matrix") > 0, uniform, "{name}");
         assert_eq!(fs.math_count("Cross"), 0, "{name}");
         // Where the lighting happens.
@@ -272,14 +272,14 @@ fn the_variant_follows_the_scene_data() {
     );
     // A general matrix: the CPU-computed normal matrix, unless the base asks for the cofactor.
     let base = Variant {
-        normals: NormalTransform::Uniform,
+        normals: NormalTransform::CpuMatrix,
         ..Variant::COMPLETE
     };
     let v = Variant::for_scene(
         base,
         &data(shiny, Box::leak(Box::new([rotation, stretch])), false),
     );
-    assert_eq!(v.normals, NormalTransform::Uniform);
+    assert_eq!(v.normals, NormalTransform::CpuMatrix);
     let v = Variant::for_scene(
         Variant::COMPLETE,
         &data(shiny, Box::leak(Box::new([stretch])), false),
@@ -346,7 +346,15 @@ fn each_term_combination_matches_the_twin_and_the_uber_shader() {
         let defs = v
             .defs(Pipeline::Lit)
             .into_iter()
-            .filter(|(d, _)| !d.starts_with("CANDELA_GOURAUD") && !d.starts_with("CANDELA_NORMALS"))
+            .filter(|(d, _)| {
+                d != defs::PER_VERTEX
+                    && ![
+                        defs::NORMALS_NONE,
+                        defs::NORMALS_RIGID,
+                        defs::NORMALS_CPU_MATRIX,
+                    ]
+                    .contains(&d.as_str())
+            })
             .collect();
         let specialised = common::run(&shade_call(defs), &inputs);
         let uber_inputs: Vec<f32> = inputs
@@ -415,7 +423,7 @@ fn every_normal_transform_gives_the_cofactors_normals_for_the_matrices_it_is_mea
     for normals in [
         NormalTransform::None,
         NormalTransform::Rigid,
-        NormalTransform::Uniform,
+        NormalTransform::CpuMatrix,
         NormalTransform::Cofactor,
     ] {
         let defs = Variant {
@@ -424,7 +432,14 @@ fn every_normal_transform_gives_the_cofactors_normals_for_the_matrices_it_is_mea
         }
         .defs(Pipeline::Lit)
         .into_iter()
-        .filter(|(d, _)| d.starts_with("CANDELA_NORMALS"))
+        .filter(|(d, _)| {
+            [
+                defs::NORMALS_NONE,
+                defs::NORMALS_RIGID,
+                defs::NORMALS_CPU_MATRIX,
+            ]
+            .contains(&d.as_str())
+        })
         .collect();
         let mut inputs = Vec::new();
         let mut cases = Vec::new();
@@ -443,12 +458,7 @@ fn every_normal_transform_gives_the_cofactors_normals_for_the_matrices_it_is_mea
                 }
             };
             let m = m.as_mat3();
-            let cpu = candela::scene::Model::new(Mat4::from_mat3(m));
-            let cpu_normal = Mat3::from_cols(
-                Vec3::from_slice(&cpu.normal_matrix[0][..3]),
-                Vec3::from_slice(&cpu.normal_matrix[1][..3]),
-                Vec3::from_slice(&cpu.normal_matrix[2][..3]),
-            );
+            let cpu_normal = candela::layout::Model::new(Mat4::from_mat3(m)).normal_mat3();
             let n = Vec3::new(
                 rng.random_range(-1.0..1.0),
                 rng.random_range(-1.0..1.0),
@@ -490,7 +500,7 @@ fn view_space_lighting_gives_the_world_space_colours() {
     let mut rng = rand::rngs::StdRng::seed_from_u64(29);
     let inputs: Vec<f32> = (0..20_000).flat_map(|_| (case.sample)(&mut rng)).collect();
     let defs = vec![(
-        "CANDELA_VIEW_SPACE".to_string(),
+        defs::VIEW_SPACE.to_string(),
         candela::ShaderDefValue::Bool(true),
     )];
     let out = common::run(&case.call.clone().with_defs(defs), &inputs);
@@ -499,7 +509,7 @@ fn view_space_lighting_gives_the_world_space_colours() {
         let v = |k: usize| Vec3::from_slice(&a[k..k + 3]);
         let m = Material::new(v(0), v(3), v(6), a[9]);
         let l = Light::new(v(10), v(13), v(16), v(19));
-        let camera = candela::scene::Camera::new(Mat4::IDENTITY, Mat4::IDENTITY, v(54))
+        let camera = candela::layout::Camera::new(Mat4::IDENTITY, Mat4::IDENTITY, v(54))
             .with_matrices(
                 Mat4::from_cols_slice(&a[22..38]),
                 Mat4::from_cols_slice(&a[38..54]),
@@ -532,6 +542,7 @@ fn view_space_lighting_gives_the_world_space_colours() {
 /// A componentwise error e turns a vector v by at most |e| / |v|.
 fn angle_bound(normals: NormalTransform, m: Mat3, cpu_normal: Mat3, n: Vec3) -> f64 {
     use candela::accuracy::{BVec3, Bounded, U};
+    // The rounding of each matrix entry, on top of the product's bound.
     let product = |a: Mat3, entry_error: f64| {
         let columns = [a.x_axis, a.y_axis, a.z_axis].map(|c| {
             BVec3(
@@ -548,8 +559,8 @@ fn angle_bound(normals: NormalTransform, m: Mat3, cpu_normal: Mat3, n: Vec3) -> 
     let v = match normals {
         NormalTransform::None => return 1e-12,
         NormalTransform::Rigid => product(m, 0.0),
-        NormalTransform::Uniform => product(cpu_normal, U),
-        NormalTransform::Cofactor => candela::accuracy::world_normal(m, cpu_normal, n),
+        NormalTransform::CpuMatrix => product(cpu_normal, U),
+        NormalTransform::Cofactor => candela::accuracy::world_normal(normals, m, cpu_normal, n),
     };
     let turn = v.error_norm() / v.value().length();
     turn + if normals == NormalTransform::Rigid {

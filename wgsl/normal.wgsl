@@ -19,7 +19,7 @@
 // sign(0) counts as +1 (WGSL's sign() would give 0 and zero the whole matrix). Where M is so
 // anisotropic that f32 cannot resolve the determinant's sign (condition near 1e6 and beyond),
 // the result may be negated: compute such normal matrices on the CPU in f64 instead
-// (candela::scene::Model::new, CANDELA_NORMALS_UNIFORM).
+// (candela::scene::Model::new, CANDELA_NORMALS_CPU_MATRIX).
 // The result is not unit-scaled: pass transformed normals through transform_normal.
 fn normal_matrix(model: mat3x3<f32>) -> mat3x3<f32> {
     let a = max(max(abs(model[0]), abs(model[1])), abs(model[2]));
@@ -50,18 +50,18 @@ fn transform_normal(normal_matrix: mat3x3<f32>, normal: vec3<f32>) -> vec3<f32> 
 // The object-space normal carried into world space by the scene's normal transform, not yet
 // normalized (shade normalizes, after interpolation):
 //   default                  normal_matrix(M) n   the in-shader cofactor: any M, nothing from the CPU
-//   CANDELA_NORMALS_UNIFORM  N n                  N computed on the CPU (the lecture's advice)
+//   CANDELA_NORMALS_CPU_MATRIX  N n                  N computed on the CPU (the lecture's advice)
 //   CANDELA_NORMALS_RIGID    M n                  M a rotation times a uniform scale
 //   CANDELA_NORMALS_NONE     n                    M the identity (or a translation)
 //   model:      the upper-left 3x3 of the model matrix
-//   cpu_normal: N, read only with CANDELA_NORMALS_UNIFORM (any positive multiple of (M^-1)^T)
+//   cpu_normal: N, read only with CANDELA_NORMALS_CPU_MATRIX (any positive multiple of (M^-1)^T)
 //   normal:     the object-space normal
 fn world_normal(model: mat3x3<f32>, cpu_normal: mat3x3<f32>, normal: vec3<f32>) -> vec3<f32> {
 #ifdef CANDELA_NORMALS_NONE
     return normal;
 #else ifdef CANDELA_NORMALS_RIGID
     return model * normal;
-#else ifdef CANDELA_NORMALS_UNIFORM
+#else ifdef CANDELA_NORMALS_CPU_MATRIX
     return cpu_normal * normal;
 #else
     return normal_matrix(model) * normal;

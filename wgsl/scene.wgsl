@@ -20,7 +20,7 @@ struct Camera {
 // The object's transform.
 //   model:         the model matrix
 //   normal_matrix: (M^-1)^T of its upper-left 3x3 up to a positive factor, computed on the CPU
-//                  (read only under CANDELA_NORMALS_UNIFORM)
+//                  (read only under CANDELA_NORMALS_CPU_MATRIX)
 // Uniform layout: model @0, normal_matrix @64 (columns padded to 16 bytes); 112 bytes.
 struct Model {
     model: mat4x4<f32>,

@@ -19,7 +19,7 @@ fn frexp_scale(v: vec3<f32>) -> vec3<f32> {
     let m = max(max(abs(v.x), abs(v.y)), abs(v.z));
     // 2^k built from m's biased exponent e (k = 126 - e, which is -frexp(m).exp for a normal m)
     // and applied by one multiply: the same exact scaling as ldexp(v, k), with one scalar
-    // exponent instead of a vector ldexp (the in-shader normal matrix got 9% faster on lavapipe).
+    // exponent instead of a vector ldexp.
     let e = i32((bitcast<u32>(m) >> 23u) & 0xffu);
     let scale = bitcast<f32>(u32(clamp(126 - e, -126, 126) + 127) << 23u);
     return select(v, v * scale, m >= MIN_NORMAL);

@@ -7,7 +7,7 @@ mod window;
 
 use std::path::PathBuf;
 
-use candela::render::scenes::Scene;
+use candela::render::lecture::Scene;
 use candela::render::{self, Renderer};
 
 /// One lecture scene: its scene at a time, its panel, its keys.
@@ -210,7 +210,7 @@ pub fn fonts(ctx: &egui::Context) {
 pub mod labels {
     //! Object labels, drawn with egui over the scene in the window and in screenshots alike.
 
-    use candela::render::scenes::Scene;
+    use candela::render::lecture::Scene;
     use glam::Vec3;
 
     /// Where each labelled object's origin lands, in logical pixels of a `size` viewport.

@@ -3,6 +3,7 @@ use glam::{Mat3, Vec3};
 use super::vector::normalize_zero_bounded;
 use super::{BVec3, Bounded, FLUSH, sum};
 use crate::reference::power_of_two_scale;
+use crate::variant::NormalTransform;
 
 /// `normal_matrix(M)`, column by column: three cross products, the determinant
 /// `dot(m2, m0 x m1)`, and its sign. Where the determinant's sign is within its error of either
@@ -56,11 +57,22 @@ pub fn transform_normal(normal_matrix: Mat3, normal: Vec3) -> BVec3 {
     normalize_zero_bounded(product)
 }
 
-/// `world_normal(M, N, n)` without defs: `normal_matrix(M) n`, each row a three-term dot product
-/// of the bounded cofactor entries with n.
-pub fn world_normal(model: Mat3, cpu_normal: Mat3, normal: Vec3) -> BVec3 {
-    let _ = cpu_normal;
-    let columns = normal_matrix(model);
+/// `world_normal(M, N, n)` under the defs of `transform`: each row a three-term dot product of
+/// the matrix's entries with n, the matrix exact (`M`, `N`) or bounded (the cofactor of the
+/// complete model); `n` itself, exactly, without a transform.
+pub fn world_normal(
+    transform: NormalTransform,
+    model: Mat3,
+    cpu_normal: Mat3,
+    normal: Vec3,
+) -> BVec3 {
+    let exact = |m: Mat3| [m.x_axis, m.y_axis, m.z_axis].map(BVec3::input);
+    let columns = match transform {
+        NormalTransform::None => return BVec3::input(normal),
+        NormalTransform::Rigid => exact(model),
+        NormalTransform::CpuMatrix => exact(cpu_normal),
+        NormalTransform::Cofactor => normal_matrix(model),
+    };
     let n = BVec3::input(normal);
     BVec3(std::array::from_fn(|row| {
         let terms: [super::Bounded; 3] = std::array::from_fn(|j| columns[j].0[row] * n.0[j]);

@@ -2,7 +2,7 @@ use glam::{Mat4, Vec3, Vec4};
 
 use super::phong::{Geometry, shade_with, terms_bounded};
 use super::{BVec3, Bounded, sum};
-use crate::scene::Camera;
+use crate::layout::Camera;
 use crate::{Light, Material};
 
 /// `lit(...)` without defs: [`super::shade`] with the camera's position.

@@ -8,7 +8,7 @@ use super::Config;
 use super::stats::Spread;
 use crate::Error;
 use crate::gpu::Gpu;
-use crate::render::{Renderer, scenes};
+use crate::render::{Renderer, lecture};
 use crate::variant::Shading;
 
 /// Frame times of one grid size, in seconds: the wall clock from recording the frame to the GPU
@@ -53,8 +53,8 @@ pub(crate) fn measure(
     for &grid in &config.grids {
         let grid = grid.max(2);
         let scenes = [Shading::PerFragment, Shading::PerVertex]
-            .map(|shading| scenes::waves(1000.0, grid, shading));
-        let mut frame = |scene: &scenes::Scene| -> Result<f64, Error> {
+            .map(|shading| lecture::waves(1000.0, grid, shading));
+        let mut frame = |scene: &lecture::Scene| -> Result<f64, Error> {
             let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
             let start = Instant::now();
             let mut encoder = device.create_command_encoder(&Default::default());

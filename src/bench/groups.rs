@@ -7,9 +7,10 @@ use rand::{Rng, SeedableRng, rngs::StdRng};
 
 use super::kernels::Params;
 use super::stats::Unit;
-use crate::Light;
-use crate::reference::{self, UBER_AMBIENT, UBER_BLINN_PHONG, UBER_DIFFUSE, UBER_SPECULAR};
-use crate::scene::Model;
+use crate::layout::Model;
+use crate::reference;
+use crate::variant::{SpecularModel, Variant};
+use crate::{Light, defs};
 
 /// `wgsl/bench/shading.wgsl`.
 pub const SHADING: &str = include_str!("../../wgsl/bench/shading.wgsl");
@@ -41,12 +42,8 @@ pub enum Role {
 /// The exact result a variant is measured against.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub(crate) enum Truth {
-    /// The ripple at the point, shaded by the lecture's Phong model.
-    Phong,
-    /// The same without the specular term.
-    NoSpecular,
-    /// The same with Blinn-Phong's specular term.
-    BlinnPhong,
+    /// The ripple at the point, shaded by `shade` as this variant composes it.
+    Shade(Variant),
     /// The ripple's unit normal.
     RippleNormal,
     /// The ripple's height.
@@ -181,10 +178,10 @@ fn floor() -> VariantSpec {
     }
 }
 
-/// The waves' material and light (candela::render::scenes::waves), the light above the
+/// The waves' material and light (candela::render::lecture::waves), the light above the
 /// surface and the viewer in front of it, at time `t`, with model matrix `model`.
 fn setting(label: String, t: f64, model: Mat3) -> Setting {
-    let material = crate::render::scenes::waves_material();
+    let material = crate::render::lecture::waves_material();
     let light = Light::new(
         Vec3::new(1.0, 2.0, 3.0),
         Vec3::splat(0.2),
@@ -223,6 +220,18 @@ fn anisotropic(scale: f32) -> Mat3 {
         * Mat3::from_diagonal(Vec3::new(3.0, 1.0, 0.25) * scale)
 }
 
+/// The complete model without its specular term.
+const NO_SPECULAR: Variant = Variant {
+    specular: None,
+    ..Variant::COMPLETE
+};
+
+/// The complete model with Blinn-Phong's lobe.
+const BLINN_PHONG: Variant = Variant {
+    specular: Some(SpecularModel::BlinnPhong),
+    ..Variant::COMPLETE
+};
+
 fn scene_setting() -> Vec<Setting> {
     vec![setting(
         format!("t = {SCENE_TIME} s"),
@@ -233,7 +242,6 @@ fn scene_setting() -> Vec<Setting> {
 
 /// Every group, in the order the report shows them.
 pub(crate) fn groups() -> Vec<GroupSpec> {
-    let all = UBER_AMBIENT | UBER_DIFFUSE | UBER_SPECULAR;
     vec![
         GroupSpec {
             key: "specular",
@@ -253,22 +261,30 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
                 VariantSpec {
                     role: Role::Default,
                     about: "candela::phong::shade: pow, guarded",
-                    ..variant("pow", "pow(x, s) (candela)", Truth::Phong)
+                    ..variant(
+                        "pow",
+                        "pow(x, s) (candela)",
+                        Truth::Shade(Variant::COMPLETE),
+                    )
                 },
                 VariantSpec {
                     defs: &["BENCH_POWER", "BENCH_POWER_EXP2"],
                     about: "pow written out",
-                    ..variant("exp2", "exp2(s log2 x)", Truth::Phong)
+                    ..variant("exp2", "exp2(s log2 x)", Truth::Shade(Variant::COMPLETE))
                 },
                 VariantSpec {
                     defs: &["BENCH_POWER", "BENCH_POWER_SQUARING"],
                     about: "whole exponents only; a loop over the exponent's bits",
-                    ..variant("squaring", "repeated squaring", Truth::Phong)
+                    ..variant(
+                        "squaring",
+                        "repeated squaring",
+                        Truth::Shade(Variant::COMPLETE),
+                    )
                 },
                 VariantSpec {
                     defs: &["BENCH_POWER", "BENCH_POWER_SCHLICK"],
                     about: "x / (s - s x + x): a wider lobe, not pow",
-                    ..variant("schlick", "Schlick", Truth::Phong)
+                    ..variant("schlick", "Schlick", Truth::Shade(Variant::COMPLETE))
                 },
                 VariantSpec {
                     as_text: true,
@@ -276,14 +292,18 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
                     ..variant(
                         "one-file",
                         "pow(x, s) (candela) as one WGSL file",
-                        Truth::Phong,
+                        Truth::Shade(Variant::COMPLETE),
                     )
                 },
                 VariantSpec {
                     source: Some(("tutorial.wgsl", TUTORIAL)),
                     about: "the lecture's shader by hand in one file: f32 time, the chain-rule \
                             normal, no guards",
-                    ..variant("tutorial", "hand-written tutorial", Truth::Phong)
+                    ..variant(
+                        "tutorial",
+                        "hand-written tutorial",
+                        Truth::Shade(Variant::COMPLETE),
+                    )
                 },
                 floor(),
             ],
@@ -304,35 +324,55 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
                 VariantSpec {
                     role: Role::Default,
                     about: "no defs: the complete model",
-                    ..variant("full", "specialised: every term", Truth::Phong)
+                    ..variant(
+                        "full",
+                        "specialised: every term",
+                        Truth::Shade(Variant::COMPLETE),
+                    )
                 },
                 VariantSpec {
                     defs: &["BENCH_UBER"],
-                    flags: all,
+                    flags: Variant::COMPLETE.uber_flags(),
                     about: "flags = ambient | diffuse | specular",
-                    ..variant("uber-full", "uber: every term", Truth::Phong)
+                    ..variant(
+                        "uber-full",
+                        "uber: every term",
+                        Truth::Shade(Variant::COMPLETE),
+                    )
                 },
                 VariantSpec {
-                    defs: &["CANDELA_NO_SPECULAR"],
+                    defs: &[defs::NO_SPECULAR],
                     about: "CANDELA_NO_SPECULAR",
-                    ..variant("no-specular", "specialised: no specular", Truth::NoSpecular)
+                    ..variant(
+                        "no-specular",
+                        "specialised: no specular",
+                        Truth::Shade(NO_SPECULAR),
+                    )
                 },
                 VariantSpec {
                     defs: &["BENCH_UBER"],
-                    flags: UBER_AMBIENT | UBER_DIFFUSE,
+                    flags: NO_SPECULAR.uber_flags(),
                     about: "flags = ambient | diffuse",
-                    ..variant("uber-no-specular", "uber: no specular", Truth::NoSpecular)
+                    ..variant(
+                        "uber-no-specular",
+                        "uber: no specular",
+                        Truth::Shade(NO_SPECULAR),
+                    )
                 },
                 VariantSpec {
-                    defs: &["CANDELA_BLINN_PHONG"],
+                    defs: &[defs::BLINN_PHONG],
                     about: "CANDELA_BLINN_PHONG",
-                    ..variant("blinn", "specialised: Blinn-Phong", Truth::BlinnPhong)
+                    ..variant(
+                        "blinn",
+                        "specialised: Blinn-Phong",
+                        Truth::Shade(BLINN_PHONG),
+                    )
                 },
                 VariantSpec {
                     defs: &["BENCH_UBER"],
-                    flags: all | UBER_BLINN_PHONG,
+                    flags: BLINN_PHONG.uber_flags(),
                     about: "flags = every term | Blinn-Phong",
-                    ..variant("uber-blinn", "uber: Blinn-Phong", Truth::BlinnPhong)
+                    ..variant("uber-blinn", "uber: Blinn-Phong", Truth::Shade(BLINN_PHONG))
                 },
                 floor(),
             ],
@@ -430,19 +470,19 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
             ],
             variants: vec![
                 VariantSpec {
-                    defs: &["CANDELA_NORMALS_NONE"],
+                    defs: &[defs::NORMALS_NONE],
                     about: "n as it is: right only for translations",
                     ..variant("none", "none", Truth::WorldNormal)
                 },
                 VariantSpec {
-                    defs: &["CANDELA_NORMALS_RIGID"],
+                    defs: &[defs::NORMALS_RIGID],
                     about: "right only for rotations and uniform scales",
                     ..variant("rigid", "model matrix (M n)", Truth::WorldNormal)
                 },
                 VariantSpec {
-                    defs: &["CANDELA_NORMALS_UNIFORM"],
-                    about: "N from the CPU in f64, as a uniform (CANDELA_NORMALS_UNIFORM)",
-                    ..variant("cpu", "CPU normal matrix", Truth::WorldNormal)
+                    defs: &[defs::NORMALS_CPU_MATRIX],
+                    about: "N from the CPU in f64, as a uniform (CANDELA_NORMALS_CPU_MATRIX)",
+                    ..variant("cpu_matrix", "CPU normal matrix", Truth::WorldNormal)
                 },
                 VariantSpec {
                     role: Role::Default,
@@ -468,33 +508,28 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
     ]
 }
 
-type ShadeFn = fn(reference::Material, reference::Light, DVec3, DVec3, DVec3) -> DVec3;
-
 /// The exact results of `truth` for every element of `inputs` in `setting`, packed as the
 /// kernels pack theirs (empty for [`Truth::None`]).
 pub(crate) fn exact(truth: Truth, setting: &Setting, input: Input, inputs: &[f32]) -> Vec<f64> {
     let point = |c: &[f32]| DVec2::new(c[0].into(), c[1].into());
     let phase = setting.phase;
-    let shade = |c: &[f32], f: ShadeFn, material| {
+    let shade = |c: &[f32], variant: &Variant| {
         let p = point(c);
         let position = reference::ripple(p, phase);
         let normal = reference::ripple_normal(p, phase);
-        f(material, setting.light, normal, position, setting.view_pos)
-    };
-    let no_specular = reference::Material {
-        specular: DVec3::ZERO,
-        ..setting.material
+        reference::shade_for(
+            variant,
+            setting.material,
+            setting.light,
+            normal,
+            position,
+            setting.view_pos,
+        )
     };
     let normal_matrix = setting.model.inverse().transpose();
     let one = |c: &[f32]| -> Vec<f64> {
         match truth {
-            Truth::Phong => shade(c, reference::shade, setting.material)
-                .to_array()
-                .to_vec(),
-            Truth::NoSpecular => shade(c, reference::shade, no_specular).to_array().to_vec(),
-            Truth::BlinnPhong => shade(c, reference::shade_blinn_phong, setting.material)
-                .to_array()
-                .to_vec(),
+            Truth::Shade(variant) => shade(c, &variant).to_array().to_vec(),
             Truth::RippleNormal => reference::ripple_normal(point(c), phase)
                 .to_array()
                 .to_vec(),

@@ -96,7 +96,8 @@ impl Config {
         }
     }
 
-    /// Whether the run is big enough for its figures to be reported (issue 6's method).
+    /// Whether the run is big enough for its figures to be reported: 4 Mi elements and at least
+    /// 9 rounds, the sizes at which the method's ratios are stable.
     pub fn is_full_size(&self) -> bool {
         self.elements >= 4 << 20 && self.rounds >= 9
     }
@@ -275,6 +276,19 @@ pub fn replace_readme_block(document: &str, block: &str) -> Result<String, Error
         block.trim_end(),
         &document[end..]
     ))
+}
+
+/// Where a report is written unless told otherwise:
+/// `$CARGO_TARGET_DIR/candela-bench/<file_stem>.md`, or under `target/` in the working directory.
+pub fn default_path(report: &Report) -> std::path::PathBuf {
+    let target = std::env::var_os("CARGO_TARGET_DIR").map_or_else(
+        || std::path::PathBuf::from("target"),
+        std::path::PathBuf::from,
+    );
+    target
+        .join("candela-bench")
+        .join(file_stem(report))
+        .with_extension("md")
 }
 
 /// A file name for `report` from its adapter and backend, e.g. `llvmpipe-vulkan`: lower case,

@@ -132,7 +132,7 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
                 };
                 let remedy = if group.key == "normals" {
                     "; where the CPU has each object's model matrix (candela's renderer does), \
-                     `NormalTransform::Uniform` is the better choice on this adapter, and the \
+                     `NormalTransform::CpuMatrix` is the better choice on this adapter, and the \
                      cofactor remains for when it has not"
                 } else {
                     ""

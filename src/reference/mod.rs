@@ -22,7 +22,7 @@ pub use color::reflected;
 pub use diffuse::lambert;
 pub use material::{Light, Material};
 pub use normal::{normal_matrix, transform_normal, world_normal};
-pub use phong::{direct_light, shade, shade_blinn_phong};
+pub use phong::{direct_light, shade, shade_blinn_phong, shade_for};
 pub use scene::{Camera, lit};
 pub use specular::{blinn_phong, phong, specular, specular_power};
 pub use surface::{height_field_normal, parametric_normal, ripple, ripple_normal, wrap_angle};

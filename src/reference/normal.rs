@@ -2,6 +2,7 @@ use glam::{DMat3, DVec3};
 
 use super::normalize_or_zero;
 use super::vector::power_of_two_scale;
+use crate::variant::NormalTransform;
 
 /// `sign(det S) cof(S) = |det S| (M^-1)^T / 2^k` for `S = 2^k M`, the power of two that brings
 /// M's largest entry into [0.5, 1) (none below 2^-126), with the cofactor matrix
@@ -27,10 +28,28 @@ pub fn transform_normal(normal_matrix: DMat3, normal: DVec3) -> DVec3 {
     normalize_or_zero(normal_matrix * normal)
 }
 
-/// The world-space normal without defs: `normal_matrix(M) n`, not normalized. Twin of
-/// `candela::normal::world_normal` (whose defs pick `N n`, `M n` or `n`, equal in direction for
-/// the matrices each is meant for).
-pub fn world_normal(model: DMat3, cpu_normal: DMat3, normal: DVec3) -> DVec3 {
-    let _ = cpu_normal;
-    normal_matrix(model) * normal
+/// The world-space normal, not normalized, as `candela::normal::world_normal` computes it under
+/// the defs of `transform` ([`crate::variant::Variant::defs`]):
+///
+/// | transform | def | result |
+/// |---|---|---|
+/// | `Cofactor` | none (the complete model) | `normal_matrix(M) n` |
+/// | `CpuMatrix` | `CANDELA_NORMALS_CPU_MATRIX` | `N n`, N the CPU's normal matrix |
+/// | `Rigid` | `CANDELA_NORMALS_RIGID` | `M n` |
+/// | `None` | `CANDELA_NORMALS_NONE` | `n` |
+///
+/// The four agree in direction for the matrices each is meant for. Twin of
+/// `candela::normal::world_normal`, the transform in front as the def that selects it.
+pub fn world_normal(
+    transform: NormalTransform,
+    model: DMat3,
+    cpu_normal: DMat3,
+    normal: DVec3,
+) -> DVec3 {
+    match transform {
+        NormalTransform::None => normal,
+        NormalTransform::Rigid => model * normal,
+        NormalTransform::CpuMatrix => cpu_normal * normal,
+        NormalTransform::Cofactor => normal_matrix(model) * normal,
+    }
 }

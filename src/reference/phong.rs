@@ -1,6 +1,7 @@
 use glam::DVec3;
 
 use super::{Light, Material, blinn_phong, lambert, normalize_or_zero, phong};
+use crate::variant::{SpecularModel, Variant};
 
 /// The lecture's final model:
 /// `light.ambient * material.ambient + light.diffuse * diff * material.diffuse
@@ -39,6 +40,39 @@ pub fn shade_blinn_phong(
 ) -> DVec3 {
     light.ambient * material.ambient
         + direct_light_with(blinn_phong, material, light, normal, frag_pos, view_pos)
+}
+
+/// `candela::phong::shade` as a specialised pipeline composes it for `variant`
+/// ([`Variant::defs`]): each term the variant leaves out is zero, and the specular lobe is the
+/// variant's (Phong's or Blinn-Phong's). With [`Variant::COMPLETE`] this is [`shade`]. The one
+/// twin of every specialised variant, used by the render probe, the variant tests and the
+/// benchmark alike. Where the variant shades per vertex, evaluate it at the vertices and
+/// interpolate the colour.
+pub fn shade_for(
+    variant: &Variant,
+    material: Material,
+    light: Light,
+    normal: DVec3,
+    frag_pos: DVec3,
+    view_pos: DVec3,
+) -> DVec3 {
+    let mut material = material;
+    if !variant.ambient {
+        material.ambient = DVec3::ZERO;
+    }
+    if !variant.diffuse {
+        material.diffuse = DVec3::ZERO;
+    }
+    let lobe: fn(DVec3, DVec3, DVec3, f64) -> f64 = match variant.specular {
+        None => {
+            material.specular = DVec3::ZERO;
+            phong
+        }
+        Some(SpecularModel::Phong) => phong,
+        Some(SpecularModel::BlinnPhong) => blinn_phong,
+    };
+    light.ambient * material.ambient
+        + direct_light_with(lobe, material, light, normal, frag_pos, view_pos)
 }
 
 fn direct_light_with(

@@ -1,6 +1,7 @@
 use glam::DVec3;
 
-use super::{Light, Material, shade, shade_blinn_phong};
+use super::{Light, Material, shade_for};
+use crate::variant::{SpecularModel, Variant};
 
 /// The ambient term's flag of `candela::uber`.
 pub const UBER_AMBIENT: u32 = 1;
@@ -11,8 +12,9 @@ pub const UBER_SPECULAR: u32 = 4;
 /// Blinn-Phong's lobe instead of Phong's.
 pub const UBER_BLINN_PHONG: u32 = 8;
 
-/// [`shade`] with each term whose flag is clear set to zero, and Blinn-Phong's lobe under
-/// [`UBER_BLINN_PHONG`]. Twin of `candela::uber::shade_uber`.
+/// `shade` with each term whose flag is clear set to zero, and Blinn-Phong's lobe under
+/// [`UBER_BLINN_PHONG`]: [`shade_for`] of the variant the flags switch on
+/// ([`Variant::uber_flags`] is the inverse). Twin of `candela::uber::shade_uber`.
 pub fn shade_uber(
     material: Material,
     light: Light,
@@ -21,12 +23,18 @@ pub fn shade_uber(
     view_pos: DVec3,
     flags: u32,
 ) -> DVec3 {
-    let material = uber_material(material, flags);
-    if flags & UBER_BLINN_PHONG != 0 {
-        shade_blinn_phong(material, light, normal, frag_pos, view_pos)
+    let specular = (flags & UBER_SPECULAR != 0).then_some(if flags & UBER_BLINN_PHONG != 0 {
+        SpecularModel::BlinnPhong
     } else {
-        shade(material, light, normal, frag_pos, view_pos)
-    }
+        SpecularModel::Phong
+    });
+    let variant = Variant {
+        ambient: flags & UBER_AMBIENT != 0,
+        diffuse: flags & UBER_DIFFUSE != 0,
+        specular,
+        ..Variant::COMPLETE
+    };
+    shade_for(&variant, material, light, normal, frag_pos, view_pos)
 }
 
 /// The material with the colours of the terms whose flags are clear set to zero: the complete

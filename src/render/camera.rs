@@ -60,7 +60,7 @@ impl OrbitCamera {
     }
 
     /// The uniform for a viewport of this aspect ratio.
-    pub fn uniform(&self, aspect: f32) -> crate::scene::Camera {
-        crate::scene::Camera::new(self.view(), self.projection(aspect), self.eye())
+    pub fn uniform(&self, aspect: f32) -> crate::layout::Camera {
+        crate::layout::Camera::new(self.view(), self.projection(aspect), self.eye())
     }
 }

@@ -3,9 +3,9 @@
 //! colour a pixel must have.
 
 pub mod camera;
+pub mod lecture;
 pub mod mesh;
 pub mod probe;
 mod renderer;
-pub mod scenes;
 
 pub use renderer::{DEPTH_FORMAT, Image, OFFSCREEN_FORMAT, Renderer, read_texture, render};

@@ -4,10 +4,10 @@
 
 use glam::{DMat3, DVec2, DVec3, DVec4, Mat4, Vec3};
 
+use super::lecture::Scene;
 use super::mesh;
-use super::scenes::Scene;
+use crate::layout::Model;
 use crate::reference;
-use crate::scene::Model;
 use crate::variant::{NormalTransform, Pipeline, Shading};
 
 /// The expected colour at a pixel, and how safe the pixel is to probe.
@@ -41,20 +41,11 @@ fn to_bytes(c: DVec3) -> [u8; 3] {
     [c.x, c.y, c.z].map(|x| (srgb_encode(x) * 255.0).round() as u8)
 }
 
-/// The normal the vertex stage passes on, before interpolation, as the variant's
-/// `world_normal` computes it.
+/// The normal the vertex stage passes on, before interpolation: the variant's `world_normal`
+/// with the normal matrix the renderer uploads.
 fn world_normal(normals: NormalTransform, model: Mat4, n: DVec3) -> DVec3 {
-    let m = DMat3::from_mat4(model.as_dmat4());
-    match normals {
-        NormalTransform::None => n,
-        NormalTransform::Rigid => m * n,
-        NormalTransform::Uniform => {
-            let cpu = Model::new(model).normal_matrix;
-            let col = |i: usize| Vec3::from_slice(&cpu[i][..3]).as_dvec3();
-            DMat3::from_cols(col(0), col(1), col(2)) * n
-        }
-        NormalTransform::Cofactor => reference::normal_matrix(m) * n,
-    }
+    let cpu = Model::new(model).normal_mat3().as_dmat3();
+    reference::world_normal(normals, DMat3::from_mat4(model.as_dmat4()), cpu, n)
 }
 
 struct Triangle {
@@ -194,15 +185,14 @@ impl<'a> Probe<'a> {
             DVec3::ONE
         } else {
             let variant = object.variant.canonical(object.pipeline);
-            let flags = variant.uber_flags();
             let shade = |p: DVec3, n: DVec3| {
-                reference::shade_uber(
+                reference::shade_for(
+                    &variant,
                     object.material.into(),
                     self.scene.light.into(),
                     n,
                     p,
                     self.eye,
-                    flags,
                 )
             };
             match variant.shading {

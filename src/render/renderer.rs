@@ -5,10 +5,10 @@ use std::collections::HashMap;
 
 use wgpu::util::DeviceExt;
 
+use super::lecture::{MeshKind, Object, Scene};
 use super::mesh::Mesh;
-use super::scenes::{MeshKind, Object, Scene};
+use crate::layout::{Model, Wave};
 use crate::pipelines::PipelineShaders;
-use crate::scene::{Model, Wave};
 use crate::variant::{Pipeline, Variant};
 use crate::{Error, gpu::Gpu};
 

@@ -1,6 +1,6 @@
 //! One [`Case`] per public WGSL function.
 
-use glam::{DVec2, DVec3, Mat3, Vec2, Vec3};
+use glam::{DVec3, Mat3, Vec2, Vec3};
 use rand::Rng;
 use rand::rngs::StdRng;
 
@@ -14,6 +14,7 @@ use super::sample::{
 use super::{Case, Measure};
 use crate::accuracy::{self, BVec3, Bounded};
 use crate::gpu::{ArgType, Call};
+use crate::variant::NormalTransform;
 use crate::{Light, Material, reference};
 
 fn v2(a: &[f32], at: usize) -> Vec2 {
@@ -379,9 +380,18 @@ pub fn cases() -> Vec<Case> {
             },
             stress: stress_world_normal,
             check: |a, g| {
-                let twin =
-                    reference::world_normal(m3(a, 0).as_dmat3(), m3(a, 9).as_dmat3(), d3(a, 18));
-                let bound = accuracy::world_normal(m3(a, 0), m3(a, 9), v3(a, 18));
+                let twin = reference::world_normal(
+                    NormalTransform::Cofactor,
+                    m3(a, 0).as_dmat3(),
+                    m3(a, 9).as_dmat3(),
+                    d3(a, 18),
+                );
+                let bound = accuracy::world_normal(
+                    NormalTransform::Cofactor,
+                    m3(a, 0),
+                    m3(a, 9),
+                    v3(a, 18),
+                );
                 Measure::compare_scaled(
                     g,
                     &twin.to_array(),
@@ -789,7 +799,7 @@ fn shade_edges() -> Vec<Vec<f32>> {
 }
 
 /// A camera at `eye` looking at the origin.
-fn camera_at(eye: Vec3) -> crate::scene::Camera {
+fn camera_at(eye: Vec3) -> crate::layout::Camera {
     let up = if eye.cross(Vec3::Y).length() > 1e-3 * eye.length() {
         Vec3::Y
     } else {
@@ -797,18 +807,18 @@ fn camera_at(eye: Vec3) -> crate::scene::Camera {
     };
     let view = glam::camera::rh::view::look_at_mat4(eye, Vec3::ZERO, up);
     let projection = glam::camera::rh::proj::directx::perspective(0.8, 1.5, 0.1, 100.0);
-    crate::scene::Camera::new(view, projection, eye)
+    crate::layout::Camera::new(view, projection, eye)
 }
 
-fn camera_from(a: &[f32], at: usize) -> crate::scene::Camera {
+fn camera_from(a: &[f32], at: usize) -> crate::layout::Camera {
     let mat = |i: usize| glam::Mat4::from_cols_slice(&a[at + i..at + i + 16]);
-    crate::scene::Camera::new(glam::Mat4::IDENTITY, glam::Mat4::IDENTITY, v3(a, at + 32))
+    crate::layout::Camera::new(glam::Mat4::IDENTITY, glam::Mat4::IDENTITY, v3(a, at + 32))
         .with_matrices(mat(0), mat(16))
 }
 
 /// shade's arguments (material, light, normal, frag, view) rearranged for lit
 /// (material, light, camera, world_pos, world_normal).
-fn lit_args(shade: &[f32], camera: &crate::scene::Camera) -> Vec<f32> {
+fn lit_args(shade: &[f32], camera: &crate::layout::Camera) -> Vec<f32> {
     let matrices: Vec<f32> = camera
         .view_proj
         .iter()
@@ -835,7 +845,6 @@ fn ripple_sample(rng: &mut StdRng) -> Vec<f32> {
 fn ripple_edges() -> Vec<Vec<f32>> {
     let phase = crate::phase(0.3);
     let at = |x: f32, y: f32| vec![x, y, phase.x, phase.y];
-    let _ = DVec2::ZERO;
     vec![
         at(0.0, 0.0),
         at(1e-20, 0.0),
@@ -849,7 +858,7 @@ fn ripple_edges() -> Vec<Vec<f32>> {
     ]
 }
 
-// Stress inputs: degenerate, extreme and adversarial, per function (issue list: zero and near-zero
+// Stress inputs: degenerate, extreme and adversarial, per function (zero and near-zero
 // vectors, parallel, antiparallel and grazing pairs, coordinates 1e-20 to 1e20, shininess 0 to
 // 1e4, negative light colours, singular, mirrored and anisotropic matrices, uniform scales 1e-19
 // to 1e19, the ripple at r = 0 and times to 1e7 s).

@@ -4,7 +4,7 @@
 // Defs:
 //   BENCH_INVERSE_TRANSPOSE  the lecture's transpose(inverse(model)), in the shader
 //                            (baselines::naive)
-//   CANDELA_NORMALS_NONE, CANDELA_NORMALS_RIGID, CANDELA_NORMALS_UNIFORM
+//   CANDELA_NORMALS_NONE, CANDELA_NORMALS_RIGID, CANDELA_NORMALS_CPU_MATRIX
 //                            candela::normal::world_normal's other transforms
 // Otherwise world_normal's default: the cofactor normal matrix, in the shader.
 

@@ -5,7 +5,7 @@
 //   CANDELA_SURFACE         the vertex stage evaluates the ripple on a grid point, with its
 //                           analytic normal, instead of reading a position and a normal
 //   CANDELA_STATIC_SURFACE  the surface at t = 0: no Wave uniform
-//   CANDELA_GOURAUD         lighting per vertex, the colour interpolated (Gouraud shading);
+//   CANDELA_PER_VERTEX         lighting per vertex, the colour interpolated (Gouraud shading);
 //                           otherwise per fragment (Phong shading)
 //   CANDELA_VIEW_SPACE      lighting in view space (same colours)
 //   CANDELA_NORMALS_*       how normals reach world space (candela::normal::world_normal)
@@ -33,32 +33,32 @@
 
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
-#ifdef CANDELA_GOURAUD
+#ifdef CANDELA_PER_VERTEX
     @location(0) color: vec3<f32>,
 #else
     @location(0) world_pos: vec3<f32>,
     @location(1) normal: vec3<f32>,
-#endif // CANDELA_GOURAUD
+#endif // CANDELA_PER_VERTEX
 }
 
 fn vertex_out(object_pos: vec3<f32>, object_normal: vec3<f32>) -> VertexOut {
     let world_pos = (model.model * vec4<f32>(object_pos, 1.0)).xyz;
     let m = mat3x3<f32>(model.model[0].xyz, model.model[1].xyz, model.model[2].xyz);
-#ifdef CANDELA_NORMALS_UNIFORM
+#ifdef CANDELA_NORMALS_CPU_MATRIX
     let cpu_normal = model.normal_matrix;
 #else
     // Not read by world_normal; left out so the uniform's matrix is not even loaded.
     let cpu_normal = mat3x3<f32>();
-#endif // CANDELA_NORMALS_UNIFORM
+#endif // CANDELA_NORMALS_CPU_MATRIX
     let normal = world_normal(m, cpu_normal, object_normal);
     var out: VertexOut;
     out.clip = camera.view_proj * vec4<f32>(world_pos, 1.0);
-#ifdef CANDELA_GOURAUD
+#ifdef CANDELA_PER_VERTEX
     out.color = lit(material, light, camera, world_pos, normal);
 #else
     out.world_pos = world_pos;
     out.normal = normal;
-#endif // CANDELA_GOURAUD
+#endif // CANDELA_PER_VERTEX
     return out;
 }
 
@@ -98,9 +98,9 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
 
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
-#ifdef CANDELA_GOURAUD
+#ifdef CANDELA_PER_VERTEX
     return vec4<f32>(in.color, 1.0);
 #else
     return vec4<f32>(lit(material, light, camera, in.world_pos, in.normal), 1.0);
-#endif // CANDELA_GOURAUD
+#endif // CANDELA_PER_VERTEX
 }

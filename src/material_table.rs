@@ -269,9 +269,9 @@ pub const TABLE: [NamedMaterial; 24] = [
 /// [`Error::UnknownMaterial`] that lists the table.
 ///
 /// ```
-/// let emerald = candela::materials::by_name("emerald")?;
+/// let emerald = candela::material_table::by_name("emerald")?;
 /// assert_eq!(emerald.material.shininess, 76.8);
-/// assert!(candela::materials::by_name("unobtainium").is_err());
+/// assert!(candela::material_table::by_name("unobtainium").is_err());
 /// # Ok::<(), candela::Error>(())
 /// ```
 pub fn by_name(name: &str) -> Result<&'static NamedMaterial, Error> {

@@ -1,6 +1,6 @@
 //! The pipeline shaders' uniforms (`candela::scene`) as uniform-buffer bytes.
 
-use glam::{DMat3, DVec3, Mat4, Vec2, Vec3};
+use glam::{DMat3, DVec3, Mat3, Mat4, Vec2, Vec3};
 
 use crate::reference;
 
@@ -34,7 +34,7 @@ pub struct Model {
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct Wave {
-    /// `(cos 2t, sin 2t)`, from [`crate::phase`].
+    /// `(cos 2t, sin 2t)`, from [`phase`].
     pub phase: [f32; 2],
 }
 
@@ -80,10 +80,34 @@ impl Model {
     }
 }
 
+impl Model {
+    /// The normal matrix as it was uploaded (f32), without the padding: the `N` that
+    /// `candela::normal::world_normal` multiplies by under `CANDELA_NORMALS_CPU_MATRIX`.
+    pub fn normal_mat3(&self) -> Mat3 {
+        let [a, b, c] = self.normal_matrix.map(|col| Vec3::from_slice(&col[..3]));
+        Mat3::from_cols(a, b, c)
+    }
+}
+
 impl Wave {
     /// The wave at time `t` seconds.
     pub fn at(t: f64) -> Self {
-        let p: Vec2 = crate::phase(t);
-        Self { phase: p.into() }
+        Self {
+            phase: phase(t).into(),
+        }
     }
+}
+
+/// The ripple's phase uniform `(cos 2t, sin 2t)`, computed in f64 and rounded to f32.
+///
+/// An f32 time inside the shader loses the phase by itself (ulp(1e5 s) is 8 ms, an error of
+/// 8e-3 in the height); in f64 the phase is good to f32 rounding for any t below about 1e15 s.
+///
+/// ```
+/// let p = candela::phase(0.0);
+/// assert_eq!((p.x, p.y), (1.0, 0.0));
+/// ```
+pub fn phase(t: f64) -> Vec2 {
+    let (s, c) = (2.0 * t).sin_cos();
+    Vec2::new(c as f32, s as f32)
 }

@@ -4,7 +4,7 @@ use glam::{DVec3, Mat4, Vec2, Vec3};
 
 use super::camera::OrbitCamera;
 use crate::variant::{NormalTransform, Pipeline, SceneData, Shading, SpecularModel, Variant};
-use crate::{Light, Material, materials, stages};
+use crate::{Light, Material, material_table, stages};
 
 /// Which mesh an object draws (the renderer keeps one GPU copy of each).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -186,7 +186,7 @@ pub fn basic_lighting(p: &BasicLighting) -> Scene {
 
 /// The lecture's Light Properties light at the lamp's position.
 fn white_light() -> Light {
-    stages::light_properties(materials::GOLD.material, stages::LIGHT_POS)
+    stages::light_properties(material_table::GOLD.material, stages::LIGHT_POS)
         .gpu()
         .1
 }
@@ -195,7 +195,7 @@ fn white_light() -> Light {
 /// `M n`, which tilts the normals) and with it (right: `(M^-1)^T n`).
 pub fn normal_matrix() -> Scene {
     let material = Material::from(
-        stages::materials_full_intensity(materials::WHITE_PLASTIC.material, stages::LIGHT_POS)
+        stages::materials_full_intensity(material_table::WHITE_PLASTIC.material, stages::LIGHT_POS)
             .material,
     );
     let light = white_light();
@@ -207,7 +207,7 @@ pub fn normal_matrix() -> Scene {
         ..Variant::COMPLETE
     };
     let with = Variant {
-        normals: NormalTransform::Uniform,
+        normals: NormalTransform::CpuMatrix,
         ..Variant::COMPLETE
     };
     scene(
@@ -299,7 +299,7 @@ pub fn materials(blinn: bool) -> Scene {
     } else {
         SpecularModel::Phong
     };
-    let objects = materials::TABLE
+    let objects = material_table::TABLE
         .iter()
         .enumerate()
         .map(|(i, entry)| {

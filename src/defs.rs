@@ -1,0 +1,43 @@
+//! The shader defs that candela's modules and pipeline shaders test, one constant each.
+//!
+//! Without defs every module composes to the complete model; each def leaves something out or
+//! picks an alternative. [`crate::variant::Variant::defs`] sets them from what a scene needs;
+//! pass them yourself to `Shaders::compose` or naga_oil as `(NAME, ShaderDefValue::Bool(true))`.
+
+/// Leaves out the ambient term (`candela::phong`, `candela::scene`).
+pub const NO_AMBIENT: &str = "CANDELA_NO_AMBIENT";
+/// Leaves out the diffuse term.
+pub const NO_DIFFUSE: &str = "CANDELA_NO_DIFFUSE";
+/// Leaves out the specular term.
+pub const NO_SPECULAR: &str = "CANDELA_NO_SPECULAR";
+/// Blinn-Phong's lobe `pow(max(dot(n, h), 0), s)` instead of Phong's (`candela::specular`).
+pub const BLINN_PHONG: &str = "CANDELA_BLINN_PHONG";
+/// Lighting per vertex, the colour interpolated (Gouraud shading), in the pipeline shaders.
+pub const PER_VERTEX: &str = "CANDELA_PER_VERTEX";
+/// Normals taken as they are: the model matrix is a translation (`candela::normal::world_normal`).
+pub const NORMALS_NONE: &str = "CANDELA_NORMALS_NONE";
+/// Normals by `M n`: the model matrix is a rotation times a uniform scale.
+pub const NORMALS_RIGID: &str = "CANDELA_NORMALS_RIGID";
+/// Normals by the normal matrix computed on the CPU in f64 and sent in `candela::scene::Model`.
+pub const NORMALS_CPU_MATRIX: &str = "CANDELA_NORMALS_CPU_MATRIX";
+/// Lighting in view space (`candela::scene::lit`): the same colours as in world space.
+pub const VIEW_SPACE: &str = "CANDELA_VIEW_SPACE";
+/// The lit pipeline draws the lecture's ripple surface instead of a mesh with normals.
+pub const SURFACE: &str = "CANDELA_SURFACE";
+/// The surface does not move: no phase uniform.
+pub const STATIC_SURFACE: &str = "CANDELA_STATIC_SURFACE";
+
+/// Every def, in the order of this page.
+pub const ALL: [&str; 11] = [
+    NO_AMBIENT,
+    NO_DIFFUSE,
+    NO_SPECULAR,
+    BLINN_PHONG,
+    PER_VERTEX,
+    NORMALS_NONE,
+    NORMALS_RIGID,
+    NORMALS_CPU_MATRIX,
+    VIEW_SPACE,
+    SURFACE,
+    STATIC_SURFACE,
+];
