@@ -52,7 +52,6 @@ enum Command {
     },
     /// Time every variant against its error on the current adapter (what `cargo bench` runs);
     /// write a markdown table and a time-against-error plot (SVG and PNG beside it).
-    #[cfg(feature = "bench")]
     Bench {
         /// The markdown file to write; the plot goes beside it as .svg and .png
         /// [default: target/candela-bench/<adapter>-<backend>.md].
@@ -94,7 +93,6 @@ fn main() -> ExitCode {
             write,
         } => verify(samples, seed, write.as_deref()),
         Command::Variants { pipeline } => variants(pipeline.as_deref()),
-        #[cfg(feature = "bench")]
         Command::Bench {
             out,
             quick,
@@ -154,7 +152,6 @@ fn emit(line: impl Display) {
     }
 }
 
-#[cfg(feature = "bench")]
 fn bench(
     config: &candela::bench::Config,
     out: Option<std::path::PathBuf>,
@@ -206,7 +203,6 @@ fn bench(
 
 /// `to` as a markdown link from the folder `from`: relative (`../docs/x.png`) where both
 /// resolve, the path as given otherwise.
-#[cfg(feature = "bench")]
 fn relative_link(from: &std::path::Path, to: &std::path::Path) -> String {
     let absolute = |p: &std::path::Path| {
         let p = if p.as_os_str().is_empty() {

@@ -297,7 +297,7 @@ impl Variant {
         flags
     }
 
-    /// A name such as `lit.ambient+diffuse+phong.fragment.cofactor`, unique per pipeline.
+    /// A name such as `lit.ambient+diffuse+phong.per_fragment.cofactor`, unique per pipeline.
     pub fn name(&self, pipeline: Pipeline) -> String {
         let v = self.canonical(pipeline);
         if pipeline == Pipeline::Lamp {

@@ -207,7 +207,7 @@ fn frame_times_and_composition_times_are_reported() {
         .collect();
     assert_eq!(grids, [(8, 98), (16, 450)]);
     for f in &report.frames {
-        assert!(f.phong.median > 0.0 && f.gouraud.median > 0.0);
+        assert!(f.per_fragment.median > 0.0 && f.per_vertex.median > 0.0);
     }
     let compose = report.compose.as_ref().unwrap();
     let all: usize = candela::variant::Pipeline::ALL

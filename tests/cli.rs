@@ -129,7 +129,7 @@ fn variants_lists_every_variant_with_its_cost() {
     assert_eq!(rows.len(), expected);
     let complete = rows
         .iter()
-        .find(|r| r.starts_with("| `lit.ambient+diffuse+phong.fragment.cofactor`"))
+        .find(|r| r.starts_with("| `lit.ambient+diffuse+phong.per_fragment.cofactor`"))
         .unwrap();
     assert!(
         complete.contains("Pow 1")

@@ -32,7 +32,7 @@ fn ci_runs_the_readmes_commands() {
         ci.lines().any(|l| l.trim() == "cargo test"),
         "CI does not run `cargo test`"
     );
-    assert!(README.contains("cargo run --release -- verify"));
+    assert!(README.contains("cargo run --release --features cli -- verify"));
 }
 
 #[test]
@@ -61,4 +61,29 @@ fn the_benchmark_block_is_the_committed_runs_and_names_its_adapter() {
     }
     assert!(block.contains("](docs/bench/llvmpipe-vulkan.png)"));
     assert!(std::path::Path::new("docs/bench/llvmpipe-vulkan.png").is_file());
+}
+
+#[test]
+fn the_variant_costs_are_todays_and_the_readme_quotes_them() {
+    use candela::variant::{Pipeline, Variant};
+    let doc = include_str!("../docs/variants.md");
+    let mut shaders = candela::pipelines::PipelineShaders::new().unwrap();
+    for pipeline in Pipeline::ALL {
+        for variant in Variant::all(pipeline) {
+            let composed = shaders.get(pipeline, variant).unwrap();
+            let row = candela::cost::table_row(&variant.name(pipeline), &composed);
+            assert!(
+                doc.lines().any(|l| l == row),
+                "docs/variants.md is stale (regenerate it with `candela variants`): {row}"
+            );
+        }
+    }
+    let quoted: Vec<&str> = README
+        .lines()
+        .filter(|l| l.starts_with("| `lit") || l.starts_with("| `surface") || l.starts_with("| `lamp"))
+        .collect();
+    assert!(quoted.len() >= 10, "{quoted:?}");
+    for row in quoted {
+        assert!(doc.lines().any(|l| l == row), "the README's row is not in docs/variants.md: {row}");
+    }
 }

@@ -20,9 +20,9 @@ pub struct FrameTime {
     /// Triangles drawn for the surface.
     pub triangles: u64,
     /// Per-fragment lighting (Phong shading).
-    pub phong: Spread,
+    pub per_fragment: Spread,
     /// Per-vertex lighting (Gouraud shading).
-    pub gouraud: Spread,
+    pub per_vertex: Spread,
 }
 
 /// Renders the waves at each of `config.grids`, both ways, `config.rounds` times each.
@@ -84,8 +84,8 @@ pub(crate) fn measure(
         out.push(FrameTime {
             grid,
             triangles: 2 * cells * cells,
-            phong: Spread::of(&times[0]),
-            gouraud: Spread::of(&times[1]),
+            per_fragment: Spread::of(&times[0]),
+            per_vertex: Spread::of(&times[1]),
         });
     }
     Ok(out)

@@ -7,14 +7,12 @@ use std::time::{Duration, Instant};
 
 use naga_oil::compose::ShaderDefValue;
 
-use crate::gpu::Gpu;
+use crate::gpu::{Gpu, MAX_GROUPS_PER_DIM, WORKGROUP, dispatch_size};
 use crate::{Error, Light, Material, Shaders};
 
 /// `wgsl/bench/layout.wgsl` (`bench::layout`): the bindings and the uniform of every kernel.
 pub const LAYOUT: &str = include_str!("../../wgsl/bench/layout.wgsl");
 
-const WORKGROUP: u32 = 64;
-const MAX_GROUPS_PER_DIM: u32 = 65_535;
 
 /// The WGSL `bench::layout::Params`, the uniform every benchmark kernel reads: the scene, the
 /// time both ways (f32 seconds for the baselines, the f64-computed phase for candela), the
@@ -385,13 +383,6 @@ impl<'g> Harness<'g> {
         self.gpu.queue().submit([encoder.finish()]);
         read_f32s(self.gpu, &buffers.readback, bytes)
     }
-}
-
-/// Workgroups in x and y that cover `elements` invocations.
-fn dispatch_size(elements: u32) -> (u32, u32) {
-    let groups = elements.div_ceil(WORKGROUP).max(1);
-    let x = groups.min(MAX_GROUPS_PER_DIM);
-    (x, groups.div_ceil(x))
 }
 
 fn wait(gpu: &Gpu) -> Result<(), Error> {

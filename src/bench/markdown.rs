@@ -309,9 +309,9 @@ fn frames(report: &Report) -> String {
             "| {0} x {0} | {1} | {2} | {3} | {4:.2} |",
             f.grid,
             f.triangles,
-            ms(f.phong.median),
-            ms(f.gouraud.median),
-            f.gouraud.median / f.phong.median
+            ms(f.per_fragment.median),
+            ms(f.per_vertex.median),
+            f.per_vertex.median / f.per_fragment.median
         );
     }
     s.push('\n');

@@ -18,6 +18,20 @@ mod kernel;
 pub use device::Gpu;
 pub use kernel::{ArgType, Call, Kernel};
 
+/// Invocations per workgroup of every compute kernel candela builds (`@workgroup_size(64)`).
+pub(crate) const WORKGROUP: u32 = 64;
+/// The most workgroups WebGPU allows in one dimension of a dispatch.
+pub(crate) const MAX_GROUPS_PER_DIM: u32 = 65_535;
+
+/// Workgroups in x and y that cover `invocations` (at least one): a 2-D dispatch past 65535
+/// workgroups. A kernel finds its element as `id.x + id.y * x * WORKGROUP` and skips the ids past
+/// the end.
+pub(crate) fn dispatch_size(invocations: u32) -> (u32, u32) {
+    let groups = invocations.div_ceil(WORKGROUP).max(1);
+    let x = groups.min(MAX_GROUPS_PER_DIM);
+    (x, groups.div_ceil(x))
+}
+
 /// A bind group of `layout` with `buffers` bound whole at bindings 0, 1, 2, ...
 pub(crate) fn bind_buffers(
     device: &wgpu::Device,

@@ -70,7 +70,7 @@ bound. *Unresolved* counts random inputs whose bound is 1 or more: WGSL's rules 
 results undetermined (a determinant whose sign f32 cannot resolve, a half vector that does not\n\
 exist), so they pass on being finite. Errors of `normal_matrix` and `world_normal` are relative\n\
 to the result's size.\n\n\
-This file is written by `cargo run --release -- verify --write docs/accuracy.md`: the table\n\
+This file is written by `cargo run --release --features cli -- verify --write docs/accuracy.md`: the table\n\
 below from the code, and one section per adapter it has been run on.\n\n\
 ## The contract\n\n\
 | function | domain | bound, from WGSL's rules |\n|---|---|---|\n",
