@@ -1,21 +1,46 @@
 //! Turning a user's top-level WGSL, with candela imports and shader defs, into a validated module.
 
-use std::collections::{BTreeSet, HashMap};
+use std::collections::{BTreeSet, HashMap, HashSet};
 
+use naga_oil::compose::comment_strip_iter::CommentReplaceExt;
+use naga_oil::compose::parse_imports::parse_imports;
 use naga_oil::compose::{Composer, NagaModuleDescriptor, ShaderDefValue, ShaderType};
 
 use crate::{Error, modules};
 
 /// A composed and validated shader: naga's IR for `wgpu::ShaderSource::Naga`, its analysis, and
 /// the same module as WGSL text for any wgpu version or a browser.
+///
+/// The text comes in two forms. [`wgsl`](Self::wgsl) is for people and other tools: valid WGSL
+/// whose names read as in the modules (`shade`, or `candela_phong_shade` where two modules' names
+/// would clash; see [`undecorate`]). [`wgsl_decorated`](Self::wgsl_decorated) keeps naga_oil's
+/// decorated names (`shadeX_naga_oil_mod_X...X`), which are also the names in
+/// [`module`](Self::module): an `override` constant declared in a module is set by that name when
+/// a pipeline is built from the naga module, and naga_oil's own reports use it.
+///
+/// ```
+/// let mut shaders = candela::Shaders::new()?;
+/// let composed = shaders.compose("lambert.wgsl", "#import candela::diffuse::lambert\n\
+///     @fragment fn fs(@location(0) n: vec3<f32>) -> @location(0) vec4<f32> {\n\
+///         return vec4<f32>(lambert(n, vec3<f32>(0.0, 0.0, 1.0)));\n}\n", &[])?;
+/// assert!(composed.wgsl.contains("fn lambert("));
+/// assert!(composed.wgsl_decorated.contains("fn lambertX_naga_oil_mod_X"));
+/// // The readable text stands on its own: naga (or wgpu, or a browser) takes it as it is.
+/// assert!(naga::front::wgsl::parse_str(&composed.wgsl).is_ok());
+/// # Ok::<(), candela::Error>(())
+/// ```
 #[derive(Debug)]
 pub struct Composed {
-    /// The composed module.
+    /// The composed module, with naga_oil's decorated names.
     pub module: naga::Module,
     /// naga's validation result for it (needed to write it out in any back end).
     pub info: naga::valid::ModuleInfo,
-    /// The module written back out as WGSL.
+    /// The module written out as valid WGSL with readable names: what `candela compose` prints,
+    /// what to paste into another project, and what to snapshot.
     pub wgsl: String,
+    /// The module written out as naga_oil names it: the same text with every imported item's name
+    /// decorated with its module (`candela compose --decorated`).
+    pub wgsl_decorated: String,
 }
 
 /// A naga_oil [`Composer`] with every candela module registered, kept for reuse: building a
@@ -43,8 +68,10 @@ impl Shaders {
     }
 
     /// Adds a composable module of your own (it must start with `#define_import_path`), so that
-    /// shaders composed here can import it next to candela's.
+    /// shaders composed here can import it next to candela's. Its imports must name modules
+    /// already registered, as in [`Shaders::compose`].
     pub fn add_module(&mut self, file_path: &str, source: &str) -> Result<(), Error> {
+        self.check_imports(file_path, source)?;
         let added = self
             .composer
             .add_composable_module(naga_oil::compose::ComposableModuleDescriptor {
@@ -66,12 +93,22 @@ impl Shaders {
     /// A def that neither the shader nor any module tests for is refused as
     /// [`Error::UnknownShaderDef`]: naga_oil would ignore it silently, hiding a typo. Syntax,
     /// import and type errors come back as [`Error::Compose`] with naga_oil's file-and-line report.
+    /// An `#import` of a module that is not registered is [`Error::UnknownImport`] even where
+    /// nothing uses it (naga_oil would accept it): it is a typo or a module not added yet.
+    ///
+    /// ```
+    /// let mut shaders = candela::Shaders::new()?;
+    /// let e = shaders.compose("mine.wgsl", "#import candela::phongg::shade\n", &[]).unwrap_err();
+    /// assert!(e.to_string().starts_with("mine.wgsl:1: "));
+    /// # Ok::<(), candela::Error>(())
+    /// ```
     pub fn compose(
         &mut self,
         file_path: &str,
         source: &str,
         defs: &[(String, ShaderDefValue)],
     ) -> Result<Composed, Error> {
+        self.check_imports(file_path, source)?;
         let known = self.defs_tested(source);
         if let Some((name, _)) = defs.iter().find(|(name, _)| !known.contains(name)) {
             return Err(Error::UnknownShaderDef {
@@ -94,6 +131,66 @@ impl Shaders {
         validate(file_path, module)
     }
 
+    /// Refuses an `#import` in `source` whose path is not a registered module, an item of one
+    /// (`candela::phong::shade`), or a prefix of one (`candela`, used as `candela::phong::shade`).
+    /// Every `#import` line counts, under an `#ifdef` or not: which defs a caller sets must not
+    /// decide whether a misspelt module is noticed.
+    fn check_imports(&self, file_path: &str, source: &str) -> Result<(), Error> {
+        let registered = |path: &str| {
+            self.composer.contains_module(path)
+                || path
+                    .rsplit_once("::")
+                    .is_some_and(|(module, _)| self.composer.contains_module(module))
+                || self.composer.module_sets.keys().any(|m| {
+                    m.strip_prefix(path)
+                        .is_some_and(|rest| rest.starts_with("::"))
+                })
+        };
+        let mut lines = source.lines();
+        let lines: Vec<String> = lines.replace_comments().map(|l| l.into_owned()).collect();
+        let mut i = 0;
+        while i < lines.len() {
+            if !is_import(&lines[i]) {
+                i += 1;
+                continue;
+            }
+            // Like naga_oil, an import runs on over further lines while a brace is open.
+            let first = i;
+            let mut text = String::new();
+            let mut open = 0usize;
+            while i < lines.len() {
+                open += lines[i].matches('{').count();
+                open = open.saturating_sub(lines[i].matches('}').count());
+                text.push_str(&lines[i]);
+                text.push('\n');
+                i += 1;
+                if open == 0 {
+                    break;
+                }
+            }
+            let mut declared = Default::default();
+            // A malformed import is naga_oil's to report, with its position.
+            if parse_imports(&text, &mut declared).is_err() {
+                continue;
+            }
+            let unknown = declared
+                .values()
+                .flatten()
+                .find(|path: &&String| !registered(path.as_str()));
+            if let Some(path) = unknown {
+                let mut known: Vec<String> = self.composer.module_sets.keys().cloned().collect();
+                known.sort();
+                return Err(Error::UnknownImport {
+                    file: file_path.to_string(),
+                    line: first + 1,
+                    path: path.clone(),
+                    known,
+                });
+            }
+        }
+        Ok(())
+    }
+
     /// Every shader def tested by an `#ifdef`, `#ifndef` or `#if` in `source` or a registered module.
     pub fn defs_tested(&self, source: &str) -> BTreeSet<String> {
         let mut defs = BTreeSet::new();
@@ -109,7 +206,15 @@ impl Shaders {
     }
 }
 
-/// Validates a composed module and writes it out as WGSL.
+/// Validates a composed module and writes it out as WGSL, both readable and decorated (see
+/// [`Composed`]).
+///
+/// In debug builds the readable text is parsed and validated again, so a renaming that broke it
+/// is an [`Error::Validation`] in every test rather than a surprise in someone's project. Release
+/// builds skip that pass: for a pipeline variant it takes about 0.7 ms against about 2.3 ms for
+/// composing and compacting it (and [`crate::pipelines::PipelineShaders`] validates twice per
+/// variant), on the path where variants are composed for a scene. Turning the names readable
+/// itself takes about 0.15 ms.
 pub fn validate(file_path: &str, module: naga::Module) -> Result<Composed, Error> {
     let mut validator = naga::valid::Validator::new(
         naga::valid::ValidationFlags::all(),
@@ -119,7 +224,7 @@ pub fn validate(file_path: &str, module: naga::Module) -> Result<Composed, Error
         file: file_path.to_string(),
         message: error_chain(&e),
     })?;
-    let wgsl = naga::back::wgsl::write_string(
+    let wgsl_decorated = naga::back::wgsl::write_string(
         &module,
         &info,
         naga::back::wgsl::WriterFlags::EXPLICIT_TYPES,
@@ -128,53 +233,290 @@ pub fn validate(file_path: &str, module: naga::Module) -> Result<Composed, Error
         file: file_path.to_string(),
         message: format!("cannot write WGSL: {e}"),
     })?;
-    Ok(Composed { module, info, wgsl })
+    let wgsl = undecorate(&wgsl_decorated);
+    if cfg!(debug_assertions) {
+        check_wgsl(file_path, &wgsl)?;
+    }
+    Ok(Composed {
+        module,
+        info,
+        wgsl,
+        wgsl_decorated,
+    })
+}
+
+/// Parses and validates WGSL text on its own, as a project that pasted it would.
+fn check_wgsl(file_path: &str, wgsl: &str) -> Result<(), Error> {
+    let invalid = |message: String| Error::Validation {
+        file: file_path.to_string(),
+        message: format!("the readable WGSL written for it does not stand on its own: {message}"),
+    };
+    let module = naga::front::wgsl::parse_str(wgsl).map_err(|e| invalid(e.emit_to_string(wgsl)))?;
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::default(),
+    )
+    .validate(&module)
+    .map_err(|e| invalid(error_chain(&e)))?;
+    Ok(())
 }
 
 const DECORATION_PRE: &str = "X_naga_oil_mod_X";
 const OVERRIDE_PRE: &str = "X_naga_oil_vrt_X";
 
-/// Composed WGSL made readable: naga_oil's decorated names (`shadeX_naga_oil_mod_X...X`) turned
-/// back into `candela::phong::shade`. The result is for reading and snapshots, not for compiling
-/// (`::` is not valid in a WGSL identifier).
-pub fn readable(wgsl: &str) -> String {
-    let mut text = wgsl.to_string();
-    for marker in [DECORATION_PRE, OVERRIDE_PRE] {
-        text = undecorate(&text, marker);
-    }
-    text
-}
-
-fn undecorate(text: &str, marker: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    let mut rest = text;
-    while let Some(at) = rest.find(marker) {
-        let (before, after) = rest.split_at(at);
-        // The base32 run includes the closing `X` (itself a base32 letter).
-        let run: String = after[marker.len()..]
-            .chars()
-            .take_while(|c| c.is_ascii_uppercase() || ('2'..='7').contains(c))
-            .collect();
-        let tail = &after[marker.len() + run.len()..];
-        match run.strip_suffix('X').and_then(base32_decode) {
-            Some(module) => {
-                let name_start = before
-                    .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
-                    .map_or(0, |i| i + 1);
-                out.push_str(&before[..name_start]);
-                out.push_str(&module);
-                out.push_str("::");
-                out.push_str(&before[name_start..]);
-                rest = tail;
+/// naga_oil's decorated WGSL made readable and still valid: each decorated identifier
+/// (`shadeX_naga_oil_mod_XMNQW4ZDFNRQTUOTQNBXW4ZY`) becomes its plain name (`shade`) where that
+/// is unambiguous in the whole text, and otherwise its module path joined by `_`
+/// (`candela_phong_shade`, with a `_2`, `_3`, ... suffix if even that is taken).
+///
+/// A plain name is ambiguous when another module's decorated identifier has it too, when the
+/// text already uses it undecorated (a local, an argument, an entry point), or when it is a WGSL
+/// keyword, reserved word or predeclared name (`reflect`, `vec3`, ...) whose meaning it would
+/// change. Struct members and swizzles live in their own namespace and take no part. An override
+/// of a naga_oil `virtual fn` (`X_naga_oil_vrt_X...`) reads as its plain name or, where
+/// ambiguous, as the overridden function's path with `_override`.
+///
+/// [`Shaders::compose`] and [`validate`] already give this form as [`Composed::wgsl`]; this is
+/// for text written from a module composed with naga_oil directly. Text without decorations comes
+/// back unchanged.
+///
+/// ```
+/// let decorated = naga_oil::compose::Composer::decorated_name(Some("candela::phong"), "shade");
+/// let text = format!("fn {decorated}() -> f32 {{ return 1.0; }}\nfn f() -> f32 {{ return {decorated}(); }}");
+/// assert_eq!(
+///     candela::undecorate(&text),
+///     "fn shade() -> f32 { return 1.0; }\nfn f() -> f32 { return shade(); }"
+/// );
+/// ```
+pub fn undecorate(wgsl: &str) -> String {
+    let idents = identifiers(wgsl);
+    // Each distinct identifier once: undecorated ones are taken as they are, decorated ones are
+    // taken apart to be named below.
+    let mut taken: HashSet<&str> = HashSet::new();
+    let mut decorated: Vec<(&str, Decorated)> = Vec::new();
+    let mut index: HashMap<&str, usize> = HashMap::new();
+    for ident in idents.iter().filter(|i| !i.member) {
+        let text = &wgsl[ident.start..ident.end];
+        if taken.contains(text) || index.contains_key(text) {
+            continue;
+        }
+        match Decorated::parse(text) {
+            Some(d) => {
+                index.insert(text, decorated.len());
+                decorated.push((text, d));
             }
-            _ => {
-                out.push_str(before);
-                out.push_str(marker);
-                rest = &after[marker.len()..];
+            None => {
+                taken.insert(text);
             }
         }
     }
-    out.push_str(rest);
+    if decorated.is_empty() {
+        return wgsl.to_string();
+    }
+    let mut sharing: HashMap<&str, usize> = HashMap::new();
+    for (_, d) in &decorated {
+        *sharing.entry(d.name).or_default() += 1;
+    }
+    let mut names: Vec<Option<String>> = decorated
+        .iter()
+        .map(|(_, d)| {
+            let plain = sharing[d.name] == 1 && !taken.contains(d.name) && !reserved(d.name);
+            plain.then(|| d.name.to_string())
+        })
+        .collect();
+    let mut assigned: HashSet<String> = names.iter().flatten().cloned().collect();
+    for ((_, d), name) in decorated.iter().zip(names.iter_mut()) {
+        if name.is_some() {
+            continue;
+        }
+        let base = d.qualified();
+        let mut candidate = base.clone();
+        let mut n = 2;
+        while taken.contains(candidate.as_str())
+            || assigned.contains(&candidate)
+            || reserved(&candidate)
+        {
+            candidate = format!("{base}_{n}");
+            n += 1;
+        }
+        assigned.insert(candidate.clone());
+        *name = Some(candidate);
+    }
+    let mut out = String::with_capacity(wgsl.len());
+    let mut at = 0;
+    for ident in idents.iter().filter(|i| !i.member) {
+        let found = index.get(&wgsl[ident.start..ident.end]);
+        if let Some(name) = found.and_then(|&i| names[i].as_deref()) {
+            out.push_str(&wgsl[at..ident.start]);
+            out.push_str(name);
+            at = ident.end;
+        }
+    }
+    out.push_str(&wgsl[at..]);
+    out
+}
+
+/// The module path of one identifier as naga_oil decorated it: `candela::phong::shade` for
+/// `shadeX_naga_oil_mod_X...X`, the identifier itself if it is not decorated. For naming items in
+/// reports such as [`crate::cost::Cost`], not for WGSL.
+pub(crate) fn item_path(ident: &str) -> String {
+    match Decorated::parse(ident) {
+        Some(d) => {
+            let mut path = String::new();
+            for module in d.owner.iter().chain(d.overrides.iter()) {
+                path.push_str(module);
+                path.push_str("::");
+            }
+            path.push_str(d.name);
+            path
+        }
+        None => ident.to_string(),
+    }
+}
+
+/// A decorated identifier taken apart: `name`, then optionally `X_naga_oil_vrt_X<target>X` (an
+/// override of `target::name`), then optionally `X_naga_oil_mod_X<owner>X` (declared in `owner`),
+/// each module path base32-encoded.
+#[derive(Debug, PartialEq)]
+struct Decorated<'a> {
+    name: &'a str,
+    owner: Option<String>,
+    overrides: Option<String>,
+}
+
+impl<'a> Decorated<'a> {
+    fn parse(ident: &'a str) -> Option<Self> {
+        let first = [DECORATION_PRE, OVERRIDE_PRE]
+            .iter()
+            .filter_map(|m| ident.find(m))
+            .min()?;
+        let mut d = Decorated {
+            name: &ident[..first],
+            owner: None,
+            overrides: None,
+        };
+        if d.name.is_empty() {
+            return None;
+        }
+        let mut rest = &ident[first..];
+        while !rest.is_empty() {
+            let (marker, slot) = if let Some(r) = rest.strip_prefix(DECORATION_PRE) {
+                (r, &mut d.owner)
+            } else if let Some(r) = rest.strip_prefix(OVERRIDE_PRE) {
+                (r, &mut d.overrides)
+            } else {
+                return None;
+            };
+            // The payload runs to the next marker; its closing `X` is itself a base32 letter.
+            let end = [DECORATION_PRE, OVERRIDE_PRE]
+                .iter()
+                .filter_map(|m| marker.find(m))
+                .min()
+                .unwrap_or(marker.len());
+            let module = marker[..end].strip_suffix('X').and_then(base32_decode)?;
+            if slot.replace(module).is_some() {
+                return None;
+            }
+            rest = &marker[end..];
+        }
+        Some(d)
+    }
+
+    /// The module-prefixed name: `candela_phong_shade`, or for an override
+    /// `[owner_]candela_phong_shade_override`.
+    fn qualified(&self) -> String {
+        let prefix = |path: &str| path.replace("::", "_") + "_";
+        let mut name = self.owner.as_deref().map(prefix).unwrap_or_default();
+        if let Some(target) = &self.overrides {
+            name.push_str(&prefix(target));
+        }
+        name.push_str(self.name);
+        if self.overrides.is_some() {
+            name.push_str("_override");
+        }
+        // Quoted naga_oil module paths may hold characters no identifier can.
+        name.chars()
+            .map(|c| {
+                if c.is_alphanumeric() || c == '_' {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .collect::<String>()
+            .replace("__", "_")
+    }
+}
+
+/// Words a declaration must not take: WGSL's keywords and reserved words, and the predeclared
+/// types, enumerants and built-in functions, which a declaration would shadow.
+fn reserved(name: &str) -> bool {
+    name == "_"
+        || name.starts_with("__")
+        || naga::keywords::wgsl::RESERVED.contains(&name)
+        || naga::keywords::wgsl::BUILTIN_IDENTIFIERS.contains(&name)
+}
+
+/// An identifier in WGSL text; `member` marks a struct member's declaration or a `.` access,
+/// which name members and swizzles rather than module-scope or local items.
+struct Ident {
+    start: usize,
+    end: usize,
+    member: bool,
+}
+
+/// The identifiers of WGSL text as naga writes it (no comments, no strings).
+fn identifiers(text: &str) -> Vec<Ident> {
+    let bytes = text.as_bytes();
+    let is_ident = |b: u8| b.is_ascii_alphanumeric() || b == b'_' || b >= 0x80;
+    let mut out: Vec<Ident> = Vec::new();
+    let mut last = 0u8; // the last byte that is not whitespace
+    let mut after_struct = false; // `struct Name` read, its `{` not yet
+    let mut in_struct = false;
+    let mut i = 0;
+    while i < bytes.len() {
+        let b = bytes[i];
+        if b.is_ascii_whitespace() {
+            i += 1;
+            continue;
+        }
+        if b.is_ascii_digit() {
+            // A number with its suffix (`23u`, `0.5f`, `0x1p4`): no identifier inside.
+            while i < bytes.len() && (is_ident(bytes[i]) || bytes[i] == b'.') {
+                i += 1;
+            }
+            last = b'0';
+            continue;
+        }
+        if is_ident(b) {
+            let start = i;
+            while i < bytes.len() && is_ident(bytes[i]) {
+                i += 1;
+            }
+            let next = bytes[i..].iter().find(|c| !c.is_ascii_whitespace());
+            let member = last == b'.' || (in_struct && next == Some(&b':'));
+            if &text[start..i] == "struct" && !member {
+                after_struct = true;
+            }
+            out.push(Ident {
+                start,
+                end: i,
+                member,
+            });
+            last = b'a';
+            continue;
+        }
+        match b {
+            b'{' if after_struct => {
+                after_struct = false;
+                in_struct = true;
+            }
+            b'}' => in_struct = false,
+            _ => {}
+        }
+        last = b;
+        i += 1;
+    }
     out
 }
 
@@ -217,6 +559,15 @@ fn error_chain(e: &dyn std::error::Error) -> String {
         source = cause.source();
     }
     message
+}
+
+/// Whether a (comment-free) line starts an `#import`, as naga_oil recognises one.
+fn is_import(line: &str) -> bool {
+    line.trim_start()
+        .strip_prefix('#')
+        .map(str::trim_start)
+        .and_then(|rest| rest.strip_prefix("import"))
+        .is_some_and(|rest| rest.starts_with(char::is_whitespace))
 }
 
 fn collect_defs(source: &str, defs: &mut BTreeSet<String>) {
@@ -281,13 +632,92 @@ pub fn parse_def(text: &str) -> Result<(String, ShaderDefValue), Error> {
 mod tests {
     use super::*;
 
+    fn decorated(module: &str, name: &str) -> String {
+        Composer::decorated_name(Some(module), name)
+    }
+
     #[test]
-    fn decorated_names_read_as_module_paths() {
-        let decorated =
-            naga_oil::compose::Composer::decorated_name(Some("candela::phong"), "shade");
-        let text = format!("let c = {decorated}(m, l);");
-        assert_eq!(readable(&text), "let c = candela::phong::shade(m, l);");
-        assert_eq!(readable("no decorations"), "no decorations");
+    fn decorated_names_read_as_plain_names_where_unambiguous() {
+        let shade = decorated("candela::phong", "shade");
+        let text = format!("fn {shade}() -> f32 {{ return 1.0; }}\nlet c = {shade}();");
+        assert_eq!(
+            undecorate(&text),
+            "fn shade() -> f32 { return 1.0; }\nlet c = shade();"
+        );
+        assert_eq!(undecorate("no decorations"), "no decorations");
+        assert_eq!(item_path(&shade), "candela::phong::shade");
+        assert_eq!(item_path("fs_main"), "fs_main");
+    }
+
+    #[test]
+    fn clashing_names_take_their_module_path() {
+        let a = decorated("candela::specular", "phong");
+        let b = decorated("my::lights", "phong");
+        let text = format!("{a}(); {b}();");
+        assert_eq!(
+            undecorate(&text),
+            "candela_specular_phong(); my_lights_phong();"
+        );
+        // An undecorated `shade` (here a local) or a built-in's name keeps the plain name out.
+        let shade = decorated("candela::phong", "shade");
+        let reflect = decorated("candela::color", "reflect");
+        let text = format!("let shade = {shade}(); let r = {reflect}(); let s = shade.x;");
+        assert_eq!(
+            undecorate(&text),
+            "let shade = candela_phong_shade(); let r = candela_color_reflect(); let s = shade.x;"
+        );
+        // Even the module path can be taken: a suffix makes it unique.
+        let text = format!("let candela_phong_shade = 1; let shade = {shade}();");
+        assert_eq!(
+            undecorate(&text),
+            "let candela_phong_shade = 1; let shade = candela_phong_shade_2();"
+        );
+    }
+
+    #[test]
+    fn members_and_swizzles_do_not_clash_with_module_items() {
+        let specular = decorated("candela::specular", "specular");
+        let text = format!("struct L {{\n    specular: f32,\n}}\nlet s = {specular}(l.specular);");
+        assert_eq!(
+            undecorate(&text),
+            "struct L {\n    specular: f32,\n}\nlet s = specular(l.specular);"
+        );
+    }
+
+    #[test]
+    fn overrides_decode_both_parts() {
+        let target = Composer::decorated_name(Some("candela::phong"), "");
+        let encoded = target
+            .strip_prefix(DECORATION_PRE)
+            .and_then(|t| t.strip_suffix('X'))
+            .unwrap();
+        let top = format!("shade{OVERRIDE_PRE}{encoded}X");
+        let owned = format!(
+            "{top}{}",
+            Composer::decorated_name(Some("my::lights"), "").as_str()
+        );
+        let parsed = Decorated::parse(&owned).unwrap();
+        assert_eq!(parsed.name, "shade");
+        assert_eq!(parsed.owner.as_deref(), Some("my::lights"));
+        assert_eq!(parsed.overrides.as_deref(), Some("candela::phong"));
+        assert_eq!(item_path(&owned), "my::lights::candela::phong::shade");
+        let virtual_fn = decorated("candela::phong", "shade");
+        assert_eq!(
+            undecorate(&format!("{virtual_fn} {top} {owned}")),
+            "candela_phong_shade candela_phong_shade_override my_lights_candela_phong_shade_override"
+        );
+        assert_eq!(undecorate(&top), "shade");
+        // A marker whose payload is not base32 is left alone.
+        let broken = format!("x{DECORATION_PRE}not_base32X");
+        assert_eq!(undecorate(&broken), broken);
+    }
+
+    #[test]
+    fn import_lines_are_recognised_as_naga_oil_does() {
+        assert!(is_import("#import a::b"));
+        assert!(is_import("  #  import a::{b,\n"));
+        assert!(!is_import("#important"));
+        assert!(!is_import("#define_import_path a"));
     }
 
     #[test]

@@ -19,9 +19,9 @@ pub struct Cost {
     pub statements: usize,
     /// Math built-ins by name (`Pow`, `Dot`, `InverseSqrt`, ...), with their counts.
     pub math: BTreeMap<String, usize>,
-    /// The reached functions, by readable name (`candela::specular::phong`).
+    /// The reached functions, by module path (`candela::specular::phong`).
     pub functions: BTreeSet<String>,
-    /// Struct members read, as `Struct.member` with readable struct names and their counts.
+    /// Struct members read, as `Struct.member` with struct names as module paths and their counts.
     pub member_reads: BTreeMap<String, usize>,
 }
 
@@ -36,12 +36,12 @@ impl Cost {
         self.math.get(name).copied().unwrap_or(0)
     }
 
-    /// Whether the function whose readable name ends with `name` is reached.
+    /// Whether the function whose module path ends with `name` is reached.
     pub fn reaches(&self, name: &str) -> bool {
         self.functions.iter().any(|f| f.ends_with(name))
     }
 
-    /// How many reads of members called `member` of structs whose readable name ends with
+    /// How many reads of members called `member` of structs whose module path ends with
     /// `strukt` (e.g. `("Material", "diffuse")`).
     pub fn reads(&self, strukt: &str, member: &str) -> usize {
         self.member_reads
@@ -110,7 +110,7 @@ fn add_function(
     for callee in calls {
         let f = &module.functions[callee];
         let name = f.name.clone().unwrap_or_default();
-        cost.functions.insert(crate::readable(&name));
+        cost.functions.insert(crate::compose::item_path(&name));
         add_function(module, f, &composed.info[callee], composed, cost);
     }
 }
@@ -120,7 +120,7 @@ fn struct_name(module: &Module, inner: &TypeInner) -> Option<String> {
         .types
         .iter()
         .find(|(_, t)| &t.inner == inner)
-        .and_then(|(_, t)| t.name.as_deref().map(crate::readable))
+        .and_then(|(_, t)| t.name.as_deref().map(crate::compose::item_path))
 }
 
 fn count_block(block: &Block, statements: &mut usize, calls: &mut Vec<Handle<Function>>) {

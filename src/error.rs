@@ -30,6 +30,24 @@ pub enum Error {
         /// Every def that the composed sources test for.
         known: Vec<String>,
     },
+    /// An `#import` whose path is no registered module, no item of one and no prefix of one.
+    /// naga_oil accepts such an import as long as nothing uses it; candela refuses it, since it is
+    /// a typo or a module not added yet.
+    #[error(
+        "{file}:{line}: unknown import `{path}`: no registered module has that path, holds it as \
+         an item or starts with it (modules: {})",
+        KnownList(known)
+    )]
+    UnknownImport {
+        /// The importing file's path, as given to the compose or add-module call.
+        file: String,
+        /// The line of the `#import`, from 1.
+        line: usize,
+        /// The imported path as naga_oil reads it, braces expanded (`candela::phong::shade`).
+        path: String,
+        /// Every registered module's import path.
+        known: Vec<String>,
+    },
     /// A `NAME[=VALUE]` def string that does not parse.
     #[error(
         "invalid shader def `{0}`: expected NAME, NAME=true, NAME=false, NAME=<i32> or NAME=<u32>u"

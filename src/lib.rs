@@ -67,7 +67,7 @@ pub mod variant;
 #[cfg(feature = "gpu")]
 pub mod verify;
 
-pub use compose::{Composed, Shaders, compact, parse_def, readable, validate};
+pub use compose::{Composed, Shaders, compact, parse_def, undecorate, validate};
 pub use error::Error;
 pub use layout::{Light, Material, phase};
 pub use modules::{Item, MODULES, Module, find as find_module, items, register};

@@ -23,13 +23,18 @@ struct Cli {
 enum Command {
     /// List the WGSL modules, their import paths and their items.
     Modules,
-    /// Compose a shader that imports candela's modules and print the validated WGSL.
+    /// Compose a shader that imports candela's modules and print the validated WGSL, with
+    /// readable names (`shade`, `candela_phong_shade` where names clash): valid on its own.
     Compose {
         /// The top-level WGSL file.
         file: std::path::PathBuf,
         /// A shader def, NAME or NAME=VALUE (true, false, an i32, or a u32 with a `u` suffix).
         #[arg(long = "def", value_name = "NAME[=VALUE]")]
         defs: Vec<String>,
+        /// Print naga_oil's decorated names (`shadeX_naga_oil_mod_X...X`) instead, as in the
+        /// composed naga module.
+        #[arg(long)]
+        decorated: bool,
     },
     /// List every pipeline variant with its cost in naga IR, as a markdown table.
     Variants {
@@ -87,7 +92,11 @@ fn main() -> ExitCode {
             modules();
             Ok(true)
         }
-        Command::Compose { file, defs } => compose(&file, &defs),
+        Command::Compose {
+            file,
+            defs,
+            decorated,
+        } => compose(&file, &defs, decorated),
         Command::Verify {
             samples,
             seed,
@@ -268,7 +277,11 @@ fn variants(only: Option<&str>) -> Result<bool, candela::Error> {
     Ok(true)
 }
 
-fn compose(file: &std::path::Path, defs: &[String]) -> Result<bool, candela::Error> {
+fn compose(
+    file: &std::path::Path,
+    defs: &[String],
+    decorated: bool,
+) -> Result<bool, candela::Error> {
     let path = file.display().to_string();
     let source = std::fs::read_to_string(file).map_err(|source| candela::Error::Io {
         path: path.clone(),
@@ -279,7 +292,12 @@ fn compose(file: &std::path::Path, defs: &[String]) -> Result<bool, candela::Err
         .map(|d| candela::parse_def(d))
         .collect::<Result<Vec<_>, _>>()?;
     let composed = candela::Shaders::new()?.compose(&path, &source, &defs)?;
-    emit(composed.wgsl.trim_end());
+    let text = if decorated {
+        &composed.wgsl_decorated
+    } else {
+        &composed.wgsl
+    };
+    emit(text.trim_end());
     Ok(true)
 }
 

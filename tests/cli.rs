@@ -41,6 +41,20 @@ fn compose_prints_validated_wgsl_and_honours_defs() {
     let (ok, out, err) = candela(&["compose", path.to_str().unwrap()]);
     assert!(ok, "{err}");
     assert!(out.contains("fn fs(") && out.contains("1f"), "{out}");
+    // Readable and valid on its own: plain names, nothing of naga_oil's decoration.
+    assert!(
+        out.contains("fn lambert(") && !out.contains("naga_oil"),
+        "{out}"
+    );
+    let module = naga::front::wgsl::parse_str(&out).unwrap_or_else(|e| panic!("{e}\n{out}"));
+    candela::validate("printed.wgsl", module).unwrap();
+    let (ok, decorated, err) = candela(&["compose", path.to_str().unwrap(), "--decorated"]);
+    assert!(ok, "{err}");
+    assert!(
+        decorated.contains("fn lambertX_naga_oil_mod_X"),
+        "{decorated}"
+    );
+    assert_eq!(candela::undecorate(&decorated), out);
     let (ok, out, err) = candela(&["compose", path.to_str().unwrap(), "--def", "HALF"]);
     assert!(ok, "{err}");
     assert!(out.contains("0.5f"), "{out}");
@@ -64,6 +78,15 @@ fn compose_refuses_unknown_defs_missing_files_and_malformed_defs() {
     assert!(!ok && err.contains("unknown shader def `HALFF`"), "{err}");
     let (ok, _, err) = candela(&["compose", path.to_str().unwrap(), "--def", "=2"]);
     assert!(!ok && err.contains("invalid shader def"), "{err}");
+    let unknown = temp_file(
+        "unknown.wgsl",
+        "#import candela::diffuse::lambert\n#import candela::difuse\n@fragment fn fs() {}\n",
+    );
+    let (ok, _, err) = candela(&["compose", unknown.to_str().unwrap()]);
+    assert!(
+        !ok && err.contains("unknown.wgsl:2:") && err.contains("candela::difuse"),
+        "{err}"
+    );
     let (ok, _, err) = candela(&["compose", "/nonexistent/shader.wgsl"]);
     assert!(
         !ok && err.contains("cannot read `/nonexistent/shader.wgsl`"),
@@ -129,7 +152,7 @@ fn variants_lists_every_variant_with_its_cost() {
     assert_eq!(rows.len(), expected);
     let complete = rows
         .iter()
-        .find(|r| r.starts_with("| `lit.ambient+diffuse+phong.fragment.cofactor`"))
+        .find(|r| r.starts_with("| `lit.ambient+diffuse+phong.per_fragment.cofactor`"))
         .unwrap();
     assert!(
         complete.contains("Pow 1")

@@ -1,5 +1,5 @@
-//! The composed WGSL of every public function's GPU kernel, made readable, under insta: any
-//! change to what candela generates shows up in review. (A test binary of its own: insta's
+//! The composed WGSL of every public function's GPU kernel, in its readable form, under insta:
+//! any change to what candela generates shows up in review. (A test binary of its own: insta's
 //! `glob!`-style failure bookkeeping is process-wide.)
 
 #[test]
@@ -13,7 +13,10 @@ fn composed_kernels() {
             let source = case.call.kernel_source().unwrap();
             let composed = shaders.compose("kernel.wgsl", &source, &[]).unwrap();
             let name = case.name().replace("::", "__");
-            insta::assert_snapshot!(name, candela::readable(&composed.wgsl));
+            let module = naga::front::wgsl::parse_str(&composed.wgsl)
+                .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&composed.wgsl)));
+            candela::validate(&name, module).unwrap_or_else(|e| panic!("{name}: {e}"));
+            insta::assert_snapshot!(name, composed.wgsl);
         }
     });
 }
