@@ -5,6 +5,7 @@
 //! Results are judged on the CPU from the bits read back: a NaN or an infinity fails whatever the
 //! bound (a shader cannot test for NaN itself; lavapipe folds `x != x` to false).
 
+mod args;
 mod cases;
 pub mod contract;
 mod sample;
@@ -15,6 +16,7 @@ use rand::rngs::StdRng;
 use crate::Error;
 use crate::gpu::{Call, Gpu};
 
+pub use args::Args;
 pub use cases::cases;
 
 /// How one element's GPU result compares with the twin.
@@ -107,8 +109,9 @@ pub struct Case {
     pub edges: fn() -> Vec<Vec<f32>>,
     /// Stress elements: adversarial sets built from the degenerate cases of each argument.
     pub stress: fn() -> Vec<Vec<f32>>,
-    /// Compares one element's result with the twin: (arguments, GPU result).
-    pub check: fn(&[f32], &[f32]) -> Measure,
+    /// Compares one element's result with the twin: (the element's arguments, read by the
+    /// call's types, and the GPU's result).
+    pub check: fn(&mut Args<'_>, &[f32]) -> Measure,
 }
 
 impl Case {
@@ -179,7 +182,15 @@ pub fn run_case(gpu: &Gpu, case: &Case, samples: usize, seed: u64) -> Result<Rep
         inputs.extend_from_slice(edge);
     }
     for _ in 0..samples {
-        inputs.extend((case.sample)(&mut rng));
+        let sample = (case.sample)(&mut rng);
+        if sample.len() != floats {
+            return Err(Error::Input(format!(
+                "a sample of {} has {} floats, not {floats}",
+                case.name(),
+                sample.len()
+            )));
+        }
+        inputs.extend(sample);
     }
     let kernel = gpu.kernel(&case.call)?;
     let outputs = kernel.run(gpu, &inputs)?;
@@ -207,7 +218,13 @@ pub fn judge(case: &Case, inputs: &[f32], outputs: &[f32], edge_cases: usize) ->
     };
     let elements = inputs.chunks(floats).zip(outputs.chunks(out_floats));
     for (i, (args, result)) in elements.enumerate() {
-        let measure = (case.check)(args, result);
+        let mut reader = Args::new(&case.call.args, args);
+        let mut measure = (case.check)(&mut reader, result);
+        let misread = reader.finish().err();
+        if misread.is_some() {
+            // A check that misreads its arguments measured nothing: fail the element.
+            measure.ratio = f64::NAN;
+        }
         if result.iter().any(|x| !x.is_finite()) {
             report.non_finite += 1;
         }
@@ -223,19 +240,22 @@ pub fn judge(case: &Case, inputs: &[f32], outputs: &[f32], edge_cases: usize) ->
         {
             report.worst_ratio = measure.ratio;
             report.bound_at_worst = measure.bound;
-            report.worst = Some(describe(args, result, &measure));
+            report.worst = Some(describe(args, result, &measure, misread.as_ref()));
         }
         if !measure.passes() {
             report.failures += 1;
             if report.first_failure.is_none() {
-                report.first_failure = Some(describe(args, result, &measure));
+                report.first_failure = Some(describe(args, result, &measure, misread.as_ref()));
             }
         }
     }
     report
 }
 
-fn describe(args: &[f32], result: &[f32], measure: &Measure) -> String {
+fn describe(args: &[f32], result: &[f32], measure: &Measure, misread: Option<&Error>) -> String {
+    if let Some(e) = misread {
+        return format!("args {args:?} -> gpu {result:?}: the check misread its arguments: {e}");
+    }
     format!(
         "args {args:?} -> gpu {result:?}: error {:.3e}, bound {:.3e}{}",
         measure.error,

@@ -105,3 +105,141 @@ fn nan_is_seen_in_the_bits_read_back() {
         .unwrap();
     assert!(!out[0].is_finite());
 }
+
+/// The struct argument types read from the composed WGSL are the Rust layouts' members in order:
+/// WGSL's layout rules put each member where the Rust struct has it, and packing a value's bytes
+/// gives its members' floats without the padding (and back).
+#[test]
+fn struct_arguments_derived_from_the_wgsl_match_the_rust_bytes() {
+    use std::mem::{offset_of, size_of};
+
+    use candela::layout::Camera;
+    use candela::{Light, Material};
+    use glam::{Mat4, Vec3};
+
+    fn assert_bytes<T: bytemuck::Pod>(ty: &ArgType, value: &T, offsets: &[usize], floats: &[f32]) {
+        assert_eq!(ty.size(), size_of::<T>(), "{ty:?}");
+        assert_eq!(ty.offsets(), offsets, "{ty:?}");
+        assert_eq!(ty.floats(), floats.len(), "{ty:?}");
+        assert_eq!(ty.pack(bytemuck::bytes_of(value)).unwrap(), floats);
+        assert_eq!(ty.unpack(floats).unwrap(), bytemuck::bytes_of(value));
+    }
+    let (v1, v2, v3) = (
+        Vec3::new(1.0, 2.0, 3.0),
+        Vec3::new(4.0, 5.0, 6.0),
+        Vec3::new(7.0, 8.0, 9.0),
+    );
+    let counting = |from: f32, n: usize| (0..n).map(move |i| from + i as f32);
+
+    let material = ArgType::material();
+    let fields = vec![ArgType::Vec3, ArgType::Vec3, ArgType::Vec3, ArgType::F32];
+    let expected = ArgType::Struct {
+        path: "candela::material::Material".into(),
+        fields,
+    };
+    assert_eq!(material, expected);
+    assert_bytes(
+        &material,
+        &Material::new(v1, v2, v3, 10.0),
+        &[
+            offset_of!(Material, ambient),
+            offset_of!(Material, diffuse),
+            offset_of!(Material, specular),
+            offset_of!(Material, shininess),
+        ],
+        &counting(1.0, 10).collect::<Vec<_>>(),
+    );
+
+    let light = ArgType::light();
+    let expected = ArgType::Struct {
+        path: "candela::material::Light".into(),
+        fields: vec![ArgType::Vec3; 4],
+    };
+    assert_eq!(light, expected);
+    assert_bytes(
+        &light,
+        &Light::new(v1, v2, v3, Vec3::new(10.0, 11.0, 12.0)),
+        &[
+            offset_of!(Light, position),
+            offset_of!(Light, ambient),
+            offset_of!(Light, diffuse),
+            offset_of!(Light, specular),
+        ],
+        &counting(1.0, 12).collect::<Vec<_>>(),
+    );
+
+    let camera = ArgType::camera();
+    let expected = ArgType::Struct {
+        path: "candela::scene::Camera".into(),
+        fields: vec![ArgType::Mat4x4, ArgType::Mat4x4, ArgType::Vec3],
+    };
+    assert_eq!(camera, expected);
+    let view_proj: Vec<f32> = counting(1.0, 16).collect();
+    let view: Vec<f32> = counting(17.0, 16).collect();
+    let value = Camera::new(Mat4::IDENTITY, Mat4::IDENTITY, Vec3::new(33.0, 34.0, 35.0))
+        .with_matrices(
+            Mat4::from_cols_slice(&view_proj),
+            Mat4::from_cols_slice(&view),
+        );
+    assert_bytes(
+        &camera,
+        &value,
+        &[
+            offset_of!(Camera, view_proj),
+            offset_of!(Camera, view),
+            offset_of!(Camera, position),
+        ],
+        &counting(1.0, 35).collect::<Vec<_>>(),
+    );
+}
+
+#[test]
+fn a_struct_outside_candela_or_unknown_is_an_error() {
+    for path in [
+        "candela::material::Nope",
+        "my_tests::affine::Thing",
+        "Material",
+    ] {
+        let e = ArgType::candela_struct(path).err().unwrap();
+        assert!(matches!(e, Error::Input(_)), "{path}: {e}");
+    }
+}
+
+/// A check that reads its arguments as other types than the call's fails its elements, with a
+/// message, instead of reading the wrong floats.
+#[test]
+fn a_check_that_misreads_its_arguments_fails_with_a_message() {
+    use candela::verify::{Args, Case, Measure, judge};
+
+    let case = Case {
+        call: Call::new(
+            "candela::diffuse::lambert",
+            [ArgType::Vec3, ArgType::Vec3],
+            ArgType::F32,
+        ),
+        domain: "",
+        rule: "",
+        sample: |_| vec![0.0; 6],
+        edges: Vec::new,
+        stress: Vec::new,
+        check: |a: &mut Args<'_>, g| {
+            let (n, l) = (a.vec3(), a.f32());
+            let twin = f64::from(n.dot(glam::Vec3::splat(l)));
+            Measure::compare(g, &[twin], &[1.0], &[twin])
+        },
+    };
+    let report = judge(&case, &[0.0; 6], &[0.0], 0);
+    assert_eq!(report.failures, 1);
+    let failure = report.first_failure.unwrap();
+    assert!(failure.contains("misread"), "{failure}");
+    assert!(failure.contains("Vec3"), "{failure}");
+
+    let types = [ArgType::Vec3, ArgType::F32];
+    let mut unread = Args::new(&types, &[1.0, 2.0, 3.0, 4.0]);
+    assert_eq!(unread.vec3(), glam::Vec3::new(1.0, 2.0, 3.0));
+    assert!(unread.finish().is_err());
+    assert_eq!(unread.f32(), 4.0);
+    assert!(unread.finish().is_ok());
+    let _ = unread.f32();
+    assert!(unread.finish().is_err());
+}

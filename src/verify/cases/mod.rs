@@ -1,0 +1,96 @@
+//! One [`Case`] per public WGSL function, a file per WGSL module: each holds its module's cases
+//! in the WGSL file's order with their edge and stress inputs.
+//!
+//! Stress inputs are degenerate, extreme and adversarial, per function: zero and near-zero
+//! vectors, parallel, antiparallel and grazing pairs, coordinates 1e-20 to 1e20, shininess 0 to
+//! 1e4, negative light colours, singular, mirrored and anisotropic matrices, uniform scales 1e-19
+//! to 1e19, the ripple at r = 0 and times to 1e7 s.
+
+mod ambient;
+mod color;
+mod diffuse;
+mod normal;
+mod phong;
+mod scene;
+mod specular;
+mod surface;
+mod uber;
+mod vector;
+
+use glam::{DVec3, Vec3};
+use rand::Rng;
+use rand::rngs::StdRng;
+
+use super::sample::{log_uniform, unit};
+use super::{Case, Measure};
+use crate::accuracy::{BVec3, Bounded};
+use crate::gpu::{ArgType, Call};
+
+/// Every public WGSL function, in module order.
+pub fn cases() -> Vec<Case> {
+    // `candela::MODULES` lists surface before scene (neither imports the other); the sweep seeds
+    // each case by its index, so scene keeps its place before surface and the figures recorded in
+    // docs/accuracy.md stay comparable.
+    [
+        vector::cases,
+        color::cases,
+        ambient::cases,
+        diffuse::cases,
+        specular::cases,
+        normal::cases,
+        phong::cases,
+        scene::cases,
+        surface::cases,
+        uber::cases,
+    ]
+    .into_iter()
+    .flat_map(|module| module())
+    .collect()
+}
+
+/// normalize's rule, shared by the functions that end in a normalize.
+const NORMALIZE: &str = "dot γ(3), inverseSqrt 2 ULP, * u; direction 2|e|/|v|";
+
+fn one(gpu: &[f32], twin: f64, bound: Bounded) -> Measure {
+    Measure::compare(gpu, &[twin], &[bound.error], &[bound.value])
+}
+
+fn three(gpu: &[f32], twin: DVec3, bound: BVec3) -> Measure {
+    Measure::compare(
+        gpu,
+        &twin.to_array(),
+        &bound.error().to_array(),
+        &bound.value().to_array(),
+    )
+}
+
+fn call(function: &str, args: &[ArgType], ret: ArgType) -> Call {
+    Call::new(function, args.iter().cloned(), ret)
+}
+
+fn flat(parts: &[&[f32]]) -> Vec<f32> {
+    parts.concat()
+}
+
+/// A struct argument's floats from the Rust value whose bytes are its buffer layout. Empty if
+/// the sizes disagree, which the sweep reports as a sample or edge case of the wrong length.
+fn packed<T: bytemuck::Pod>(ty: &ArgType, value: &T) -> Vec<f32> {
+    ty.pack(bytemuck::bytes_of(value)).unwrap_or_default()
+}
+
+/// A component of magnitude log-uniform in [1e-30, 1e30], either sign, sometimes exactly 0.
+fn wide(rng: &mut StdRng) -> f32 {
+    if rng.random_bool(0.05) {
+        return 0.0;
+    }
+    let m = log_uniform(rng, 1e-30, 1e30);
+    (if rng.random_bool(0.5) { m } else { -m }) as f32
+}
+
+/// A random direction scaled by a length log-uniform in [1e-30, 1e30].
+fn wide_vector(rng: &mut StdRng) -> Vec3 {
+    if rng.random_bool(0.2) {
+        return Vec3::new(wide(rng), wide(rng), wide(rng));
+    }
+    (unit(rng).as_dvec3() * log_uniform(rng, 1e-30, 1e30)).as_vec3()
+}

@@ -1,0 +1,93 @@
+//! `candela::vector`: frexp_scale, normalize_or, normalize_or_zero.
+
+use super::{NORMALIZE, call, flat, three, wide_vector};
+use crate::gpu::ArgType;
+use crate::verify::Case;
+use crate::verify::sample::{stress_vectors, unit};
+use crate::{accuracy, reference};
+
+const COINCIDENT: &str = "exact (power-of-two scaling), flush 2^-126";
+
+pub(super) fn cases() -> Vec<Case> {
+    use ArgType::*;
+    vec![
+        Case {
+            call: call("candela::vector::frexp_scale", &[Vec3], Vec3),
+            domain: "components of magnitude 1e-30..1e30 and 0",
+            rule: COINCIDENT,
+            sample: |rng| wide_vector(rng).to_array().to_vec(),
+            edges: || {
+                vec![
+                    vec![0.0, 0.0, 0.0],
+                    vec![3.0e38, -1.0, 0.0],
+                    vec![1.0e-40, 0.0, 0.0],
+                    vec![f32::MIN_POSITIVE, 1e-45, 0.0],
+                    vec![0.5, 0.25, -1.0],
+                ]
+            },
+            stress: stress_one_vector,
+            check: |a, g| {
+                let v = a.vec3();
+                three(
+                    g,
+                    reference::frexp_scale(v.as_dvec3()),
+                    accuracy::frexp_scale(v),
+                )
+            },
+        },
+        Case {
+            call: call("candela::vector::normalize_or", &[Vec3, Vec3], Vec3),
+            domain: "v of length 1e-30..1e30, fallback a unit vector",
+            rule: NORMALIZE,
+            sample: |rng| flat(&[&wide_vector(rng).to_array(), &unit(rng).to_array()]),
+            edges: || {
+                vec![
+                    vec![0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+                    vec![1e-40, 0.0, 0.0, 0.0, 1.0, 0.0],
+                    vec![1e20, 1e20, -1e20, 0.0, 0.0, 1.0],
+                    vec![1e-20, 1e-20, 1e-20, 0.0, 0.0, 1.0],
+                    vec![3e38, 3e38, 3e38, 0.0, 0.0, 1.0],
+                ]
+            },
+            stress: stress_normalize_or,
+            check: |a, g| {
+                let (v, fallback) = (a.vec3(), a.vec3());
+                three(
+                    g,
+                    reference::normalize_or(v.as_dvec3(), fallback.as_dvec3()),
+                    accuracy::normalize_or(v, fallback),
+                )
+            },
+        },
+        Case {
+            call: call("candela::vector::normalize_or_zero", &[Vec3], Vec3),
+            domain: "v of length 1e-30..1e30",
+            rule: NORMALIZE,
+            sample: |rng| wide_vector(rng).to_array().to_vec(),
+            edges: || vec![vec![0.0; 3], vec![-1e-39, 0.0, 0.0], vec![0.0, 5e37, 0.0]],
+            stress: stress_one_vector,
+            check: |a, g| {
+                let v = a.vec3();
+                three(
+                    g,
+                    reference::normalize_or_zero(v.as_dvec3()),
+                    accuracy::normalize_or_zero(v),
+                )
+            },
+        },
+    ]
+}
+
+fn stress_one_vector() -> Vec<Vec<f32>> {
+    stress_vectors()
+        .iter()
+        .map(|v| v.to_array().to_vec())
+        .collect()
+}
+
+fn stress_normalize_or() -> Vec<Vec<f32>> {
+    stress_vectors()
+        .iter()
+        .map(|v| flat(&[&v.to_array(), &[0.0, 0.0, 1.0]]))
+        .collect()
+}
