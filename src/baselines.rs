@@ -1,7 +1,7 @@
 //! The formulas candela is measured against, in `wgsl/baselines/`: the textbook ones it replaces
 //! (`baselines::naive`) and other ways to compute the same terms (`baselines::specular`,
 //! `baselines::surface`). They are not part of the lighting API: `tests/baselines.rs` shows the
-//! naive ones failing where candela's do not, and [`crate::bench`] times all of them.
+//! naive ones failing where candela's do not, and `candela::bench` (feature `bench`) times all of them.
 
 use crate::{Error, Shaders};
 

@@ -12,11 +12,13 @@
 //! # Ok::<(), candela::Error>(())
 //! ```
 
+mod arg_type;
 mod device;
 mod kernel;
 
 pub use device::Gpu;
-pub use kernel::{ArgType, Call, Kernel};
+pub use arg_type::ArgType;
+pub use kernel::{Call, Kernel};
 
 /// Invocations per workgroup of every compute kernel candela builds (`@workgroup_size(64)`).
 pub(crate) const WORKGROUP: u32 = 64;
