@@ -167,7 +167,7 @@ impl<E: Example> App<E> {
         let size = (gfx.config.width, gfx.config.height);
         let mut encoder = gfx.device.create_command_encoder(&Default::default());
         gfx.renderer
-            .draw(&gfx.device, &mut encoder, &view, size, &scene)
+            .draw(&gfx.device, &gfx.queue, &mut encoder, &view, size, &scene)
             .map_err(|e| e.to_string())?;
 
         // The panel.

@@ -58,7 +58,14 @@ pub(crate) fn measure(
             let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
             let start = Instant::now();
             let mut encoder = device.create_command_encoder(&Default::default());
-            renderer.draw(device, &mut encoder, &view, (size, size), scene)?;
+            renderer.draw(
+                device,
+                gpu.queue(),
+                &mut encoder,
+                &view,
+                (size, size),
+                scene,
+            )?;
             gpu.queue().submit([encoder.finish()]);
             device
                 .poll(wgpu::PollType::wait_indefinitely())

@@ -1,5 +1,9 @@
 //! Draws [`Scene`]s with the pipeline shaders: one render pipeline per (pipeline, variant), one
 //! GPU copy per mesh, into a window's surface or an offscreen texture read back as RGBA8.
+//!
+//! The uniform buffers and their bind groups live as long as the renderer: the frame's (camera,
+//! light, wave) from the start, one slot per object drawn at once, added when a scene has more
+//! objects than any before it. A frame only writes the new bytes into them.
 
 use std::collections::HashMap;
 
@@ -7,7 +11,7 @@ use wgpu::util::DeviceExt;
 
 use super::lecture::{MeshKind, Object, Scene};
 use super::mesh::Mesh;
-use crate::layout::{Model, Wave};
+use crate::layout::{Camera, Model, Wave};
 use crate::pipelines::PipelineShaders;
 use crate::variant::{Pipeline, Variant};
 use crate::{Error, gpu::Gpu};
@@ -47,16 +51,63 @@ impl Image {
     }
 }
 
+/// The uniforms every object shares: group 0 (camera, light) and the wave, which each object's
+/// group 1 binds too.
+struct FrameUniforms {
+    camera: wgpu::Buffer,
+    light: wgpu::Buffer,
+    wave: wgpu::Buffer,
+    group: wgpu::BindGroup,
+}
+
+/// One object's uniforms (group 1): its material and model, and the shared wave.
+struct ObjectUniforms {
+    material: wgpu::Buffer,
+    model: wgpu::Buffer,
+    group: wgpu::BindGroup,
+}
+
 /// Draws scenes into targets of one colour format.
 pub struct Renderer {
     shaders: PipelineShaders,
     format: wgpu::TextureFormat,
-    frame_layout: wgpu::BindGroupLayout,
     object_layout: wgpu::BindGroupLayout,
     pipeline_layout: wgpu::PipelineLayout,
     pipelines: HashMap<(Pipeline, Variant), wgpu::RenderPipeline>,
     meshes: HashMap<MeshKind, GpuMesh>,
     depth: Option<((u32, u32), wgpu::TextureView)>,
+    frame: FrameUniforms,
+    objects: Vec<ObjectUniforms>,
+}
+
+/// A uniform buffer of `T`'s size that frames write into.
+fn uniform_buffer<T>(device: &wgpu::Device, label: &str) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: std::mem::size_of::<T>() as u64,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+fn bind_group(
+    device: &wgpu::Device,
+    label: &str,
+    layout: &wgpu::BindGroupLayout,
+    buffers: &[&wgpu::Buffer],
+) -> wgpu::BindGroup {
+    let entries: Vec<wgpu::BindGroupEntry> = (0..)
+        .zip(buffers)
+        .map(|(binding, buffer)| wgpu::BindGroupEntry {
+            binding,
+            resource: buffer.as_entire_binding(),
+        })
+        .collect();
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some(label),
+        layout,
+        entries: &entries,
+    })
 }
 
 fn uniform_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
@@ -88,15 +139,25 @@ impl Renderer {
             bind_group_layouts: &[Some(&frame_layout), Some(&object_layout)],
             immediate_size: 0,
         });
+        let camera = uniform_buffer::<Camera>(device, "candela camera");
+        let light = uniform_buffer::<crate::Light>(device, "candela light");
+        let wave = uniform_buffer::<Wave>(device, "candela wave");
+        let group = bind_group(device, "candela frame", &frame_layout, &[&camera, &light]);
         Ok(Self {
             shaders: PipelineShaders::new()?,
             format,
-            frame_layout,
             object_layout,
             pipeline_layout,
             pipelines: HashMap::new(),
             meshes: HashMap::new(),
             depth: None,
+            frame: FrameUniforms {
+                camera,
+                light,
+                wave,
+                group,
+            },
+            objects: Vec::new(),
         })
     }
 
@@ -248,9 +309,14 @@ impl Renderer {
     }
 
     /// Records a pass that clears `target` (of `size` pixels) and draws `scene` into it.
+    ///
+    /// The scene's uniforms go in with `queue.write_buffer`, which takes effect at the next
+    /// `queue.submit`, before that submission's commands: submit `encoder` before drawing with
+    /// this renderer again, or the earlier pass would see the later scene's uniforms.
     pub fn draw(
         &mut self,
         device: &wgpu::Device,
+        queue: &wgpu::Queue,
         encoder: &mut wgpu::CommandEncoder,
         target: &wgpu::TextureView,
         size: (u32, u32),
@@ -260,65 +326,35 @@ impl Renderer {
             self.pipeline(device, object)?;
             self.mesh(device, object.mesh);
         }
+        while self.objects.len() < scene.objects.len() {
+            let material = uniform_buffer::<crate::Material>(device, "candela material");
+            let model = uniform_buffer::<Model>(device, "candela model");
+            let group = bind_group(
+                device,
+                "candela object",
+                &self.object_layout,
+                &[&material, &model, &self.frame.wave],
+            );
+            self.objects.push(ObjectUniforms {
+                material,
+                model,
+                group,
+            });
+        }
         let aspect = size.0 as f32 / size.1.max(1) as f32;
-        let buffer = |label: &str, bytes: &[u8]| {
-            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some(label),
-                contents: bytes,
-                usage: wgpu::BufferUsages::UNIFORM,
-            })
+        let frame = &self.frame;
+        let camera = scene.camera.uniform(aspect);
+        queue.write_buffer(&frame.camera, 0, bytemuck::bytes_of(&camera));
+        queue.write_buffer(&frame.light, 0, bytemuck::bytes_of(&scene.light));
+        let wave = Wave {
+            phase: scene.phase.into(),
         };
-        let camera = buffer(
-            "candela camera",
-            bytemuck::bytes_of(&scene.camera.uniform(aspect)),
-        );
-        let light = buffer("candela light", bytemuck::bytes_of(&scene.light));
-        let frame = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("candela frame"),
-            layout: &self.frame_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: camera.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: light.as_entire_binding(),
-                },
-            ],
-        });
-        let wave = buffer(
-            "candela wave",
-            bytemuck::bytes_of(&Wave {
-                phase: scene.phase.into(),
-            }),
-        );
-        let objects: Vec<wgpu::BindGroup> = scene
-            .objects
-            .iter()
-            .map(|o| {
-                let material = buffer("candela material", bytemuck::bytes_of(&o.material));
-                let model = buffer("candela model", bytemuck::bytes_of(&Model::new(o.model)));
-                device.create_bind_group(&wgpu::BindGroupDescriptor {
-                    label: Some("candela object"),
-                    layout: &self.object_layout,
-                    entries: &[
-                        wgpu::BindGroupEntry {
-                            binding: 0,
-                            resource: material.as_entire_binding(),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 1,
-                            resource: model.as_entire_binding(),
-                        },
-                        wgpu::BindGroupEntry {
-                            binding: 2,
-                            resource: wave.as_entire_binding(),
-                        },
-                    ],
-                })
-            })
-            .collect();
+        queue.write_buffer(&frame.wave, 0, bytemuck::bytes_of(&wave));
+        for (object, slot) in scene.objects.iter().zip(&self.objects) {
+            queue.write_buffer(&slot.material, 0, bytemuck::bytes_of(&object.material));
+            let model = Model::new(object.model);
+            queue.write_buffer(&slot.model, 0, bytemuck::bytes_of(&model));
+        }
         let depth = self.depth_view(device, size);
         let [r, g, b, a] = scene.clear;
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -344,12 +380,12 @@ impl Renderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        pass.set_bind_group(0, &frame, &[]);
-        for (object, group) in scene.objects.iter().zip(&objects) {
+        pass.set_bind_group(0, &self.frame.group, &[]);
+        for (object, slot) in scene.objects.iter().zip(&self.objects) {
             let key = (object.pipeline, object.variant.canonical(object.pipeline));
             let mesh = &self.meshes[&object.mesh];
             pass.set_pipeline(&self.pipelines[&key]);
-            pass.set_bind_group(1, group, &[]);
+            pass.set_bind_group(1, &slot.group, &[]);
             pass.set_vertex_buffer(0, mesh.vertices.slice(..));
             match &mesh.indices {
                 Some((indices, count)) => {
@@ -395,7 +431,14 @@ pub fn render(
     });
     let view = texture.create_view(&Default::default());
     let mut encoder = device.create_command_encoder(&Default::default());
-    renderer.draw(device, &mut encoder, &view, (width, height), scene)?;
+    renderer.draw(
+        device,
+        gpu.queue(),
+        &mut encoder,
+        &view,
+        (width, height),
+        scene,
+    )?;
     let rgba = read_texture(gpu, &texture, encoder, Vec::new());
     if let Some(e) = pollster::block_on(scope.pop()) {
         return Err(Error::Gpu(format!("rendering: {e}")));
@@ -463,4 +506,40 @@ fn read_rows(
         rgba.extend_from_slice(&data[start..start + 4 * width as usize]);
     }
     Ok(rgba)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::lecture;
+
+    /// The uniforms persist between frames, so a frame must not see its predecessor's: a
+    /// renderer that drew a bigger scene in between draws the same pixels as a fresh one, and
+    /// keeps one slot per object of the biggest scene it drew, however many frames.
+    #[test]
+    fn a_reused_renderer_draws_what_a_fresh_one_draws() {
+        let gpu = Gpu::shared().unwrap();
+        let (w, h) = (96, 72);
+        let fresh = |scene: &Scene| {
+            let mut renderer = Renderer::new(gpu.device(), OFFSCREEN_FORMAT).unwrap();
+            render(gpu, &mut renderer, scene, w, h).unwrap()
+        };
+        let (small, big) = (lecture::colors(), lecture::materials(false));
+        assert!(small.objects.len() < big.objects.len());
+        let (want_small, want_big) = (fresh(&small), fresh(&big));
+        assert_ne!(want_small, want_big);
+        let mut renderer = Renderer::new(gpu.device(), OFFSCREEN_FORMAT).unwrap();
+        let mut most = 0;
+        for scene in [&small, &big, &small, &big, &small] {
+            most = most.max(scene.objects.len());
+            let image = render(gpu, &mut renderer, scene, w, h).unwrap();
+            let want = if scene.objects.len() == small.objects.len() {
+                &want_small
+            } else {
+                &want_big
+            };
+            assert!(&image == want, "a reused renderer drew a different image");
+            assert_eq!(renderer.objects.len(), most);
+        }
+    }
 }

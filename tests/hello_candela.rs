@@ -1,0 +1,203 @@
+//! The hello_candela example as a program: its screenshot shows the lecture's coral cube as the
+//! f64 twin shades it, on the background of its clear colour, and bad arguments get a message.
+//!
+//! The expected colour at a pixel comes from the example's camera, rebuilt here: the pixel
+//! centre's ray is intersected with the face's plane, and `candela::reference::shade` lights that
+//! point. A face is flat, so its world position interpolates exactly and its normal is constant;
+//! what is left is f32 shading against f64 and the target's 8-bit sRGB rounding, within 2/255
+//! per channel after the encode, as in `tests/render.rs`.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use candela::render::probe::srgb_encode;
+use glam::{DMat4, DVec3, DVec4, Vec3};
+
+// The example's scene (examples/hello_candela.rs).
+const EYE: Vec3 = Vec3::new(-1.5, -1.2, 2.6);
+const FOV_Y_DEGREES: f32 = 45.0;
+const CORAL: Vec3 = Vec3::new(1.0, 0.5, 0.31);
+const LIGHT_POS: Vec3 = Vec3::new(1.2, 1.0, 2.0);
+const CLEAR: f64 = 0.1;
+
+const W: u32 = 320;
+const H: u32 = 240;
+
+/// The example binary cargo built next to this test.
+fn example(name: &str) -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let path = exe
+        .parent()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .join("examples")
+        .join(name);
+    assert!(
+        path.exists(),
+        "{} was not built (cargo test builds the examples)",
+        path.display()
+    );
+    path
+}
+
+fn srgb(linear: DVec3) -> [u8; 3] {
+    [linear.x, linear.y, linear.z].map(|c| (srgb_encode(c) * 255.0).round() as u8)
+}
+
+/// The example's `view_proj` for a `W x H` target: computed in f32 as the GPU gets it, then
+/// widened to f64.
+fn view_proj() -> DMat4 {
+    let view = glam::camera::rh::view::look_at_mat4(EYE, Vec3::ZERO, Vec3::Y);
+    let fov = FOV_Y_DEGREES.to_radians();
+    let aspect = W as f32 / H as f32;
+    let projection = glam::camera::rh::proj::directx::perspective(fov, aspect, 0.1, 100.0);
+    (projection * view).as_dmat4()
+}
+
+/// Where the centre of pixel (x, y) sees the plane through `n / 2` with normal `n`.
+fn on_face(x: u32, y: u32, n: DVec3) -> DVec3 {
+    let inverse = view_proj().inverse();
+    let ndc_x = (f64::from(x) + 0.5) / f64::from(W) * 2.0 - 1.0;
+    let ndc_y = 1.0 - (f64::from(y) + 0.5) / f64::from(H) * 2.0;
+    let unproject = |z: f64| {
+        let p = inverse * DVec4::new(ndc_x, ndc_y, z, 1.0);
+        p.truncate() / p.w
+    };
+    let (near, far) = (unproject(0.0), unproject(1.0));
+    let t = (0.5 - n.dot(near)) / n.dot(far - near);
+    near + t * (far - near)
+}
+
+/// The pixel whose centre is nearest the projection of `p`.
+fn pixel_of(p: DVec3) -> (u32, u32) {
+    let clip = view_proj() * p.extend(1.0);
+    let x = (clip.x / clip.w + 1.0) * 0.5 * f64::from(W);
+    let y = (1.0 - clip.y / clip.w) * 0.5 * f64::from(H);
+    (x.floor() as u32, y.floor() as u32)
+}
+
+#[test]
+fn the_screenshot_is_the_coral_cube_as_the_twin_shades_it() {
+    let path = std::env::temp_dir().join(format!("candela-hello-{}.png", std::process::id()));
+    let out = Command::new(example("hello_candela"))
+        .args([
+            "--screenshot",
+            path.to_str().unwrap(),
+            "--size",
+            &format!("{W}x{H}"),
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let image = image::open(&path).unwrap().to_rgba8();
+    assert_eq!(image.dimensions(), (W, H));
+
+    // The clear colour is linear, encoded on store like any other colour: exact, no shading.
+    let background = srgb(DVec3::splat(CLEAR));
+    for (x, y) in [(2, 2), (W - 3, 2), (2, H - 3), (W - 3, H - 3)] {
+        assert_eq!(
+            &image.get_pixel(x, y).0[..3],
+            &background,
+            "background at ({x}, {y})"
+        );
+    }
+
+    let material = candela::reference::Material::from(candela::Material::new(
+        CORAL,
+        CORAL,
+        Vec3::splat(0.5),
+        32.0,
+    ));
+    let light = candela::reference::Light::from(candela::Light::new(
+        LIGHT_POS,
+        Vec3::splat(0.2),
+        Vec3::splat(0.5),
+        Vec3::ONE,
+    ));
+    let matte = candela::reference::Material {
+        specular: DVec3::ZERO,
+        ..material
+    };
+    let eye = EYE.as_dvec3();
+    let mut face_centres = Vec::new();
+    let mut most_specular = 0.0f64;
+    // The three faces the camera sees, each on a 9 x 9 grid of points inside it: the front lit
+    // by all three terms, the left and bottom faces by the ambient term alone.
+    let grid: Vec<f64> = (-4..=4).map(|i| f64::from(i) * 0.2).collect();
+    for n in [DVec3::Z, DVec3::NEG_X, DVec3::NEG_Y] {
+        // The example's face axes.
+        let u = DVec3::new(n.y, n.z, n.x);
+        let v = n.cross(u);
+        for (&a, &b) in grid.iter().flat_map(|a| grid.iter().map(move |b| (a, b))) {
+            let (x, y) = pixel_of(0.5 * (n + a * u + b * v));
+            let p = on_face(x, y, n);
+            // Still inside the face, a pixel or more from its edges: no other face, no
+            // rasteriser tie.
+            assert!(
+                (p - 0.5 * n).abs().max_element() < 0.47,
+                "({x}, {y}) sees {p}, off the face"
+            );
+            let linear = candela::reference::shade(material, light, n, p, eye);
+            let specular = linear - candela::reference::shade(matte, light, n, p, eye);
+            most_specular = most_specular.max(specular.max_element());
+            let want = srgb(linear);
+            let got = image.get_pixel(x, y).0;
+            let diff = (0..3).map(|c| got[c].abs_diff(want[c])).max().unwrap();
+            assert!(
+                diff <= 2,
+                "({x}, {y}) on the {n} face is {got:?}, the twin says {want:?} (linear {linear})"
+            );
+            if a == 0.0 && b == 0.0 {
+                face_centres.push(want);
+            }
+        }
+    }
+    // The highlight is among the probes, so the specular term and the shininess are checked
+    // too: 0.1 in linear light is well over 2/255 after the encode at these colours.
+    eprintln!("the largest specular term probed: {most_specular:.3}");
+    assert!(
+        most_specular > 0.1,
+        "no probe near the highlight: {most_specular}"
+    );
+    // The lit face is not the unlit ones' colour: a flat-coloured cube would not pass.
+    let [front, left, bottom] = [0, 1, 2].map(|i| face_centres[i]);
+    assert_eq!(left, bottom, "two faces in the light's shadow");
+    assert!(
+        (0..3).all(|c| front[c] > left[c] + 20),
+        "the lit face {front:?} against the unlit {left:?}"
+    );
+    let _ = std::fs::remove_file(&path);
+}
+
+#[test]
+fn bad_arguments_are_explained_and_exit_non_zero() {
+    for (args, message) in [
+        (vec!["--size", "big"], "expected WIDTHxHEIGHT"),
+        (vec!["--size", "0x10"], "each 1 to 8192"),
+        (vec!["--screenshot"], "--screenshot needs a value"),
+        (vec!["--frobnicate"], "unknown argument `--frobnicate`"),
+    ] {
+        let out = Command::new(example("hello_candela"))
+            .args(&args)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
+        assert!(
+            err.contains(message) && !err.contains("panicked"),
+            "{args:?}: {err}"
+        );
+    }
+    let out = Command::new(example("hello_candela"))
+        .args(["--screenshot", "/nonexistent/dir/x.png"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(err.contains("cannot write /nonexistent/dir/x.png"), "{err}");
+}
