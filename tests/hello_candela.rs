@@ -7,7 +7,7 @@
 //! what is left is f32 shading against f64 and the target's 8-bit sRGB rounding, within 2/255
 //! per channel after the encode, as in `tests/render.rs`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use candela::render::probe::srgb_encode;
@@ -23,7 +23,8 @@ const CLEAR: f64 = 0.1;
 const W: u32 = 320;
 const H: u32 = 240;
 
-/// The example binary cargo built next to this test.
+/// The example binary cargo built next to this test, no older than its source (`cargo test`
+/// builds the examples, `cargo test --test hello_candela` alone does not).
 fn example(name: &str) -> PathBuf {
     let exe = std::env::current_exe().unwrap();
     let path = exe
@@ -38,6 +39,15 @@ fn example(name: &str) -> PathBuf {
         "{} was not built (cargo test builds the examples)",
         path.display()
     );
+    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("examples/{name}.rs"));
+    let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    if let (Some(built), Some(edited)) = (modified(&path), modified(&source)) {
+        assert!(
+            built >= edited,
+            "{} is older than its source: cargo build --examples",
+            path.display()
+        );
+    }
     path
 }
 
