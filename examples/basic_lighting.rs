@@ -24,13 +24,13 @@ impl common::Example for Basic {
         ui.checkbox(&mut p.ambient, "ambient (a)");
         ui.checkbox(&mut p.diffuse, "diffuse (d)");
         ui.checkbox(&mut p.specular, "specular (s)");
-        ui.add(
-            egui::Slider::new(&mut p.shininess, 2.0..=256.0)
-                .logarithmic(true)
-                .text("shininess"),
-        );
-        ui.add(egui::Slider::new(&mut p.ambient_strength, 0.0..=1.0).text("ambientStrength"));
-        ui.add(egui::Slider::new(&mut p.specular_strength, 0.0..=1.0).text("specularStrength"));
+        // Each caption on its own line: the lecture's names are longer than a slider leaves room for.
+        ui.label("shininess");
+        ui.add(egui::Slider::new(&mut p.shininess, 2.0..=256.0).logarithmic(true));
+        ui.label("ambientStrength");
+        ui.add(egui::Slider::new(&mut p.ambient_strength, 0.0..=1.0));
+        ui.label("specularStrength");
+        ui.add(egui::Slider::new(&mut p.specular_strength, 0.0..=1.0));
     }
 
     fn key(&mut self, key: &str) -> bool {

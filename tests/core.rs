@@ -44,8 +44,17 @@ fn the_core_depends_on_the_shader_stack_only() {
     );
     for (_, name) in &tree {
         assert!(
-            !["wgpu", "winit", "clap", "plotters", "indicatif", "rand", "pollster", "png"]
-                .contains(&name.as_str())
+            ![
+                "wgpu",
+                "winit",
+                "clap",
+                "plotters",
+                "indicatif",
+                "rand",
+                "pollster",
+                "png"
+            ]
+            .contains(&name.as_str())
                 && !name.starts_with("wgpu-")
                 && !name.starts_with("egui"),
             "the core pulls in {name}"

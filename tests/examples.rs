@@ -1,10 +1,15 @@
 //! The example viewers as programs: each renders a headless screenshot of the right size, bad
-//! arguments get a message and a non-zero exit, and under Xvfb each opens a real window, draws a
-//! few frames and exits cleanly. (CI installs Xvfb; where it is missing the window test says so
-//! and checks nothing.)
+//! arguments get a message and a non-zero exit, and under Xvfb each opens a real window whose
+//! scene lies whole beside its panel: what the window shows there is the headless render of that
+//! size. (CI installs Xvfb and fails without it; elsewhere a missing Xvfb is reported as a skip.)
 
-use std::path::PathBuf;
+mod common;
+
 use std::process::Command;
+
+use candela::render::lecture::{self, Scene};
+use candela::render::probe::Probe;
+use candela::variant::{Pipeline, Shading};
 
 const EXAMPLES: [&str; 7] = [
     "colors",
@@ -16,26 +21,13 @@ const EXAMPLES: [&str; 7] = [
     "waves",
 ];
 
-/// The example binaries cargo built next to this test.
-fn example(name: &str) -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let dir = exe.parent().unwrap().parent().unwrap().join("examples");
-    let path = dir.join(name);
-    assert!(
-        path.exists(),
-        "{} was not built (cargo test builds the examples)",
-        path.display()
-    );
-    path
-}
-
 #[test]
 fn every_example_writes_a_screenshot_of_the_size_asked_for() {
     let dir = std::env::temp_dir().join(format!("candela-examples-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     for name in EXAMPLES {
         let path = dir.join(format!("{name}.png"));
-        let out = Command::new(example(name))
+        let out = Command::new(common::example(name))
             .args([
                 "--screenshot",
                 path.to_str().unwrap(),
@@ -65,7 +57,7 @@ fn bad_arguments_are_explained_and_exit_non_zero() {
         (vec!["--screenshot"], "--screenshot needs a value"),
         (vec!["--frobnicate"], "unknown argument `--frobnicate`"),
     ] {
-        let out = Command::new(example("colors"))
+        let out = Command::new(common::example("colors"))
             .args(&args)
             .output()
             .unwrap();
@@ -74,7 +66,7 @@ fn bad_arguments_are_explained_and_exit_non_zero() {
         assert!(err.contains(message), "{args:?}: {err}");
         assert!(!err.contains("panicked"), "{args:?}: {err}");
     }
-    let out = Command::new(example("colors"))
+    let out = Command::new(common::example("colors"))
         .args(["--screenshot", "/nonexistent/dir/x.png"])
         .output()
         .unwrap();
@@ -85,8 +77,8 @@ fn bad_arguments_are_explained_and_exit_non_zero() {
     );
 }
 
-#[test]
-fn every_example_opens_a_window_under_xvfb_and_exits_cleanly() {
+/// Whether the window tests can run: Xvfb is there, or (outside CI) it says why they are skipped.
+fn have_xvfb() -> bool {
     if Command::new("xvfb-run").arg("--help").output().is_err() {
         // CI installs Xvfb, so there a missing one is a failure, not a skip.
         assert!(
@@ -96,17 +88,142 @@ fn every_example_opens_a_window_under_xvfb_and_exits_cleanly() {
         eprintln!(
             "SKIPPED: xvfb-run is not installed (apt-get install xvfb); the windows were not opened"
         );
+        return false;
+    }
+    true
+}
+
+/// Each example's scene at `time` as its window starts (default controls).
+fn scene_of(name: &str, time: f64) -> Scene {
+    match name {
+        "colors" => lecture::colors(),
+        "basic_lighting" => lecture::basic_lighting(&lecture::BasicLighting::default()),
+        "normal_matrix" => lecture::normal_matrix(),
+        "gouraud_vs_phong" => lecture::gouraud_vs_phong(),
+        "materials" => lecture::materials(true),
+        "light_colors" => lecture::light_colors(time),
+        "waves" => lecture::waves(time, 100, Shading::PerFragment),
+        other => panic!("no scene for {other}"),
+    }
+}
+
+/// Opens `name`'s window (`size`) under Xvfb, lets it draw 3 frames and captures the last:
+/// the image and where in it the scene is drawn, `(x, y, width, height)`.
+fn capture_window(name: &str, size: &str, dir: &std::path::Path) -> (image::RgbaImage, [u32; 4]) {
+    let path = dir.join(format!("{name}-window.png"));
+    let out = Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 1280x1024x24"])
+        .arg(common::example(name))
+        .args(["--frames", "3", "--size", size, "--time", "1"])
+        .arg("--capture")
+        .arg(&path)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{name} under Xvfb: {err}");
+    assert!(!err.contains("panicked"), "{name}: {err}");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let rect: Vec<u32> = stdout
+        .split_once("scene at ")
+        .map(|(_, rest)| {
+            rest.split_whitespace()
+                .filter_map(|v| v.parse().ok())
+                .collect()
+        })
+        .unwrap_or_default();
+    assert_eq!(
+        rect.len(),
+        4,
+        "{name} did not say where its scene is: {stdout}"
+    );
+    let image = image::open(&path)
+        .unwrap_or_else(|e| panic!("{name}: {e}"))
+        .to_rgba8();
+    (image, [rect[0], rect[1], rect[2], rect[3]])
+}
+
+#[test]
+fn every_window_shows_its_whole_scene_beside_a_panel() {
+    if !have_xvfb() {
         return;
     }
+    let dir = std::env::temp_dir().join(format!("candela-windows-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
     for name in EXAMPLES {
-        let out = Command::new("xvfb-run")
-            .args(["-a", "-s", "-screen 0 1024x768x24"])
-            .arg(example(name))
-            .args(["--frames", "5", "--size", "640x480"])
+        let (window, [x, y, w, h]) = capture_window(name, "800x600", &dir);
+        assert_eq!((window.width(), window.height()), (800, 600), "{name}");
+        // The panel takes the left of the window, the scene all the rest.
+        assert!(
+            (150..=400).contains(&x),
+            "{name}: the scene starts at x = {x}"
+        );
+        assert_eq!(
+            (y, x + w, h),
+            (0, 800, 600),
+            "{name}: scene at {x} {y} {w} {h}"
+        );
+
+        // What the window shows there is the headless render of that size, labels included.
+        let path = dir.join(format!("{name}-headless.png"));
+        let out = Command::new(common::example(name))
+            .arg("--screenshot")
+            .arg(&path)
+            .args(["--size", &format!("{w}x{h}"), "--time", "1"])
             .output()
             .unwrap();
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(out.status.success(), "{name} under Xvfb: {err}");
-        assert!(!err.contains("panicked"), "{name}: {err}");
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let headless = image::open(&path).unwrap().to_rgba8();
+        let mut worst = 0u8;
+        let mut over = 0usize;
+        for j in 0..h {
+            for i in 0..w {
+                let a = window.get_pixel(x + i, y + j).0;
+                let b = headless.get_pixel(i, j).0;
+                let d = (0..3).map(|c| a[c].abs_diff(b[c])).max().unwrap_or(0);
+                worst = worst.max(d);
+                over += usize::from(d > 2);
+            }
+        }
+        // The render tests' tolerance: one GPU draws both, into targets of the same sRGB encoding.
+        assert!(
+            over == 0,
+            "{name}: {over} pixels of the window's scene differ from the headless render (worst {worst}/255)"
+        );
+
+        // And nothing of the scene is cut: every object but the waves' surface (a landscape
+        // that runs out of the frame) lies inside the rect, off its edges, so the headless
+        // render, and with it the window, shows each labelled object whole.
+        let scene = scene_of(name, 1.0);
+        let probe = Probe::new(&scene, w, h);
+        let mut seen = vec![false; scene.objects.len()];
+        // The edges pixel by pixel; inside, every 3rd pixel finds each object.
+        let on_edge = |i: u32, j: u32| i == 0 || j == 0 || i + 1 == w || j + 1 == h;
+        let pixels = (0..h).flat_map(|j| (0..w).map(move |i| (i, j)));
+        for (i, j) in pixels.filter(|&(i, j)| on_edge(i, j) || (i % 3 == 1 && j % 3 == 1)) {
+            let Some(object) = probe.expected(i, j).object else {
+                continue;
+            };
+            seen[object] = true;
+            let landscape = scene.objects[object].pipeline == Pipeline::Surface;
+            assert!(
+                !on_edge(i, j) || landscape,
+                "{name}: object {object} ({:?}) is cut by the edge of the scene at {i}, {j}",
+                scene.objects[object].label
+            );
+        }
+        // The lamp marks where the light is and may lie outside the view; every lit object is seen.
+        for (object, seen) in seen.iter().enumerate() {
+            let o = &scene.objects[object];
+            assert!(
+                *seen || o.pipeline == Pipeline::Lamp,
+                "{name}: object {object} ({:?}) is out of view",
+                o.label
+            );
+        }
     }
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -7,7 +7,8 @@
 //! what is left is f32 shading against f64 and the target's 8-bit sRGB rounding, within 2/255
 //! per channel after the encode, as in `tests/render.rs`.
 
-use std::path::{Path, PathBuf};
+mod common;
+
 use std::process::Command;
 
 use candela::render::probe::srgb_encode;
@@ -22,34 +23,6 @@ const CLEAR: f64 = 0.1;
 
 const W: u32 = 320;
 const H: u32 = 240;
-
-/// The example binary cargo built next to this test, no older than its source (`cargo test`
-/// builds the examples, `cargo test --test hello_candela` alone does not).
-fn example(name: &str) -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let path = exe
-        .parent()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .join("examples")
-        .join(name);
-    assert!(
-        path.exists(),
-        "{} was not built (cargo test builds the examples)",
-        path.display()
-    );
-    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("examples/{name}.rs"));
-    let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
-    if let (Some(built), Some(edited)) = (modified(&path), modified(&source)) {
-        assert!(
-            built >= edited,
-            "{} is older than its source: cargo build --examples",
-            path.display()
-        );
-    }
-    path
-}
 
 fn srgb(linear: DVec3) -> [u8; 3] {
     [linear.x, linear.y, linear.z].map(|c| (srgb_encode(c) * 255.0).round() as u8)
@@ -90,7 +63,7 @@ fn pixel_of(p: DVec3) -> (u32, u32) {
 #[test]
 fn the_screenshot_is_the_coral_cube_as_the_twin_shades_it() {
     let path = std::env::temp_dir().join(format!("candela-hello-{}.png", std::process::id()));
-    let out = Command::new(example("hello_candela"))
+    let out = Command::new(common::example("hello_candela"))
         .args([
             "--screenshot",
             path.to_str().unwrap(),
@@ -192,7 +165,7 @@ fn bad_arguments_are_explained_and_exit_non_zero() {
         (vec!["--screenshot"], "--screenshot needs a value"),
         (vec!["--frobnicate"], "unknown argument `--frobnicate`"),
     ] {
-        let out = Command::new(example("hello_candela"))
+        let out = Command::new(common::example("hello_candela"))
             .args(&args)
             .output()
             .unwrap();
@@ -203,7 +176,7 @@ fn bad_arguments_are_explained_and_exit_non_zero() {
             "{args:?}: {err}"
         );
     }
-    let out = Command::new(example("hello_candela"))
+    let out = Command::new(common::example("hello_candela"))
         .args(["--screenshot", "/nonexistent/dir/x.png"])
         .output()
         .unwrap();

@@ -80,10 +80,15 @@ fn the_variant_costs_are_todays_and_the_readme_quotes_them() {
     }
     let quoted: Vec<&str> = README
         .lines()
-        .filter(|l| l.starts_with("| `lit") || l.starts_with("| `surface") || l.starts_with("| `lamp"))
+        .filter(|l| {
+            l.starts_with("| `lit") || l.starts_with("| `surface") || l.starts_with("| `lamp")
+        })
         .collect();
     assert!(quoted.len() >= 10, "{quoted:?}");
     for row in quoted {
-        assert!(doc.lines().any(|l| l == row), "the README's row is not in docs/variants.md: {row}");
+        assert!(
+            doc.lines().any(|l| l == row),
+            "the README's row is not in docs/variants.md: {row}"
+        );
     }
 }

@@ -339,8 +339,8 @@ fn each_term_combination_matches_the_twin_and_the_uber_shader() {
         .collect();
     assert_eq!(terms.len(), 12);
     for v in terms {
-        // The uber twin with these flags is the twin of shade under the variant's terms: the
-        // dropped terms' colours zero, Blinn-Phong's lobe where chosen.
+        // One twin for both: shade as the variant composes it, which the uber-shader computes
+        // under the variant's flags.
         let f = v.uber_flags();
         // Only the term defs: the pipeline defs are not tested by the modules.
         let defs = v
@@ -364,13 +364,13 @@ fn each_term_combination_matches_the_twin_and_the_uber_shader() {
         let uber = common::run(&uber_call, &uber_inputs);
         for (i, a) in inputs.chunks(31).enumerate() {
             let (m, l, n, p, e) = shade_args(a);
-            let twin = reference::shade_uber(
+            let twin = reference::shade_for(
+                &v,
                 m.into(),
                 l.into(),
                 n.as_dvec3(),
                 p.as_dvec3(),
                 e.as_dvec3(),
-                f,
             );
             let bound = candela::accuracy::shade_uber(&m, &l, n, p, e, f).error();
             for c in 0..3 {

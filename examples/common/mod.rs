@@ -19,8 +19,7 @@ pub trait Example {
     /// The example's own controls in the side panel.
     fn ui(&mut self, ui: &mut egui::Ui);
     /// A key press: the main toggles. Returns whether it did something.
-    fn key(&mut self, key: &str) -> bool {
-        let _ = key;
+    fn key(&mut self, _key: &str) -> bool {
         false
     }
     /// What the keys do, for the panel.
@@ -43,9 +42,18 @@ pub struct Args {
     pub time: f64,
     /// `--frames N`: close the window after N frames (for tests).
     pub frames: Option<u32>,
+    /// `--capture PATH`: write what the window shows in its last frame (with `--frames`) to this
+    /// PNG, the clock held at `--time`; prints where in the window the scene is drawn.
+    pub capture: Option<PathBuf>,
+    /// `--gif PATH`: render `--seconds` of the scene from `--time` on, without a window, to an
+    /// animated GIF.
+    pub gif: Option<PathBuf>,
+    /// `--seconds S`, 3 by default: the length of a `--gif`.
+    pub seconds: f64,
 }
 
-const USAGE: &str = "usage: [--screenshot PATH] [--size WxH] [--time SECONDS] [--frames N]";
+const USAGE: &str = "usage: [--screenshot PATH | --gif PATH [--seconds S]] [--size WxH] \
+                     [--time SECONDS] [--frames N [--capture PATH]]";
 
 impl Args {
     /// Parses the process's arguments, or says what is wrong.
@@ -60,6 +68,9 @@ impl Args {
             size: (800, 600),
             time: 0.0,
             frames: None,
+            capture: None,
+            gif: None,
+            seconds: 3.0,
         };
         let mut args = args.into_iter();
         while let Some(arg) = args.next() {
@@ -100,20 +111,48 @@ impl Args {
                             .map_err(|_| format!("--frames {v}: expected a whole number"))?,
                     );
                 }
+                "--capture" => out.capture = Some(PathBuf::from(value("--capture")?)),
+                "--gif" => out.gif = Some(PathBuf::from(value("--gif")?)),
+                "--seconds" => {
+                    let v = value("--seconds")?;
+                    out.seconds = v
+                        .parse()
+                        .ok()
+                        .filter(|s: &f64| (0.0..=60.0).contains(s) && *s > 0.0)
+                        .ok_or_else(|| {
+                            format!("--seconds {v}: expected 0 to 60 seconds, like 3")
+                        })?;
+                }
                 "-h" | "--help" => return Err(USAGE.to_string()),
                 other => return Err(format!("unknown argument `{other}`\n{USAGE}")),
             }
+        }
+        if out.capture.is_some() && out.frames.is_none() {
+            return Err(format!(
+                "--capture needs --frames N: the frame to capture\n{USAGE}"
+            ));
         }
         Ok(out)
     }
 }
 
+/// The names of the shader variants `scene` draws with, each once, in order.
+pub fn variant_names(scene: &Scene) -> Vec<String> {
+    let names: std::collections::BTreeSet<String> = scene
+        .objects
+        .iter()
+        .map(|o| o.variant.name(o.pipeline))
+        .collect();
+    names.into_iter().collect()
+}
+
 /// Runs an example: a screenshot if asked for, the window otherwise. Errors are printed in plain
 /// words and end the process with status 1.
 pub fn run(example: impl Example + 'static) {
-    let result = Args::parse().and_then(|args| match &args.screenshot {
-        Some(path) => screenshot(&example, &args, path),
-        None => window::run(example, args),
+    let result = Args::parse().and_then(|args| match (&args.screenshot, &args.gif) {
+        (Some(path), _) => screenshot(&example, &args, path),
+        (None, Some(path)) => animation(&example, &args, path),
+        (None, None) => window::run(example, args),
     });
     if let Err(e) = result {
         eprintln!("{e}");
@@ -145,6 +184,46 @@ pub fn screenshot(
     .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     println!(
         "wrote {} ({width} x {height}, t = {} s)",
+        path.display(),
+        args.time
+    );
+    Ok(())
+}
+
+/// Frames a second of a `--gif`.
+const GIF_FPS: u32 = 12;
+
+/// Renders `args.seconds` of `example` from `args.time` on into an animated GIF that loops.
+pub fn animation(
+    example: &impl Example,
+    args: &Args,
+    path: &std::path::Path,
+) -> Result<(), String> {
+    let gpu = candela::gpu::Gpu::new().map_err(|e| e.to_string())?;
+    let mut renderer =
+        Renderer::new(gpu.device(), render::OFFSCREEN_FORMAT).map_err(|e| e.to_string())?;
+    let (width, height) = args.size;
+    let count = (args.seconds * f64::from(GIF_FPS)).round().max(1.0) as u32;
+    let file =
+        std::fs::File::create(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    let mut encoder = image::codecs::gif::GifEncoder::new_with_speed(file, 10);
+    encoder
+        .set_repeat(image::codecs::gif::Repeat::Infinite)
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    for i in 0..count {
+        let scene = example.scene(args.time + f64::from(i) / f64::from(GIF_FPS));
+        let mut image = render::render(&gpu, &mut renderer, &scene, width, height)
+            .map_err(|e| e.to_string())?;
+        labels::draw(&gpu, &scene, &mut image).map_err(|e| e.to_string())?;
+        let frame = image::RgbaImage::from_raw(width, height, image.rgba)
+            .ok_or("the rendered frame has the wrong size")?;
+        let delay = image::Delay::from_numer_denom_ms(1000, GIF_FPS);
+        encoder
+            .encode_frame(image::Frame::from_parts(frame, 0, 0, delay))
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    }
+    println!(
+        "wrote {} ({width} x {height}, {count} frames from t = {} s)",
         path.display(),
         args.time
     );
@@ -241,7 +320,8 @@ pub mod labels {
                 *pos,
                 egui::Align2::CENTER_TOP,
                 text,
-                egui::FontId::proportional(12.0),
+                // Small enough that neighbours' names (`white plastic`, `yellow plastic`) stay apart.
+                egui::FontId::proportional(11.0),
                 egui::Color32::from_gray(230),
             );
         }

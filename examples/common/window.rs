@@ -10,8 +10,28 @@ use winit::event_loop::{ActiveEventLoop, EventLoop};
 use winit::keyboard::Key;
 use winit::window::{Window, WindowId};
 
-use super::{Args, Example, labels};
-use candela::render::Renderer;
+use super::{Args, Example, labels, variant_names};
+use candela::render::{Renderer, Viewport};
+
+/// The side panel's width in logical points: room for the longest slider with its caption.
+const PANEL_WIDTH: f32 = 240.0;
+
+/// The free part of the window, `rect` in logical points at `ppp` physical pixels a point, as
+/// whole pixels of a `size` target (the whole target where the panel leaves nothing).
+fn viewport_of(rect: egui::Rect, ppp: f32, size: (u32, u32)) -> Viewport {
+    let pixel = |v: f32, max: u32| ((v * ppp).round().max(0.0) as u32).min(max);
+    let (x0, y0) = (pixel(rect.min.x, size.0), pixel(rect.min.y, size.1));
+    let (x1, y1) = (pixel(rect.max.x, size.0), pixel(rect.max.y, size.1));
+    if !rect.is_positive() || x1 <= x0 || y1 <= y0 {
+        return Viewport::whole(size);
+    }
+    Viewport {
+        x: x0,
+        y: y0,
+        width: x1 - x0,
+        height: y1 - y0,
+    }
+}
 
 struct Gfx {
     window: Arc<Window>,
@@ -111,6 +131,12 @@ impl<E: Example> App<E> {
         if let Some(format) = caps.formats.iter().find(|f| f.is_srgb()) {
             config.format = *format;
         }
+        if self.args.capture.is_some() {
+            if !caps.usages.contains(wgpu::TextureUsages::COPY_SRC) {
+                return Err("--capture: this window's surface cannot be read back".into());
+            }
+            config.usage |= wgpu::TextureUsages::COPY_SRC;
+        }
         surface.configure(&device, &config);
         let renderer = Renderer::new(&device, config.format).map_err(|e| e.to_string())?;
         let ctx = egui::Context::default();
@@ -142,7 +168,8 @@ impl<E: Example> App<E> {
         let now = Instant::now();
         self.frame_ms = 0.9 * self.frame_ms + 0.1 * (now - self.last).as_secs_f64() * 1e3;
         self.last = now;
-        if self.example.animated() && !self.paused {
+        // A capture shows the scene at `--time`, as the screenshot it is compared with does.
+        if self.example.animated() && !self.paused && self.args.capture.is_none() {
             self.time = self.args.time + (now - self.start).as_secs_f64();
         }
         let Some(gfx) = self.gfx.as_mut() else {
@@ -165,53 +192,71 @@ impl<E: Example> App<E> {
         };
         let view = frame.texture.create_view(&Default::default());
         let size = (gfx.config.width, gfx.config.height);
-        let mut encoder = gfx.device.create_command_encoder(&Default::default());
-        gfx.renderer
-            .draw(&gfx.device, &gfx.queue, &mut encoder, &view, size, &scene)
-            .map_err(|e| e.to_string())?;
 
-        // The panel.
+        // The panel first: the scene goes into the part of the window it leaves free.
         let ppp = gfx.window.scale_factor() as f32;
-        let logical = (size.0 as f32 / ppp, size.1 as f32 / ppp);
-        let label_positions = labels::positions(&scene, logical);
         let input = gfx.egui.take_egui_input(&gfx.window);
         let (frame_ms, adapter, time) = (self.frame_ms, gfx.adapter.clone(), self.time);
         let example = &mut self.example;
         let paused = &mut self.paused;
+        let capturing = self.args.capture.is_some();
+        let mut free = egui::Rect::NOTHING;
         let output = gfx.egui.egui_ctx().clone().run_ui(input, |ui| {
+            egui::Panel::left("controls")
+                .resizable(false)
+                .exact_size(PANEL_WIDTH)
+                .show(ui, |ui| {
+                    ui.style_mut().wrap_mode = Some(egui::TextWrapMode::Wrap);
+                    ui.heading(example.title());
+                    example.ui(ui);
+                    if example.animated() && !capturing {
+                        ui.checkbox(paused, "pause");
+                    }
+                    if example.animated() {
+                        ui.label(format!("t = {time:.2} s"));
+                    }
+                    ui.separator();
+                    ui.label("Shader variants:");
+                    for name in variant_names(&scene) {
+                        ui.add(egui::Label::new(egui::RichText::new(name).monospace()));
+                    }
+                    ui.separator();
+                    ui.label(format!("{frame_ms:.1} ms a frame"));
+                    ui.label(adapter.as_str());
+                    ui.small("drag: rotate, wheel: zoom");
+                    let keys = example.keys();
+                    if !keys.is_empty() {
+                        ui.small(keys);
+                    }
+                });
+            free = ui.available_rect_before_wrap();
+            let viewport = viewport_of(free, ppp, size);
+            // Labels in logical points of the scene's own rect, as the screenshots place them.
+            let logical = (viewport.width as f32 / ppp, viewport.height as f32 / ppp);
+            let origin = egui::pos2(viewport.x as f32 / ppp, viewport.y as f32 / ppp);
             let painter = ui.ctx().layer_painter(egui::LayerId::new(
                 egui::Order::Background,
                 egui::Id::unique("labels"),
             ));
-            labels::paint(&painter, &label_positions);
-            egui::Panel::left("controls").show(ui, |ui| {
-                ui.heading(example.title());
-                example.ui(ui);
-                if example.animated() {
-                    ui.checkbox(paused, "pause");
-                    ui.label(format!("t = {time:.2} s"));
-                }
-                ui.separator();
-                ui.label("Shader variants:");
-                let mut names: Vec<String> = scene
-                    .objects
-                    .iter()
-                    .map(|o| o.variant.name(o.pipeline))
-                    .collect();
-                names.dedup();
-                for name in names {
-                    ui.monospace(name);
-                }
-                ui.separator();
-                ui.label(format!("{frame_ms:.1} ms a frame"));
-                ui.label(adapter.as_str());
-                ui.small("drag: rotate, wheel: zoom");
-                let keys = example.keys();
-                if !keys.is_empty() {
-                    ui.small(keys);
-                }
-            });
+            let placed: Vec<_> = labels::positions(&scene, logical)
+                .into_iter()
+                .map(|(pos, text)| (pos + origin.to_vec2(), text))
+                .collect();
+            labels::paint(&painter.with_clip_rect(free), &placed);
         });
+        let viewport = viewport_of(free, ppp, size);
+        let mut encoder = gfx.device.create_command_encoder(&Default::default());
+        gfx.renderer
+            .draw_in(
+                &gfx.device,
+                &gfx.queue,
+                &mut encoder,
+                &view,
+                size,
+                viewport,
+                &scene,
+            )
+            .map_err(|e| e.to_string())?;
         gfx.egui
             .handle_platform_output(&gfx.window, output.platform_output);
         let jobs = gfx
@@ -242,8 +287,29 @@ impl<E: Example> App<E> {
         }
         let mut deltas = output.textures_delta;
         deltas.clear();
+        let last = self.args.frames.is_some_and(|n| self.frames + 1 >= n);
+        let capture = match (&self.args.capture, last) {
+            (Some(path), true) => Some((
+                path.clone(),
+                capture::record(gfx, &frame.texture, &mut encoder),
+            )),
+            _ => None,
+        };
         gfx.queue
             .submit(extra.into_iter().chain([encoder.finish()]));
+        if let Some((path, readback)) = capture {
+            capture::save(gfx, readback, &path)?;
+            println!(
+                "captured {} ({} x {}): scene at {} {} {} {}",
+                path.display(),
+                size.0,
+                size.1,
+                viewport.x,
+                viewport.y,
+                viewport.width,
+                viewport.height
+            );
+        }
         gfx.queue.present(frame);
         self.frames += 1;
         Ok(())
@@ -339,5 +405,95 @@ impl<E: Example> ApplicationHandler for App<E> {
         {
             gfx.window.request_redraw();
         }
+    }
+}
+
+mod capture {
+    //! `--capture PATH`: the window's last frame read back from its surface texture, as the
+    //! window shows it, panel and all.
+
+    use super::Gfx;
+
+    /// The frame's bytes on their way to the CPU.
+    pub struct Readback {
+        buffer: wgpu::Buffer,
+        width: u32,
+        height: u32,
+        padded_row: u32,
+    }
+
+    /// Copies `texture` into a buffer after everything `encoder` draws.
+    pub fn record(
+        gfx: &Gfx,
+        texture: &wgpu::Texture,
+        encoder: &mut wgpu::CommandEncoder,
+    ) -> Readback {
+        let (width, height) = (texture.width(), texture.height());
+        let padded_row = (4 * width).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+        let buffer = gfx.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("window capture"),
+            size: u64::from(padded_row * height),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        encoder.copy_texture_to_buffer(
+            texture.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded_row),
+                    rows_per_image: Some(height),
+                },
+            },
+            texture.size(),
+        );
+        Readback {
+            buffer,
+            width,
+            height,
+            padded_row,
+        }
+    }
+
+    /// Waits for the copy and writes it to `path` as an RGBA PNG.
+    pub fn save(gfx: &Gfx, readback: Readback, path: &std::path::Path) -> Result<(), String> {
+        let slice = readback.buffer.slice(..);
+        let (tx, rx) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |r| {
+            let _ = tx.send(r);
+        });
+        gfx.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| format!("--capture: {e}"))?;
+        rx.recv()
+            .map_err(|e| format!("--capture: {e}"))?
+            .map_err(|e| format!("--capture: {e}"))?;
+        let bgra = matches!(
+            gfx.config.format,
+            wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
+        );
+        let mut rgba = Vec::with_capacity(4 * (readback.width * readback.height) as usize);
+        {
+            let bytes = slice
+                .get_mapped_range()
+                .map_err(|e| format!("--capture: {e}"))?;
+            for row in bytes.chunks(readback.padded_row as usize) {
+                for px in row[..4 * readback.width as usize].chunks(4) {
+                    let (r, b) = if bgra { (px[2], px[0]) } else { (px[0], px[2]) };
+                    // The window is opaque whatever the surface's alpha says.
+                    rgba.extend_from_slice(&[r, px[1], b, 255]);
+                }
+            }
+        }
+        readback.buffer.unmap();
+        image::save_buffer(
+            path,
+            &rgba,
+            readback.width,
+            readback.height,
+            image::ExtendedColorType::Rgba8,
+        )
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
     }
 }

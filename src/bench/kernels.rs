@@ -13,7 +13,6 @@ use crate::{Error, Light, Material, Shaders};
 /// `wgsl/bench/layout.wgsl` (`bench::layout`): the bindings and the uniform of every kernel.
 pub const LAYOUT: &str = include_str!("../../wgsl/bench/layout.wgsl");
 
-
 /// The WGSL `bench::layout::Params`, the uniform every benchmark kernel reads: the scene, the
 /// time both ways (f32 seconds for the baselines, the f64-computed phase for candela), the
 /// finite-difference step, the uber-shader's flags, the dispatch's shape and the model's

@@ -16,8 +16,8 @@ mod arg_type;
 mod device;
 mod kernel;
 
-pub use device::Gpu;
 pub use arg_type::ArgType;
+pub use device::Gpu;
 pub use kernel::{Call, Kernel};
 
 /// Invocations per workgroup of every compute kernel candela builds (`@workgroup_size(64)`).

@@ -2,6 +2,10 @@
 
 use glam::{Mat4, Vec3};
 
+/// The aspect ratio the lecture's scenes are framed for (4:3): narrower viewports widen the
+/// vertical field of view so that the horizontal one stays.
+pub const FRAMED_ASPECT: f32 = 4.0 / 3.0;
+
 /// Yaw and pitch around `target` at `distance`, with a vertical field of view.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OrbitCamera {
@@ -44,8 +48,18 @@ impl OrbitCamera {
     }
 
     /// The projection for a viewport of this aspect ratio (WebGPU's depth range [0, 1]).
+    ///
+    /// `fov_y` holds from [`FRAMED_ASPECT`] (4:3) up; a narrower viewport (a window beside a side
+    /// panel, a portrait window) keeps the horizontal field of view of a 4:3 one instead,
+    /// `tan(fov_y' / 2) = tan(fov_y / 2) (4/3) / aspect`, so a scene framed for 4:3 stays whole.
     pub fn projection(&self, aspect: f32) -> Mat4 {
-        glam::camera::rh::proj::directx::perspective(self.fov_y, aspect.max(1e-3), 0.1, 100.0)
+        let aspect = aspect.max(1e-3);
+        let fov_y = if aspect < FRAMED_ASPECT {
+            2.0 * ((self.fov_y * 0.5).tan() * FRAMED_ASPECT / aspect).atan()
+        } else {
+            self.fov_y
+        };
+        glam::camera::rh::proj::directx::perspective(fov_y, aspect, 0.1, 100.0)
     }
 
     /// Turns the camera by a mouse drag of (dx, dy) pixels.

@@ -323,7 +323,7 @@ pub fn materials(blinn: bool) -> Scene {
     scene(
         light,
         objects,
-        OrbitCamera::looking_at(Vec3::new(0.0, -0.1, 8.2), Vec3::new(0.0, -0.1, 0.0)),
+        OrbitCamera::looking_at(Vec3::new(0.0, -0.1, 7.2), Vec3::new(0.0, -0.1, 0.0)),
     )
 }
 
@@ -366,8 +366,9 @@ pub fn waves_material() -> Material {
 /// Animated Waves at time `t`: the ripple on an `n x n` grid, normals analytic, lit per fragment.
 pub fn waves(t: f64, n: u32, shading: Shading) -> Scene {
     let material = waves_material();
+    // Low enough that the lamp stays in view of the camera below.
     let light = Light::new(
-        Vec3::new(1.0, 2.5, 2.0),
+        Vec3::new(1.0, 1.8, 2.0),
         Vec3::splat(0.2),
         Vec3::splat(0.8),
         Vec3::ONE,

@@ -8,4 +8,6 @@ pub mod mesh;
 pub mod probe;
 mod renderer;
 
-pub use renderer::{DEPTH_FORMAT, Image, OFFSCREEN_FORMAT, Renderer, read_texture, render};
+pub use renderer::{
+    DEPTH_FORMAT, Image, OFFSCREEN_FORMAT, Renderer, Viewport, read_texture, render,
+};

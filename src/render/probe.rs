@@ -10,6 +10,9 @@ use crate::layout::Model;
 use crate::reference;
 use crate::variant::{NormalTransform, Pipeline, Shading};
 
+/// How far from every triangle a background pixel's distance is measured, in pixels.
+const NEAR: f64 = 4.0;
+
 /// The expected colour at a pixel, and how safe the pixel is to probe.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Expected {
@@ -19,9 +22,9 @@ pub struct Expected {
     pub linear: DVec3,
     /// The colour as the sRGB target stores it.
     pub srgb: [u8; 3],
-    /// Distance in pixels from the pixel centre to the nearest edge of the covering triangle
-    /// (infinite for the background): probes away from edges are not at the mercy of the
-    /// rasteriser's tie rules.
+    /// Distance in pixels from the pixel centre to the nearest edge of the covering triangle,
+    /// or for the background to the nearest triangle (infinite beyond a few pixels): probes away
+    /// from edges are not at the mercy of the rasteriser's tie rules.
     pub edge_distance: f64,
     /// The world-space position of the fragment.
     pub position: DVec3,
@@ -66,7 +69,13 @@ pub struct Probe<'a> {
     height: u32,
     eye: DVec3,
     triangles: Vec<Triangle>,
+    /// For each [`TILE`]-pixel square, row by row, the triangles within [`NEAR`] of it.
+    tiles: Vec<Vec<usize>>,
+    columns: usize,
 }
+
+/// The side of the squares the probe sorts triangles into, in pixels.
+const TILE: f64 = 16.0;
 
 impl<'a> Probe<'a> {
     /// Transforms every triangle of `scene` to the pixels of a `width x height` image.
@@ -121,12 +130,29 @@ impl<'a> Probe<'a> {
             }
         }
         let eye = Vec3::from(camera.position).as_dvec3();
+        let columns = (f64::from(width) / TILE).ceil().max(1.0) as usize;
+        let rows = (f64::from(height) / TILE).ceil().max(1.0) as usize;
+        let mut tiles = vec![Vec::new(); columns * rows];
+        let tile = |v: f64, count: usize| ((v / TILE).floor().max(0.0) as usize).min(count - 1);
+        for (index, t) in triangles.iter().enumerate() {
+            let (min, max) = (t.min - DVec2::splat(NEAR), t.max + DVec2::splat(NEAR));
+            if max.x < 0.0 || max.y < 0.0 || min.x > f64::from(width) || min.y > f64::from(height) {
+                continue;
+            }
+            for row in tile(min.y, rows)..=tile(max.y, rows) {
+                for column in tile(min.x, columns)..=tile(max.x, columns) {
+                    tiles[row * columns + column].push(index);
+                }
+            }
+        }
         Self {
             scene,
             width,
             height,
             eye,
             triangles,
+            tiles,
+            columns,
         }
     }
 
@@ -135,7 +161,7 @@ impl<'a> Probe<'a> {
         let pixel = DVec2::new(f64::from(x) + 0.5, f64::from(y) + 0.5);
         let edge = |a: DVec2, b: DVec2, p: DVec2| (b - a).perp_dot(p - a);
         let mut best: Option<(f64, &Triangle, [f64; 3])> = None;
-        for t in &self.triangles {
+        for t in self.near(pixel) {
             if pixel.cmplt(t.min).any() || pixel.cmpgt(t.max).any() {
                 continue;
             }
@@ -165,7 +191,7 @@ impl<'a> Probe<'a> {
                 object: None,
                 linear,
                 srgb: to_bytes(linear),
-                edge_distance: f64::INFINITY,
+                edge_distance: self.nearest_triangle(pixel),
                 position: DVec3::ZERO,
             };
         };
@@ -207,6 +233,39 @@ impl<'a> Probe<'a> {
             edge_distance,
             position,
         }
+    }
+
+    /// The triangles within [`NEAR`] pixels of `pixel`'s tile.
+    fn near(&self, pixel: DVec2) -> impl Iterator<Item = &Triangle> {
+        let column = ((pixel.x / TILE) as usize).min(self.columns - 1);
+        let row = ((pixel.y / TILE) as usize).min(self.tiles.len() / self.columns - 1);
+        self.tiles[row * self.columns + column]
+            .iter()
+            .map(|&i| &self.triangles[i])
+    }
+
+    /// Distance from `pixel` (a centre no triangle covers) to the nearest triangle, up to
+    /// [`NEAR`] pixels (infinite beyond): a background pixel beside a silhouette is as much at
+    /// the rasteriser's mercy as one beside an edge inside.
+    fn nearest_triangle(&self, pixel: DVec2) -> f64 {
+        let segment = |a: DVec2, b: DVec2| {
+            let ab = b - a;
+            let t = ((pixel - a).dot(ab) / ab.length_squared().max(1e-300)).clamp(0.0, 1.0);
+            (a + t * ab).distance(pixel)
+        };
+        let near = DVec2::splat(NEAR);
+        self.near(pixel)
+            .filter(|t| !(pixel.cmplt(t.min - near).any() || pixel.cmpgt(t.max + near).any()))
+            .flat_map(|t| {
+                let s = t.screen;
+                [
+                    segment(s[0], s[1]),
+                    segment(s[1], s[2]),
+                    segment(s[2], s[0]),
+                ]
+            })
+            .filter(|&d| d < NEAR)
+            .fold(f64::INFINITY, f64::min)
     }
 
     /// The image size the probe was made for.

@@ -80,6 +80,44 @@ pub struct Renderer {
     objects: Vec<ObjectUniforms>,
 }
 
+/// A rectangle of a render target in pixels, where a scene is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Viewport {
+    /// Left edge, pixels from the target's left.
+    pub x: u32,
+    /// Top edge, pixels from the target's top.
+    pub y: u32,
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+}
+
+impl Viewport {
+    /// The whole of a `size` target.
+    pub fn whole(size: (u32, u32)) -> Self {
+        Self {
+            x: 0,
+            y: 0,
+            width: size.0.max(1),
+            height: size.1.max(1),
+        }
+    }
+
+    /// The part of this rectangle inside a `size` target, at least one pixel: a viewport that
+    /// would reach past the target (a window resized under it) is cut to fit.
+    pub fn within(self, size: (u32, u32)) -> Self {
+        let x = self.x.min(size.0.saturating_sub(1));
+        let y = self.y.min(size.1.saturating_sub(1));
+        Self {
+            x,
+            y,
+            width: self.width.min(size.0.saturating_sub(x)).max(1),
+            height: self.height.min(size.1.saturating_sub(y)).max(1),
+        }
+    }
+}
+
 /// A uniform buffer of `T`'s size that frames write into.
 fn uniform_buffer<T>(device: &wgpu::Device, label: &str) -> wgpu::Buffer {
     device.create_buffer(&wgpu::BufferDescriptor {
@@ -87,26 +125,6 @@ fn uniform_buffer<T>(device: &wgpu::Device, label: &str) -> wgpu::Buffer {
         size: std::mem::size_of::<T>() as u64,
         usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
-    })
-}
-
-fn bind_group(
-    device: &wgpu::Device,
-    label: &str,
-    layout: &wgpu::BindGroupLayout,
-    buffers: &[&wgpu::Buffer],
-) -> wgpu::BindGroup {
-    let entries: Vec<wgpu::BindGroupEntry> = (0..)
-        .zip(buffers)
-        .map(|(binding, buffer)| wgpu::BindGroupEntry {
-            binding,
-            resource: buffer.as_entire_binding(),
-        })
-        .collect();
-    device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some(label),
-        layout,
-        entries: &entries,
     })
 }
 
@@ -142,7 +160,8 @@ impl Renderer {
         let camera = uniform_buffer::<Camera>(device, "candela camera");
         let light = uniform_buffer::<crate::Light>(device, "candela light");
         let wave = uniform_buffer::<Wave>(device, "candela wave");
-        let group = bind_group(device, "candela frame", &frame_layout, &[&camera, &light]);
+        let group =
+            crate::gpu::bind_buffers(device, &frame_layout, "candela frame", &[&camera, &light]);
         Ok(Self {
             shaders: PipelineShaders::new()?,
             format,
@@ -308,11 +327,9 @@ impl Renderer {
         view
     }
 
-    /// Records a pass that clears `target` (of `size` pixels) and draws `scene` into it.
-    ///
-    /// The scene's uniforms go in with `queue.write_buffer`, which takes effect at the next
-    /// `queue.submit`, before that submission's commands: submit `encoder` before drawing with
-    /// this renderer again, or the earlier pass would see the later scene's uniforms.
+    /// Records a pass that clears `target` (of `size` pixels) and draws `scene` into all of it:
+    /// [`Renderer::draw_in`] the whole target. Submit `encoder` before drawing again with this
+    /// renderer: each draw rewrites its uniform buffers.
     pub fn draw(
         &mut self,
         device: &wgpu::Device,
@@ -322,6 +339,26 @@ impl Renderer {
         size: (u32, u32),
         scene: &Scene,
     ) -> Result<(), Error> {
+        let whole = Viewport::whole(size);
+        self.draw_in(device, queue, encoder, target, size, whole, scene)
+    }
+
+    /// Records a pass that clears `target` (of `size` pixels) and draws `scene` into `viewport`,
+    /// with the projection's aspect ratio that of the viewport: a scene beside a side panel. The
+    /// pixels inside are those of a [`render`] of the viewport's size. Submit `encoder` before
+    /// drawing again with this renderer.
+    #[allow(clippy::too_many_arguments)]
+    pub fn draw_in(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &wgpu::TextureView,
+        size: (u32, u32),
+        viewport: Viewport,
+        scene: &Scene,
+    ) -> Result<(), Error> {
+        let viewport = viewport.within(size);
         for object in &scene.objects {
             self.pipeline(device, object)?;
             self.mesh(device, object.mesh);
@@ -329,10 +366,10 @@ impl Renderer {
         while self.objects.len() < scene.objects.len() {
             let material = uniform_buffer::<crate::Material>(device, "candela material");
             let model = uniform_buffer::<Model>(device, "candela model");
-            let group = bind_group(
+            let group = crate::gpu::bind_buffers(
                 device,
-                "candela object",
                 &self.object_layout,
+                "candela object",
                 &[&material, &model, &self.frame.wave],
             );
             self.objects.push(ObjectUniforms {
@@ -341,7 +378,7 @@ impl Renderer {
                 group,
             });
         }
-        let aspect = size.0 as f32 / size.1.max(1) as f32;
+        let aspect = viewport.width as f32 / viewport.height as f32;
         let frame = &self.frame;
         let camera = scene.camera.uniform(aspect);
         queue.write_buffer(&frame.camera, 0, bytemuck::bytes_of(&camera));
@@ -380,6 +417,9 @@ impl Renderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
+        let (x, y, w, h) = (viewport.x, viewport.y, viewport.width, viewport.height);
+        pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
+        pass.set_scissor_rect(x, y, w, h);
         pass.set_bind_group(0, &self.frame.group, &[]);
         for (object, slot) in scene.objects.iter().zip(&self.objects) {
             let key = (object.pipeline, object.variant.canonical(object.pipeline));

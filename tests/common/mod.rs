@@ -95,3 +95,35 @@ pub fn assert_layout(source: &str, name: &str, rust_size: usize, rust: &[(&str, 
         );
     }
 }
+
+/// The example binary `name` that cargo built next to this test, no older than its sources
+/// (`cargo test` builds the examples; `cargo test --test NAME` alone does not).
+pub fn example(name: &str) -> std::path::PathBuf {
+    use std::path::Path;
+    let exe = std::env::current_exe().unwrap();
+    let dir = exe.parent().unwrap().parent().unwrap().join("examples");
+    let path = dir.join(name);
+    assert!(
+        path.exists(),
+        "{} was not built (cargo test builds the examples)",
+        path.display()
+    );
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    let sources = [
+        root.join(format!("{name}.rs")),
+        root.join("common/mod.rs"),
+        root.join("common/window.rs"),
+    ];
+    for source in sources {
+        if let (Some(built), Some(edited)) = (modified(&path), modified(&source)) {
+            assert!(
+                built >= edited,
+                "{} is older than {}: cargo build --examples",
+                path.display(),
+                source.display()
+            );
+        }
+    }
+    path
+}
