@@ -93,6 +93,57 @@ fn have_xvfb() -> bool {
     true
 }
 
+/// Asserts that `window`'s pixels in `rect` are those of `name`'s headless render of the rect's
+/// size, within the render tests' tolerance (one GPU draws both, into targets of the same sRGB
+/// encoding). Pixels within 1.5 pixels of a triangle's edge are left out, as the render tests
+/// leave them out: shifted by the panel, the same edge can fall the other way of a pixel centre.
+fn assert_scene_is_the_headless_render(
+    name: &str,
+    window: &image::RgbaImage,
+    [x, y, w, h]: [u32; 4],
+    dir: &std::path::Path,
+) {
+    let path = dir.join(format!("{name}-headless-{w}x{h}.png"));
+    let out = Command::new(common::example(name))
+        .arg("--screenshot")
+        .arg(&path)
+        .args(["--size", &format!("{w}x{h}"), "--time", "1"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{name}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let headless = image::open(&path).unwrap().to_rgba8();
+    let scene = scene_of(name, 1.0);
+    let probe = Probe::new(&scene, w, h);
+    let mut worst = 0u8;
+    let mut over = 0usize;
+    let mut compared = 0usize;
+    for j in 0..h {
+        for i in 0..w {
+            if probe.expected(i, j).edge_distance < 1.5 {
+                continue;
+            }
+            compared += 1;
+            let a = window.get_pixel(x + i, y + j).0;
+            let b = headless.get_pixel(i, j).0;
+            let d = (0..3).map(|c| a[c].abs_diff(b[c])).max().unwrap_or(0);
+            worst = worst.max(d);
+            over += usize::from(d > 2);
+        }
+    }
+    assert!(
+        over == 0,
+        "{name}: {over} pixels of the window's scene differ from the headless render (worst {worst}/255)"
+    );
+    assert!(
+        compared > (w * h / 2) as usize,
+        "{name}: only {compared} pixels compared"
+    );
+}
+
 /// Each example's scene at `time` as its window starts (default controls).
 fn scene_of(name: &str, time: f64) -> Scene {
     match name {
@@ -110,9 +161,20 @@ fn scene_of(name: &str, time: f64) -> Scene {
 /// Opens `name`'s window (`size`) under Xvfb, lets it draw 3 frames and captures the last:
 /// the image and where in it the scene is drawn, `(x, y, width, height)`.
 fn capture_window(name: &str, size: &str, dir: &std::path::Path) -> (image::RgbaImage, [u32; 4]) {
-    let path = dir.join(format!("{name}-window.png"));
+    capture_scaled_window(name, size, 1, dir)
+}
+
+/// [`capture_window`] on a screen of `scale` physical pixels a point (HiDPI).
+fn capture_scaled_window(
+    name: &str,
+    size: &str,
+    scale: u32,
+    dir: &std::path::Path,
+) -> (image::RgbaImage, [u32; 4]) {
+    let path = dir.join(format!("{name}-window-{scale}x.png"));
     let out = Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 1280x1024x24"])
+        .args(["-a", "-s", "-screen 0 2000x1400x24"])
+        .env("WINIT_X11_SCALE_FACTOR", scale.to_string())
         .arg(common::example(name))
         .args(["--frames", "3", "--size", size, "--time", "1"])
         .arg("--capture")
@@ -164,35 +226,7 @@ fn every_window_shows_its_whole_scene_beside_a_panel() {
         );
 
         // What the window shows there is the headless render of that size, labels included.
-        let path = dir.join(format!("{name}-headless.png"));
-        let out = Command::new(common::example(name))
-            .arg("--screenshot")
-            .arg(&path)
-            .args(["--size", &format!("{w}x{h}"), "--time", "1"])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{name}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let headless = image::open(&path).unwrap().to_rgba8();
-        let mut worst = 0u8;
-        let mut over = 0usize;
-        for j in 0..h {
-            for i in 0..w {
-                let a = window.get_pixel(x + i, y + j).0;
-                let b = headless.get_pixel(i, j).0;
-                let d = (0..3).map(|c| a[c].abs_diff(b[c])).max().unwrap_or(0);
-                worst = worst.max(d);
-                over += usize::from(d > 2);
-            }
-        }
-        // The render tests' tolerance: one GPU draws both, into targets of the same sRGB encoding.
-        assert!(
-            over == 0,
-            "{name}: {over} pixels of the window's scene differ from the headless render (worst {worst}/255)"
-        );
+        assert_scene_is_the_headless_render(name, &window, [x, y, w, h], &dir);
 
         // And nothing of the scene is cut: every object but the waves' surface (a landscape
         // that runs out of the frame) lies inside the rect, off its edges, so the headless
@@ -225,5 +259,28 @@ fn every_window_shows_its_whole_scene_beside_a_panel() {
             );
         }
     }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn on_a_hidpi_screen_the_panel_and_the_scene_scale_together() {
+    if !have_xvfb() {
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("candela-hidpi-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // basic_lighting has no labels, whose text a screenshot draws at one pixel a point.
+    let (one, [x1, ..]) = capture_window("basic_lighting", "800x600", &dir);
+    let (two, rect) = capture_scaled_window("basic_lighting", "800x600", 2, &dir);
+    assert_eq!(
+        (two.width(), two.height()),
+        (2 * one.width(), 2 * one.height())
+    );
+    assert_eq!(
+        rect,
+        [2 * x1, 0, 1600 - 2 * x1, 1200],
+        "the panel keeps its width in points"
+    );
+    assert_scene_is_the_headless_render("basic_lighting", &two, rect, &dir);
     std::fs::remove_dir_all(&dir).ok();
 }
