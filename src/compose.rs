@@ -207,14 +207,12 @@ impl Shaders {
 }
 
 /// Validates a composed module and writes it out as WGSL, both readable and decorated (see
-/// [`Composed`]).
+/// [`Composed`]). Turning the names readable takes about 0.15 ms for a pipeline variant, against
+/// about 2.3 ms for composing and compacting it.
 ///
-/// In debug builds the readable text is parsed and validated again, so a renaming that broke it
-/// is an [`Error::Validation`] in every test rather than a surprise in someone's project. Release
-/// builds skip that pass: for a pipeline variant it takes about 0.7 ms against about 2.3 ms for
-/// composing and compacting it (and [`crate::pipelines::PipelineShaders`] validates twice per
-/// variant), on the path where variants are composed for a scene. Turning the names readable
-/// itself takes about 0.15 ms.
+/// The readable text is not parsed again here (0.7 ms a variant, on the path where variants are
+/// composed for a scene): the tests parse and validate it for every kernel and every pipeline
+/// variant, as a project that pasted it would.
 pub fn validate(file_path: &str, module: naga::Module) -> Result<Composed, Error> {
     let mut validator = naga::valid::Validator::new(
         naga::valid::ValidationFlags::all(),
@@ -234,31 +232,12 @@ pub fn validate(file_path: &str, module: naga::Module) -> Result<Composed, Error
         message: format!("cannot write WGSL: {e}"),
     })?;
     let wgsl = undecorate(&wgsl_decorated);
-    if cfg!(debug_assertions) {
-        check_wgsl(file_path, &wgsl)?;
-    }
     Ok(Composed {
         module,
         info,
         wgsl,
         wgsl_decorated,
     })
-}
-
-/// Parses and validates WGSL text on its own, as a project that pasted it would.
-fn check_wgsl(file_path: &str, wgsl: &str) -> Result<(), Error> {
-    let invalid = |message: String| Error::Validation {
-        file: file_path.to_string(),
-        message: format!("the readable WGSL written for it does not stand on its own: {message}"),
-    };
-    let module = naga::front::wgsl::parse_str(wgsl).map_err(|e| invalid(e.emit_to_string(wgsl)))?;
-    naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::default(),
-    )
-    .validate(&module)
-    .map_err(|e| invalid(error_chain(&e)))?;
-    Ok(())
 }
 
 const DECORATION_PRE: &str = "X_naga_oil_mod_X";

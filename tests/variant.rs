@@ -60,6 +60,24 @@ fn every_variant_composes_validates_and_builds_a_render_pipeline() {
 }
 
 #[test]
+fn every_variants_readable_wgsl_stands_on_its_own() {
+    let mut shaders = PipelineShaders::new().unwrap();
+    for (pipeline, variant) in all_variants() {
+        let name = variant.name(pipeline);
+        let composed = shaders.get(pipeline, variant).unwrap();
+        let module = naga::front::wgsl::parse_str(&composed.wgsl)
+            .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&composed.wgsl)));
+        naga::valid::Validator::new(
+            naga::valid::ValidationFlags::all(),
+            naga::valid::Capabilities::default(),
+        )
+        .validate(&module)
+        .unwrap_or_else(|e| panic!("{name}: {e:?}"));
+        assert!(!composed.wgsl.contains("naga_oil"), "{name}");
+    }
+}
+
+#[test]
 fn the_complete_variant_is_the_shader_without_defs() {
     let mut shaders = PipelineShaders::new().unwrap();
     let complete = shaders.get(Pipeline::Lit, Variant::COMPLETE).unwrap();

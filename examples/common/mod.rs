@@ -160,28 +160,39 @@ pub fn run(example: impl Example + 'static) {
     }
 }
 
+/// The GPU and renderer of the windowless paths, which draw labelled frames.
+struct Headless {
+    gpu: candela::gpu::Gpu,
+    renderer: Renderer,
+}
+
+impl Headless {
+    fn new() -> Result<Self, String> {
+        let gpu = candela::gpu::Gpu::new().map_err(|e| e.to_string())?;
+        let renderer =
+            Renderer::new(gpu.device(), render::OFFSCREEN_FORMAT).map_err(|e| e.to_string())?;
+        Ok(Self { gpu, renderer })
+    }
+
+    /// `scene` rendered at `size`, labels included, as RGBA bytes.
+    fn frame(&mut self, scene: &Scene, (width, height): (u32, u32)) -> Result<Vec<u8>, String> {
+        let mut image = render::render(&self.gpu, &mut self.renderer, scene, width, height)
+            .map_err(|e| e.to_string())?;
+        labels::draw(&self.gpu, scene, &mut image).map_err(|e| e.to_string())?;
+        Ok(image.rgba)
+    }
+}
+
 /// Renders one frame of `example` at `args.time` into a PNG, labels included.
 pub fn screenshot(
     example: &impl Example,
     args: &Args,
     path: &std::path::Path,
 ) -> Result<(), String> {
-    let gpu = candela::gpu::Gpu::new().map_err(|e| e.to_string())?;
-    let mut renderer =
-        Renderer::new(gpu.device(), render::OFFSCREEN_FORMAT).map_err(|e| e.to_string())?;
-    let scene = example.scene(args.time);
+    let rgba = Headless::new()?.frame(&example.scene(args.time), args.size)?;
     let (width, height) = args.size;
-    let mut image =
-        render::render(&gpu, &mut renderer, &scene, width, height).map_err(|e| e.to_string())?;
-    labels::draw(&gpu, &scene, &mut image).map_err(|e| e.to_string())?;
-    image::save_buffer(
-        path,
-        &image.rgba,
-        width,
-        height,
-        image::ExtendedColorType::Rgba8,
-    )
-    .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    image::save_buffer(path, &rgba, width, height, image::ExtendedColorType::Rgba8)
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     println!(
         "wrote {} ({width} x {height}, t = {} s)",
         path.display(),
@@ -199,28 +210,24 @@ pub fn animation(
     args: &Args,
     path: &std::path::Path,
 ) -> Result<(), String> {
-    let gpu = candela::gpu::Gpu::new().map_err(|e| e.to_string())?;
-    let mut renderer =
-        Renderer::new(gpu.device(), render::OFFSCREEN_FORMAT).map_err(|e| e.to_string())?;
+    let mut headless = Headless::new()?;
     let (width, height) = args.size;
     let count = (args.seconds * f64::from(GIF_FPS)).round().max(1.0) as u32;
+    let cannot = |e: image::ImageError| format!("cannot write {}: {e}", path.display());
     let file =
         std::fs::File::create(path).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     let mut encoder = image::codecs::gif::GifEncoder::new_with_speed(file, 10);
     encoder
         .set_repeat(image::codecs::gif::Repeat::Infinite)
-        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        .map_err(cannot)?;
     for i in 0..count {
         let scene = example.scene(args.time + f64::from(i) / f64::from(GIF_FPS));
-        let mut image = render::render(&gpu, &mut renderer, &scene, width, height)
-            .map_err(|e| e.to_string())?;
-        labels::draw(&gpu, &scene, &mut image).map_err(|e| e.to_string())?;
-        let frame = image::RgbaImage::from_raw(width, height, image.rgba)
+        let frame = image::RgbaImage::from_raw(width, height, headless.frame(&scene, args.size)?)
             .ok_or("the rendered frame has the wrong size")?;
         let delay = image::Delay::from_numer_denom_ms(1000, GIF_FPS);
         encoder
             .encode_frame(image::Frame::from_parts(frame, 0, 0, delay))
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            .map_err(cannot)?;
     }
     println!(
         "wrote {} ({width} x {height}, {count} frames from t = {} s)",

@@ -38,8 +38,11 @@ pub fn shade_blinn_phong(
     frag_pos: DVec3,
     view_pos: DVec3,
 ) -> DVec3 {
-    light.ambient * material.ambient
-        + direct_light_with(blinn_phong, material, light, normal, frag_pos, view_pos)
+    let blinn = Variant {
+        specular: Some(SpecularModel::BlinnPhong),
+        ..Variant::COMPLETE
+    };
+    shade_for(&blinn, material, light, normal, frag_pos, view_pos)
 }
 
 /// `candela::phong::shade` as a specialised pipeline composes it for `variant`
