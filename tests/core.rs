@@ -1,6 +1,6 @@
 //! The core is the shader library alone: without features, candela depends on naga, naga_oil,
 //! glam, bytemuck and thiserror, and nothing in its tree is wgpu, a window, a plot or a CLI
-//! parser. (CI also builds the core on its own: `cargo check --lib`.)
+//! parser. (CI also checks the core on its own: `cargo check --lib`.)
 
 use std::collections::BTreeSet;
 use std::process::Command;

@@ -158,9 +158,13 @@ fn scene_of(name: &str, time: f64) -> Scene {
     }
 }
 
-/// Opens `name`'s window (`size`) under Xvfb, lets it draw 3 frames and captures the last:
-/// the image and where in it the scene is drawn, `(x, y, width, height)`.
-fn capture_window(name: &str, size: &str, dir: &std::path::Path) -> (image::RgbaImage, [u32; 4]) {
+/// A window's last frame and where in it the scene is drawn, `(x, y, width, height)`.
+type Capture = (image::RgbaImage, [u32; 4]);
+
+/// Opens `name`'s window (`size`) under Xvfb, lets it draw 3 frames and captures the last; `None`
+/// where the backend's window surfaces cannot be read back (GL), after checking that the window
+/// opens, draws and closes all the same.
+fn capture_window(name: &str, size: &str, dir: &std::path::Path) -> Option<Capture> {
     capture_scaled_window(name, size, 1, dir)
 }
 
@@ -170,18 +174,33 @@ fn capture_scaled_window(
     size: &str,
     scale: u32,
     dir: &std::path::Path,
-) -> (image::RgbaImage, [u32; 4]) {
+) -> Option<Capture> {
     let path = dir.join(format!("{name}-window-{scale}x.png"));
-    let out = Command::new("xvfb-run")
-        .args(["-a", "-s", "-screen 0 2000x1400x24"])
-        .env("WINIT_X11_SCALE_FACTOR", scale.to_string())
-        .arg(common::example(name))
-        .args(["--frames", "3", "--size", size, "--time", "1"])
-        .arg("--capture")
-        .arg(&path)
-        .output()
-        .unwrap();
+    let window = |capture: bool| {
+        let mut command = Command::new("xvfb-run");
+        command
+            .args(["-a", "-s", "-screen 0 2000x1400x24"])
+            .env("WINIT_X11_SCALE_FACTOR", scale.to_string())
+            .arg(common::example(name))
+            .args(["--frames", "3", "--size", size, "--time", "1"]);
+        if capture {
+            command.arg("--capture").arg(&path);
+        }
+        command.output().unwrap()
+    };
+    let out = window(true);
     let err = String::from_utf8_lossy(&out.stderr);
+    if err.contains("cannot be read back") {
+        let out = window(false);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "{name} under Xvfb: {err}");
+        assert!(!err.contains("panicked"), "{name}: {err}");
+        eprintln!(
+            "SKIPPED the capture of {name}: this backend's window surfaces cannot be read back; \
+             the window opened, drew 3 frames and closed"
+        );
+        return None;
+    }
     assert!(out.status.success(), "{name} under Xvfb: {err}");
     assert!(!err.contains("panicked"), "{name}: {err}");
     let stdout = String::from_utf8_lossy(&out.stdout);
@@ -201,7 +220,7 @@ fn capture_scaled_window(
     let image = image::open(&path)
         .unwrap_or_else(|e| panic!("{name}: {e}"))
         .to_rgba8();
-    (image, [rect[0], rect[1], rect[2], rect[3]])
+    Some((image, [rect[0], rect[1], rect[2], rect[3]]))
 }
 
 #[test]
@@ -212,7 +231,9 @@ fn every_window_shows_its_whole_scene_beside_a_panel() {
     let dir = std::env::temp_dir().join(format!("candela-windows-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     for name in EXAMPLES {
-        let (window, [x, y, w, h]) = capture_window(name, "800x600", &dir);
+        let Some((window, [x, y, w, h])) = capture_window(name, "800x600", &dir) else {
+            continue;
+        };
         assert_eq!((window.width(), window.height()), (800, 600), "{name}");
         // The panel takes the left of the window, the scene all the rest.
         assert!(
@@ -270,8 +291,12 @@ fn on_a_hidpi_screen_the_panel_and_the_scene_scale_together() {
     let dir = std::env::temp_dir().join(format!("candela-hidpi-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     // basic_lighting has no labels, whose text a screenshot draws at one pixel a point.
-    let (one, [x1, ..]) = capture_window("basic_lighting", "800x600", &dir);
-    let (two, rect) = capture_scaled_window("basic_lighting", "800x600", 2, &dir);
+    let Some((one, [x1, ..])) = capture_window("basic_lighting", "800x600", &dir) else {
+        return;
+    };
+    let Some((two, rect)) = capture_scaled_window("basic_lighting", "800x600", 2, &dir) else {
+        return;
+    };
     assert_eq!(
         (two.width(), two.height()),
         (2 * one.width(), 2 * one.height())
