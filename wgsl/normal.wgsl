@@ -19,15 +19,14 @@
 // sign(0) counts as +1 (WGSL's sign() would give 0 and zero the whole matrix). Where M is so
 // anisotropic that f32 cannot resolve the determinant's sign (condition near 1e6 and beyond),
 // the result may be negated: compute such normal matrices on the CPU in f64 instead
-// (candela::scene::Model::new, CANDELA_NORMALS_CPU_MATRIX).
+// (candela::layout::Model::new in Rust, CANDELA_NORMALS_CPU_MATRIX).
 // The result is not unit-scaled: pass transformed normals through transform_normal.
 fn normal_matrix(model: mat3x3<f32>) -> mat3x3<f32> {
     let a = max(max(abs(model[0]), abs(model[1])), abs(model[2]));
     let largest = max(max(a.x, a.y), a.z);
     // 2^k from the largest entry's biased exponent, applied by multiplying (see
     // candela::vector::frexp_scale); 1 for a zero or subnormal M.
-    let e = i32((bitcast<u32>(largest) >> 23u) & 0xffu);
-    let pow2 = bitcast<f32>(u32(clamp(126 - e, -126, 126) + 127) << 23u);
+    let pow2 = bitcast<f32>(u32(max(253 - i32(bitcast<u32>(largest) >> 23u), 1)) << 23u);
     let scale = select(1.0, pow2, largest >= MIN_NORMAL);
     let s0 = model[0] * scale;
     let s1 = model[1] * scale;

@@ -12,8 +12,6 @@ const PI_BELOW: f32 = 3.1415925;
 // Beyond |p| = 2^24 an f32 cannot resolve the ripple's phase at all; clamping the coordinates used
 // for the radius at 2^40 keeps every intermediate finite without changing any result below that.
 const RADIUS_CLAMP: f32 = 1099511627776.0;
-// Below this radius sin(2r)/r comes from its Taylor series.
-const SERIES_RADIUS: f32 = 0.1;
 
 // wrap_angle(x) = x - 2 pi k, k = round(x / (2 pi)), clamped to [-PI_BELOW, PI_BELOW]:
 // the same angle, moved into the only range on which WGSL bounds the error of sin and cos
@@ -38,24 +36,22 @@ fn ripple(p: vec2<f32>, phase: vec2<f32>) -> vec3<f32> {
     return vec3<f32>(p, cos(a) * phase.x - sin(a) * phase.y);
 }
 
-// The unit normal of ripple(p, phase), oriented +z: height_field_normal of its gradient
+// The unit normal of ripple(p, phase), oriented +z: normalize(-dz/dx, -dz/dy, 1) of its gradient
 //   dz/dx = -2 x sin(2r + 2t) / r,   dz/dy = -2 y sin(2r + 2t) / r
-// The lecture's quotient is 0/0 at r = 0, so the gradient is split with angle addition:
-//   grad z = -2 [cos(2t) sinc2(r) p + sin(2t) cos(2r) p / r],   sinc2(r) = sin(2r) / r
-// with sinc2 from its series 2 - 4r^2/3 + 4r^4/15 - 8r^6/315 below r = 0.1 (truncation < 2e-11)
-// and p / r from candela::vector (exact, 0 at p = 0).
+// p / r is the unit direction of p, so the gradient is a slope along it, with no quotient by r:
+//   grad z = -2 s dir,   s = sin(2r + 2t) = sin(2r) cos(2t) + cos(2r) sin(2t),   dir = p / |p|
+//   n = m / |m|,   m = (2 s dir, 1)
+// |s| <= 1 for a unit phase, so 1 <= |m|^2 <= 5 (and a little, for sin's own error): a plain
+// inverseSqrt, with neither overflow nor underflow to guard against.
 // r = 0 is a cone tip unless sin(2t) = 0: the gradient has no limit there, and the normal at the
-// origin (max(|x|, |y|) < 2^-126) is the symmetric choice (0, 0, 1).
+// origin (max(|x|, |y|) < 2^-126, where dir = 0) is the symmetric choice (0, 0, 1).
 fn ripple_normal(p: vec2<f32>, phase: vec2<f32>) -> vec3<f32> {
     let q = clamp(p, vec2<f32>(-RADIUS_CLAMP), vec2<f32>(RADIUS_CLAMP));
     let dir = normalize_or_zero(vec3<f32>(q, 0.0)).xy;
-    let r = dot(q, dir);
-    let a = wrap_angle(2.0 * r);
-    let r2 = r * r;
-    let series = 2.0 + r2 * (-4.0 / 3.0 + r2 * (4.0 / 15.0 + r2 * (-8.0 / 315.0)));
-    let sinc2 = select(sin(a) / max(r, SERIES_RADIUS), series, r < SERIES_RADIUS);
-    let grad = -2.0 * (phase.x * sinc2 * q + phase.y * cos(a) * dir);
-    return height_field_normal(grad.x, grad.y);
+    let a = wrap_angle(2.0 * dot(q, dir));
+    let slope = sin(a) * phase.x + cos(a) * phase.y;
+    let m = vec3<f32>(2.0 * slope * dir, 1.0);
+    return m * inverseSqrt(dot(m, m));
 }
 
 // The unit normal of a height field z = h(x, y) from its partial derivatives:

@@ -17,22 +17,24 @@ const MIN_NORMAL: f32 = 1.17549435e-38;
 // Returns v itself (a zero or subnormal vector) where max_i |v_i| < 2^-126.
 fn frexp_scale(v: vec3<f32>) -> vec3<f32> {
     let m = max(max(abs(v.x), abs(v.y)), abs(v.z));
-    // 2^k built from m's biased exponent e (k = 126 - e, which is -frexp(m).exp for a normal m)
-    // and applied by one multiply: the same exact scaling as ldexp(v, k), with one scalar
-    // exponent instead of a vector ldexp.
-    let e = i32((bitcast<u32>(m) >> 23u) & 0xffu);
-    let scale = bitcast<f32>(u32(clamp(126 - e, -126, 126) + 127) << 23u);
+    // 2^k from m's biased exponent e (m >= 0: the sign bit is clear, no mask is needed), applied by
+    // one multiply: the same exact scaling as ldexp(v, k), one scalar exponent instead of a
+    // vector ldexp. Its biased exponent max(253 - e, 1) is clamp(126 - e, -126, 126) + 127 for
+    // every e from 0 to 255.
+    let scale = bitcast<f32>(u32(max(253 - i32(bitcast<u32>(m) >> 23u), 1)) << 23u);
     return select(v, v * scale, m >= MIN_NORMAL);
 }
 
 // normalize_or(v, fallback) = v / |v|, or `fallback` where max_i |v_i| < 2^-126 (v counts as zero).
 //   t = frexp_scale(v) (exact), so 0.25 <= t.t < 48 and neither overflows nor underflows;
 //   v / |v| = t * inverseSqrt(t.t).
-// The max(., 0.25) keeps inverseSqrt away from 0 even in the discarded branch.
+// t is frexp_scale's product without its select, which the one below makes dead: for v below
+// 2^-126 it is v * 2^126 and unused. The max(., 0.25) keeps inverseSqrt away from 0 there.
 fn normalize_or(v: vec3<f32>, fallback: vec3<f32>) -> vec3<f32> {
-    let t = frexp_scale(v);
+    let m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    let t = v * bitcast<f32>(u32(max(253 - i32(bitcast<u32>(m) >> 23u), 1)) << 23u);
     let unit = t * inverseSqrt(max(dot(t, t), 0.25));
-    return select(fallback, unit, max(max(abs(v.x), abs(v.y)), abs(v.z)) >= MIN_NORMAL);
+    return select(fallback, unit, m >= MIN_NORMAL);
 }
 
 // normalize_or_zero(v) = v / |v|, or (0, 0, 0) where v counts as zero (see normalize_or).

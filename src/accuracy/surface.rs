@@ -13,8 +13,6 @@ const PI_BELOW: f64 = 3.141_592_502_593_994;
 const TWO_PI_ERROR: f64 = 1.75e-7;
 /// `RADIUS_CLAMP` of `candela::surface`.
 const RADIUS_CLAMP: f64 = 1_099_511_627_776.0;
-/// `SERIES_RADIUS` of `candela::surface`.
-const SERIES_RADIUS: f64 = 0.1;
 /// WGSL's bound for `sin` and `cos` on [-pi, pi].
 const SIN_COS_ERROR: f64 = 1.0 / 2048.0;
 
@@ -63,42 +61,21 @@ pub fn ripple(p: Vec2, phase: Vec2) -> BVec3 {
     BVec3([Bounded::input(p.x), Bounded::input(p.y), z])
 }
 
-/// `ripple_normal(p, phase)`: `sinc2(r) = sin(2r) / r` from the series (rounded step by step, plus
-/// its truncation, below 2e-11) or from the quotient (2.5 ULP, with sin's 2^-11 divided by r),
-/// then the gradient `-2 (c sinc2 q + s cos(2r) dir)` and `height_field_normal`.
+/// `ripple_normal(p, phase)`: the slope `s = sin(a) c + cos(a) s_t` (sin's and cos's 2^-11,
+/// the products and the sum rounded), `m = (2 s dir, 1)` (each product rounded, dir by
+/// normalize's rule) and `m * inverseSqrt(dot(m, m))`: normalize's rule without its scaling,
+/// which would be exact here (`|m| >= 1`), so the bound is the same.
 pub fn ripple_normal(p: Vec2, phase: Vec2) -> BVec3 {
-    let (q, dir, r) = radius(p);
+    let (_, dir, r) = radius(p);
     let (sin, cos) = sin_cos(wrap_bounded(r * 2.0));
-    let exact_sinc = if r.value == 0.0 {
-        2.0
-    } else {
-        (2.0 * r.value).sin() / r.value
-    };
-    let series = {
-        let r2 = r * r;
-        let c = Bounded::constant;
-        let inner = c(4.0 / 15.0) + r2 * c(-8.0 / 315.0);
-        let poly = c(2.0) + r2 * (c(-4.0 / 3.0) + r2 * inner);
-        Bounded::exact(exact_sinc).with_error(poly.error + (poly.value - exact_sinc).abs() + 1e-15)
-    };
-    let quotient = {
-        let quotient = sin / r.max_const(SERIES_RADIUS);
-        Bounded::exact(exact_sinc).with_error(quotient.error)
-    };
-    let sinc = if r.hi() < SERIES_RADIUS {
-        series
-    } else if r.lo() >= SERIES_RADIUS {
-        quotient
-    } else {
-        Bounded::exact(exact_sinc).with_error(series.error.max(quotient.error))
-    };
-    let (c, s) = (Bounded::input(phase.x), Bounded::input(phase.y));
-    let radial = q.scale(c * sinc);
-    let tangential = dir.scale(s * cos);
-    let grad = (radial + tangential).map(|g| g * -2.0);
-    let [gx, gy, _] = grad.0;
-    // At the origin dir = 0 and q is (nearly) 0: the gradient vanishes and the normal is (0, 0, 1).
-    slope_normal(gx, gy)
+    let slope = sin * Bounded::input(phase.x) + cos * Bounded::input(phase.y);
+    let [dx, dy, _] = dir.0;
+    let twice = slope * 2.0;
+    // At the origin dir = 0: m = (0, 0, 1) and the normal is (0, 0, 1) exactly.
+    normalize_bounded(
+        BVec3([twice * dx, twice * dy, Bounded::exact(1.0)]),
+        glam::DVec3::Z,
+    )
 }
 
 fn slope_normal(dz_dx: Bounded, dz_dy: Bounded) -> BVec3 {

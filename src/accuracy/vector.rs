@@ -44,9 +44,13 @@ pub(crate) fn normalize_bounded(v: BVec3, fallback: DVec3) -> BVec3 {
     if m + m_error < MIN_NORMAL {
         return BVec3::exact(value);
     }
-    if m - m_error < MIN_NORMAL {
+    // The computed largest component is at least each |v_i| - e_i: one exact component (the 1
+    // of a height field's normal) settles it whatever the others' errors.
+    let least = (exact.abs() - v.error()).max_element();
+    if least < MIN_NORMAL {
+        // The fallback, or any unit vector: within |fallback_i| + 1, or 2, of the exact value.
         return BVec3(std::array::from_fn(|i| {
-            Bounded::exact(value[i]).with_error(1.0 + fallback[i].abs())
+            Bounded::exact(value[i]).with_error((1.0 + fallback[i].abs()).max(2.0))
         }));
     }
     let direction = (2.0 * v.error_norm() / exact.length()).min(2.0);

@@ -398,7 +398,7 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
             variants: vec![
                 VariantSpec {
                     role: Role::Default,
-                    about: "candela::surface::ripple_normal: the split gradient, a series near 0",
+                    about: "candela::surface::ripple_normal: the slope along the unit direction of p",
                     ..variant("analytic", "analytic (candela)", Truth::RippleNormal)
                 },
                 VariantSpec {

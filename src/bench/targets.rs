@@ -90,8 +90,7 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
             format!(
                 "composition is not the cost{one_file}; the difference is what candela \
                  computes and the tutorial does not: the scaling before each normalize, the \
-                 halved position differences, the angle reduction, the series near r = 0 and \
-                 the guards of pow ({}). The tutorial pays in error: {tutorial} at most, from \
+                 halved position differences, the angle reduction and the guards of pow ({}). The tutorial pays in error: {tutorial} at most, from \
                  the 0/0 of its normal at the origin and its f32 time",
                 parts.join("; ")
             )

@@ -186,8 +186,8 @@ pub fn stress_matrices() -> Vec<Mat3> {
     out
 }
 
-/// Grid points at radii 0, 1e-40, 1e-30, 1e-20, 1e-10, around the series switch at 0.1, on the
-/// lecture's grid, and far out, in two directions.
+/// Grid points at radii 0, 1e-40, 1e-30, 1e-20, 1e-10, either side of 0.1, on the lecture's
+/// grid, and far out, in two directions.
 pub fn stress_ripple_points() -> Vec<glam::Vec2> {
     let radii = [
         0.0f32, 1e-40, 1e-30, 1e-20, 1e-10, 1e-3, 0.099_999, 0.1, 0.100_001, 1.0, 3.3, 5.0, 1e3,

@@ -74,7 +74,7 @@ pub(super) fn cases() -> Vec<Case> {
         Case {
             call: call("candela::surface::ripple_normal", &[Vec2, Vec2], Vec3),
             domain: "p in [-5, 5)^2 (the lecture's grid) and [-100, 100)^2, phase of t in [0, 1e4) s",
-            rule: "sinc series (truncation) or sin/r (2^-11 / r, 2.5 ULP), gradient, normalize's rule",
+            rule: "sin, cos 2^-11, slope and (2 s dir, 1) rounded, normalize's rule",
             sample: ripple_sample,
             edges: ripple_edges,
             stress: stress_ripple,

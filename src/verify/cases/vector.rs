@@ -17,13 +17,22 @@ pub(super) fn cases() -> Vec<Case> {
             rule: COINCIDENT,
             sample: |rng| wide_vector(rng).to_array().to_vec(),
             edges: || {
-                vec![
+                let mut edges = vec![
                     vec![0.0, 0.0, 0.0],
                     vec![3.0e38, -1.0, 0.0],
                     vec![1.0e-40, 0.0, 0.0],
                     vec![f32::MIN_POSITIVE, 1e-45, 0.0],
                     vec![0.5, 0.25, -1.0],
-                ]
+                ];
+                // Every biased exponent of the largest component, 0 (subnormal) to 254, at
+                // the bottom and the top of its binade: the scale is built from its bits.
+                for e in 0..=254u32 {
+                    for mantissa in [1u32, 0x7f_ffff] {
+                        let m = f32::from_bits((e << 23) | mantissa);
+                        edges.push(vec![-m, 0.75 * m, 0.0]);
+                    }
+                }
+                edges
             },
             stress: stress_one_vector,
             check: |a, g| {
