@@ -397,6 +397,8 @@ struct App {
     size: (u32, u32),
     gfx: Option<Gfx>,
     error: Option<String>,
+    /// `--frames N`: close after N frames (for tests); frames drawn so far.
+    frames: (Option<u32>, u32),
 }
 
 impl App {
@@ -505,6 +507,13 @@ impl ApplicationHandler for App {
                 if let Err(e) = gfx.redraw() {
                     self.error = Some(e);
                     event_loop.exit();
+                    return;
+                }
+                self.frames.1 += 1;
+                match self.frames.0 {
+                    Some(n) if self.frames.1 >= n => event_loop.exit(),
+                    Some(_) => gfx.window.request_redraw(),
+                    None => {}
                 }
             }
             _ => {}
@@ -512,7 +521,7 @@ impl ApplicationHandler for App {
     }
 }
 
-fn window(size: (u32, u32)) -> Result<(), String> {
+fn window(size: (u32, u32), frames: Option<u32>) -> Result<(), String> {
     let event_loop = EventLoop::new().map_err(why(
         "cannot open a window (no display? try --screenshot PATH)",
     ))?;
@@ -525,6 +534,7 @@ fn window(size: (u32, u32)) -> Result<(), String> {
         size,
         gfx: None,
         error: None,
+        frames: (frames, 0),
     };
     event_loop
         .run_app(&mut app)
@@ -532,11 +542,19 @@ fn window(size: (u32, u32)) -> Result<(), String> {
     app.error.map_or(Ok(()), Err)
 }
 
-const USAGE: &str = "usage: hello_candela [--screenshot PATH] [--size WxH]";
+const USAGE: &str = "usage: hello_candela [--screenshot PATH] [--size WxH] [--frames N]";
 
-/// `--screenshot PATH` and `--size WxH` (800 x 600 unless given), or what is wrong with them.
-fn parse(mut args: impl Iterator<Item = String>) -> Result<(Option<PathBuf>, (u32, u32)), String> {
-    let (mut screenshot, mut size) = (None, (800, 600));
+/// The command line: a screenshot's path, the size, and how many frames the window shows.
+struct Args {
+    screenshot: Option<PathBuf>,
+    size: (u32, u32),
+    frames: Option<u32>,
+}
+
+/// `--screenshot PATH`, `--size WxH` (800 x 600 unless given) and `--frames N`, or what is wrong
+/// with them.
+fn parse(mut args: impl Iterator<Item = String>) -> Result<Args, String> {
+    let (mut screenshot, mut size, mut frames) = (None, (800, 600), None);
     while let Some(arg) = args.next() {
         let mut value = || args.next().ok_or(format!("{arg} needs a value\n{USAGE}"));
         match arg.as_str() {
@@ -551,16 +569,27 @@ fn parse(mut args: impl Iterator<Item = String>) -> Result<(Option<PathBuf>, (u3
                         "--size {v}: expected WIDTHxHEIGHT, each 1 to 8192, like 800x600"
                     ))?;
             }
+            "--frames" => {
+                let v = value()?;
+                frames = Some(
+                    v.parse()
+                        .map_err(|_| format!("--frames {v}: expected a whole number"))?,
+                );
+            }
             _ => return Err(format!("unknown argument `{arg}`\n{USAGE}")),
         }
     }
-    Ok((screenshot, size))
+    Ok(Args {
+        screenshot,
+        size,
+        frames,
+    })
 }
 
 fn main() {
-    let result = parse(std::env::args().skip(1)).and_then(|(png, size)| match png {
-        Some(path) => screenshot(&path, size),
-        None => window(size),
+    let result = parse(std::env::args().skip(1)).and_then(|args| match args.screenshot {
+        Some(path) => screenshot(&path, args.size),
+        None => window(args.size, args.frames),
     });
     if let Err(e) = result {
         eprintln!("hello_candela: {e}");

@@ -77,22 +77,6 @@ fn bad_arguments_are_explained_and_exit_non_zero() {
     );
 }
 
-/// Whether the window tests can run: Xvfb is there, or (outside CI) it says why they are skipped.
-fn have_xvfb() -> bool {
-    if Command::new("xvfb-run").arg("--help").output().is_err() {
-        // CI installs Xvfb, so there a missing one is a failure, not a skip.
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "xvfb-run is not installed (apt-get install xvfb): the window test cannot run"
-        );
-        eprintln!(
-            "SKIPPED: xvfb-run is not installed (apt-get install xvfb); the windows were not opened"
-        );
-        return false;
-    }
-    true
-}
-
 /// Asserts that `window`'s pixels in `rect` are those of `name`'s headless render of the rect's
 /// size, within the render tests' tolerance (one GPU draws both, into targets of the same sRGB
 /// encoding). Pixels within 1.5 pixels of a triangle's edge are left out, as the render tests
@@ -225,7 +209,7 @@ fn capture_scaled_window(
 
 #[test]
 fn every_window_shows_its_whole_scene_beside_a_panel() {
-    if !have_xvfb() {
+    if !common::have_xvfb() {
         return;
     }
     let dir = std::env::temp_dir().join(format!("candela-windows-{}", std::process::id()));
@@ -285,7 +269,7 @@ fn every_window_shows_its_whole_scene_beside_a_panel() {
 
 #[test]
 fn on_a_hidpi_screen_the_panel_and_the_scene_scale_together() {
-    if !have_xvfb() {
+    if !common::have_xvfb() {
         return;
     }
     let dir = std::env::temp_dir().join(format!("candela-hidpi-{}", std::process::id()));

@@ -184,3 +184,19 @@ fn bad_arguments_are_explained_and_exit_non_zero() {
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(err.contains("cannot write /nonexistent/dir/x.png"), "{err}");
 }
+
+#[test]
+fn its_window_opens_draws_and_closes_under_xvfb() {
+    if !common::have_xvfb() {
+        return;
+    }
+    let out = Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 1280x1024x24"])
+        .arg(common::example("hello_candela"))
+        .args(["--frames", "3", "--size", "640x480"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "hello_candela under Xvfb: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+}

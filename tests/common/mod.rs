@@ -127,3 +127,23 @@ pub fn example(name: &str) -> std::path::PathBuf {
     }
     path
 }
+
+/// Whether the window tests can run: Xvfb is there, or (outside CI) it says why they are skipped.
+pub fn have_xvfb() -> bool {
+    if std::process::Command::new("xvfb-run")
+        .arg("--help")
+        .output()
+        .is_err()
+    {
+        // CI installs Xvfb, so there a missing one is a failure, not a skip.
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "xvfb-run is not installed (apt-get install xvfb): the window test cannot run"
+        );
+        eprintln!(
+            "SKIPPED: xvfb-run is not installed (apt-get install xvfb); the windows were not opened"
+        );
+        return false;
+    }
+    true
+}
