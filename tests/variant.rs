@@ -333,15 +333,18 @@ fn shade_inputs(count: usize, seed: u64) -> Vec<f32> {
     (0..count).flat_map(|_| (case.sample)(&mut rng)).collect()
 }
 
-fn shade_args(a: &[f32]) -> (Material, Light, Vec3, Vec3, Vec3) {
-    let v = |i: usize| Vec3::from_slice(&a[i..i + 3]);
-    (
-        Material::new(v(0), v(3), v(6), a[9]),
-        Light::new(v(10), v(13), v(16), v(19)),
-        v(22),
-        v(25),
-        v(28),
-    )
+/// `shade`'s arguments of one element, read by its call's types.
+fn shade_args(call: &Call, a: &[f32]) -> (Material, Light, Vec3, Vec3, Vec3) {
+    let mut args = candela::verify::Args::new(&call.args, a);
+    let read = (
+        args.material(),
+        args.light(),
+        args.vec3(),
+        args.vec3(),
+        args.vec3(),
+    );
+    args.finish().unwrap();
+    read
 }
 
 #[test]
@@ -375,13 +378,14 @@ fn each_term_combination_matches_the_twin_and_the_uber_shader() {
             })
             .collect();
         let specialised = common::run(&shade_call(defs), &inputs);
+        let floats = shade_call(Vec::new()).input_floats();
         let uber_inputs: Vec<f32> = inputs
-            .chunks(31)
+            .chunks(floats)
             .flat_map(|c| c.iter().copied().chain([f32::from_bits(f)]))
             .collect();
         let uber = common::run(&uber_call, &uber_inputs);
-        for (i, a) in inputs.chunks(31).enumerate() {
-            let (m, l, n, p, e) = shade_args(a);
+        for (i, a) in inputs.chunks(floats).enumerate() {
+            let (m, l, n, p, e) = shade_args(&shade_call(Vec::new()), a);
             let twin = reference::shade_for(
                 &v,
                 m.into(),
@@ -524,21 +528,17 @@ fn view_space_lighting_gives_the_world_space_colours() {
     let out = common::run(&case.call.clone().with_defs(defs), &inputs);
     let floats = case.call.input_floats();
     for (i, a) in inputs.chunks(floats).enumerate() {
-        let v = |k: usize| Vec3::from_slice(&a[k..k + 3]);
-        let m = Material::new(v(0), v(3), v(6), a[9]);
-        let l = Light::new(v(10), v(13), v(16), v(19));
-        let camera = candela::layout::Camera::new(Mat4::IDENTITY, Mat4::IDENTITY, v(54))
-            .with_matrices(
-                Mat4::from_cols_slice(&a[22..38]),
-                Mat4::from_cols_slice(&a[38..54]),
-            );
-        let bound = candela::accuracy::lit_view_space(&m, &l, &camera, v(57), v(60));
+        let mut args = candela::verify::Args::new(&case.call.args, a);
+        let (m, l, camera) = (args.material(), args.light(), args.camera());
+        let (world_pos, world_normal) = (args.vec3(), args.vec3());
+        args.finish().unwrap();
+        let bound = candela::accuracy::lit_view_space(&m, &l, &camera, world_pos, world_normal);
         let world = reference::shade(
             m.into(),
             l.into(),
-            v(60).as_dvec3(),
-            v(57).as_dvec3(),
-            v(54).as_dvec3(),
+            world_normal.as_dvec3(),
+            world_pos.as_dvec3(),
+            Vec3::from(camera.position).as_dvec3(),
         );
         for c in 0..3 {
             let got = f64::from(out[3 * i + c]);

@@ -5,7 +5,7 @@
 //   CANDELA_SURFACE         the vertex stage evaluates the ripple on a grid point, with its
 //                           analytic normal, instead of reading a position and a normal
 //   CANDELA_STATIC_SURFACE  the surface at t = 0: no Wave uniform
-//   CANDELA_PER_VERTEX         lighting per vertex, the colour interpolated (Gouraud shading);
+//   CANDELA_PER_VERTEX      lighting per vertex, the colour interpolated (Gouraud shading);
 //                           otherwise per fragment (Phong shading)
 //   CANDELA_VIEW_SPACE      lighting in view space (same colours)
 //   CANDELA_NORMALS_*       how normals reach world space (candela::normal::world_normal)
