@@ -27,8 +27,13 @@ pub const SURFACE: &str = "CANDELA_SURFACE";
 /// The surface does not move: no phase uniform.
 pub const STATIC_SURFACE: &str = "CANDELA_STATIC_SURFACE";
 
+/// The full-range numeric path (`candela::vector`, `candela::normal`, `candela::surface`): a
+/// power-of-two scaling before each normalize, exact over the whole f32 range, instead of the
+/// ordinary path's clamp.
+pub const FULL_RANGE: &str = "CANDELA_FULL_RANGE";
+
 /// Every def, in the order of this page.
-pub const ALL: [&str; 11] = [
+pub const ALL: [&str; 12] = [
     NO_AMBIENT,
     NO_DIFFUSE,
     NO_SPECULAR,
@@ -40,4 +45,5 @@ pub const ALL: [&str; 11] = [
     VIEW_SPACE,
     SURFACE,
     STATIC_SURFACE,
+    FULL_RANGE,
 ];

@@ -69,7 +69,7 @@ pub mod verify;
 
 pub use compose::{Composed, Shaders, compact, parse_def, undecorate, validate};
 pub use error::Error;
-pub use layout::{Light, Material, phase};
+pub use layout::{Light, Material, phase, phase_angle};
 pub use modules::{Item, MODULES, Module, find as find_module, items, register};
 pub use naga_oil::compose::ShaderDefValue;
 

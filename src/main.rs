@@ -312,12 +312,13 @@ fn verify(
     let cases = verify::cases();
     let mut reports = Vec::new();
     for (i, case) in cases.iter().enumerate() {
-        let report = verify::run_case(&gpu, case, samples, seed.wrapping_add(i as u64))?;
-        out!("{}", report.table_row());
-        if let Some(failure) = &report.first_failure {
-            out!("|  first failure: {failure} ||||||||");
+        for report in verify::run_case(&gpu, case, samples, seed.wrapping_add(i as u64))? {
+            out!("{}", report.table_row());
+            if let Some(failure) = &report.first_failure {
+                out!("|  first failure: {failure} |||||||||");
+            }
+            reports.push(report);
         }
-        reports.push(report);
     }
     let all_passed = reports.iter().all(|r| r.passed());
     out!(

@@ -9,7 +9,7 @@
 
 use std::fmt;
 
-use glam::{DMat3, DVec3, Mat4};
+use glam::{DMat3, DVec3, Mat4, Vec3};
 use naga_oil::compose::ShaderDefValue;
 
 use crate::{Light, Material, defs};
@@ -83,6 +83,48 @@ pub enum NormalTransform {
     Cofactor,
 }
 
+/// The numeric path: the range of magnitudes over which the guards keep every result within its
+/// bound. Both paths are finite for every finite input.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum NumericRange {
+    /// The default: vectors with components below 2^63 and lengths of 2^-50 or more (or 0),
+    /// model scales from 2^-20 to 2^20; `v * inverseSqrt(max(dot(v, v), 2^-126))` after a clamp.
+    /// Every scene anyone draws: coordinates below 2^60 ([`ORDINARY_COORDINATE`]), distinct
+    /// points more than 2^-49 apart.
+    Ordinary,
+    /// `CANDELA_FULL_RANGE`: a power-of-two scaling before each normalize and in the normal
+    /// matrix, exact from 2^-126 to the largest f32.
+    Full,
+}
+
+impl NumericRange {
+    /// Both paths, the default first.
+    pub const ALL: [NumericRange; 2] = [NumericRange::Ordinary, NumericRange::Full];
+
+    /// The path's shader defs: none for the ordinary path, `CANDELA_FULL_RANGE` for the full one.
+    pub fn defs(self) -> Vec<(String, ShaderDefValue)> {
+        match self {
+            NumericRange::Ordinary => Vec::new(),
+            NumericRange::Full => vec![(defs::FULL_RANGE.to_string(), ShaderDefValue::Bool(true))],
+        }
+    }
+
+    /// `ordinary` or `full range`.
+    pub fn label(self) -> &'static str {
+        match self {
+            NumericRange::Ordinary => "ordinary",
+            NumericRange::Full => "full range",
+        }
+    }
+}
+
+/// The largest coordinate magnitude of the ordinary numeric path, 2^60: positions, lights and
+/// the camera below it keep every difference that gets normalized inside that path's domain.
+pub const ORDINARY_COORDINATE: f32 = 1.152_921_5e18;
+/// The ordinary path's range of model scales (the nonzero singular values of the model matrix's
+/// upper 3 x 3): 2^-20 to 2^20.
+pub const ORDINARY_SCALES: (f64, f64) = (1.0 / 1_048_576.0, 1_048_576.0);
+
 /// What a scene's pipeline computes. The complete model is [`Variant::COMPLETE`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Variant {
@@ -98,6 +140,8 @@ pub struct Variant {
     pub normals: NormalTransform,
     /// Whether the surface moves (a phase uniform); only the surface pipeline reads it.
     pub animated: bool,
+    /// The numeric path.
+    pub range: NumericRange,
 }
 
 /// The scene data a variant can be derived from.
@@ -111,11 +155,16 @@ pub struct SceneData<'a> {
     pub models: &'a [Mat4],
     /// Whether the surface moves.
     pub animated: bool,
+    /// The viewers' world-space positions (cameras).
+    pub cameras: &'a [Vec3],
+    /// The largest magnitude of any world-space coordinate the pipeline draws (vertices after
+    /// the model matrix); 0 where not known.
+    pub extent: f32,
 }
 
 impl Variant {
     /// Everything: ambient, diffuse and Phong specular, per fragment, normals by the in-shader
-    /// cofactor, animated. The same as composing without defs.
+    /// cofactor, animated, on the ordinary numeric path. The same as composing without defs.
     pub const COMPLETE: Variant = Variant {
         ambient: true,
         diffuse: true,
@@ -123,6 +172,7 @@ impl Variant {
         shading: Shading::PerFragment,
         normals: NormalTransform::Cofactor,
         animated: true,
+        range: NumericRange::Ordinary,
     };
 
     /// Whether any term needs the light's direction (diffuse or specular).
@@ -142,11 +192,14 @@ impl Variant {
                 shading: Shading::PerVertex,
                 normals: NormalTransform::None,
                 animated: false,
+                range: NumericRange::Ordinary,
             };
         }
         if !self.has_direct_light() {
             self.shading = Shading::PerVertex;
             self.normals = NormalTransform::None;
+            // Nothing is normalized, and the surface's height is the same on both paths.
+            self.range = NumericRange::Ordinary;
         }
         if pipeline != Pipeline::Surface {
             self.animated = false;
@@ -192,6 +245,9 @@ impl Variant {
                 NormalTransform::CpuMatrix => names.push(defs::NORMALS_CPU_MATRIX),
                 NormalTransform::Cofactor => {}
             }
+            if v.range == NumericRange::Full {
+                names.push(defs::FULL_RANGE);
+            }
         }
         names
             .into_iter()
@@ -220,17 +276,20 @@ impl Variant {
                     for shading in shadings {
                         for normals in normals {
                             for animated in [true, false] {
-                                let v = Variant {
-                                    ambient,
-                                    diffuse,
-                                    specular,
-                                    shading,
-                                    normals,
-                                    animated,
-                                }
-                                .canonical(pipeline);
-                                if !all.contains(&v) {
-                                    all.push(v);
+                                for range in NumericRange::ALL {
+                                    let v = Variant {
+                                        ambient,
+                                        diffuse,
+                                        specular,
+                                        shading,
+                                        normals,
+                                        animated,
+                                        range,
+                                    }
+                                    .canonical(pipeline);
+                                    if !all.contains(&v) {
+                                        all.push(v);
+                                    }
                                 }
                             }
                         }
@@ -247,8 +306,10 @@ impl Variant {
     /// for it (as [`Variant::COMPLETE`] does) or the CPU-computed matrix (any other `base`). The
     /// CPU matrix is as accurate and cheaper per vertex (`docs/bench/`) where the CPU has each
     /// object's model matrix; the cofactor needs nothing from the CPU. The surface moves only if
-    /// the scene says so. Shading rate and specular lobe come from `base`, and so does
-    /// every term the data keeps.
+    /// the scene says so. The numeric path is the ordinary one unless `base` asks for the full
+    /// range or the scene leaves the ordinary domain: a light, camera or the drawn extent at
+    /// [`ORDINARY_COORDINATE`] or beyond, or a model whose scales leave [`ORDINARY_SCALES`].
+    /// Shading rate and specular lobe come from `base`, and so does every term the data keeps.
     pub fn for_scene(base: Variant, data: &SceneData<'_>) -> Variant {
         let used = |pick: fn(&Material, &Light) -> bool| {
             data.materials
@@ -269,6 +330,7 @@ impl Variant {
         } else {
             NormalTransform::CpuMatrix
         };
+        let ordinary = is_ordinary(data);
         Variant {
             ambient,
             diffuse,
@@ -276,6 +338,11 @@ impl Variant {
             shading: base.shading,
             normals,
             animated: data.animated,
+            range: if base.range == NumericRange::Full || !ordinary {
+                NumericRange::Full
+            } else {
+                NumericRange::Ordinary
+            },
         }
     }
 
@@ -335,6 +402,9 @@ impl Variant {
         if pipeline == Pipeline::Surface {
             name.push_str(if v.animated { ".animated" } else { ".static" });
         }
+        if v.range == NumericRange::Full {
+            name.push_str(".full_range");
+        }
         name
     }
 }
@@ -343,6 +413,54 @@ impl fmt::Display for Variant {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.name(Pipeline::Lit))
     }
+}
+
+/// Whether every light, camera, the drawn extent and every model's scales are inside the
+/// ordinary numeric path's domain.
+fn is_ordinary(data: &SceneData<'_>) -> bool {
+    let inside = |v: Vec3| v.abs().max_element() < ORDINARY_COORDINATE;
+    let positions = data
+        .lights
+        .iter()
+        .map(|l| Vec3::from(l.position))
+        .chain(data.cameras.iter().copied())
+        .all(inside);
+    let extent = data.extent.abs() < ORDINARY_COORDINATE;
+    let scales = data.models.iter().all(|m| {
+        let (lo, hi) = singular_value_range(&upper3(m));
+        // A zero scale flattens exactly (the cofactor handles it); a tiny one may underflow.
+        (lo == 0.0 || lo >= ORDINARY_SCALES.0) && hi <= ORDINARY_SCALES.1
+    });
+    positions && extent && scales
+}
+
+/// The smallest and largest singular values of `m`. The largest is the square root of the
+/// largest eigenvalue of `M^T M`, from its characteristic polynomial (accurate to f64 rounding
+/// relative to itself); the smallest is `1 / sigma_max(M^-1)`, so that it too is accurate
+/// relative to itself (the polynomial's smallest root would cancel), and 0 for a singular M.
+fn singular_value_range(m: &DMat3) -> (f64, f64) {
+    let largest = largest_singular_value(m);
+    let smallest = if m.determinant() == 0.0 {
+        0.0
+    } else {
+        1.0 / largest_singular_value(&m.inverse())
+    };
+    (smallest, largest)
+}
+
+fn largest_singular_value(m: &DMat3) -> f64 {
+    let g = m.transpose() * *m;
+    let [a, b, c] = [g.x_axis, g.y_axis, g.z_axis];
+    let q = (a.x + b.y + c.z) / 3.0;
+    let p1 = a.y * a.y + a.z * a.z + b.z * b.z;
+    let p2 = (a.x - q).powi(2) + (b.y - q).powi(2) + (c.z - q).powi(2) + 2.0 * p1;
+    let p = (p2 / 6.0).sqrt();
+    if !(p > 0.0 && p.is_finite()) {
+        return q.max(0.0).sqrt();
+    }
+    let shifted = (g - DMat3::from_diagonal(DVec3::splat(q))) * (1.0 / p);
+    let r = (shifted.determinant() / 2.0).clamp(-1.0, 1.0);
+    (q + 2.0 * p * (r.acos() / 3.0).cos()).max(0.0).sqrt()
 }
 
 fn nonzero(a: [f32; 3], b: [f32; 3]) -> bool {

@@ -15,6 +15,7 @@ use rand::rngs::StdRng;
 
 use crate::Error;
 use crate::gpu::{Call, Gpu};
+use crate::variant::NumericRange;
 
 pub use args::Args;
 pub use cases::cases;
@@ -99,19 +100,19 @@ impl Measure {
 pub struct Case {
     /// The call: the function's path, argument and result types.
     pub call: Call,
-    /// The domain the random inputs come from.
+    /// The domain the random inputs come from, on each numeric path where they differ.
     pub domain: &'static str,
     /// Which WGSL accuracy rules the bound is built from.
     pub rule: &'static str,
-    /// One random element's packed arguments.
-    pub sample: fn(&mut StdRng) -> Vec<f32>,
+    /// One random element's packed arguments, from the domain of the numeric path.
+    pub sample: fn(&mut StdRng, NumericRange) -> Vec<f32>,
     /// Hand-picked elements: degenerate, extreme and textbook inputs.
     pub edges: fn() -> Vec<Vec<f32>>,
     /// Stress elements: adversarial sets built from the degenerate cases of each argument.
     pub stress: fn() -> Vec<Vec<f32>>,
     /// Compares one element's result with the twin: (the element's arguments, read by the
-    /// call's types, and the GPU's result).
-    pub check: fn(&mut Args<'_>, &[f32]) -> Measure,
+    /// call's types, the GPU's result, and the numeric path it was composed for).
+    pub check: fn(&mut Args<'_>, &[f32], NumericRange) -> Measure,
 }
 
 impl Case {
@@ -126,6 +127,9 @@ impl Case {
 pub struct Report {
     /// The function's full path.
     pub function: String,
+    /// The numeric path it was composed for, or `None` where both paths compose to the same
+    /// code (it was run once).
+    pub range: Option<NumericRange>,
     /// Random samples checked.
     pub samples: usize,
     /// Hand-picked edge cases and stress inputs checked.
@@ -160,8 +164,34 @@ impl Report {
     }
 }
 
-/// Runs `case` on the GPU over `samples` random elements (seeded) and its edge cases.
-pub fn run_case(gpu: &Gpu, case: &Case, samples: usize, seed: u64) -> Result<Report, Error> {
+/// Runs `case` on the GPU over `samples` random elements (seeded) and its edge and stress cases,
+/// on each numeric path: one report where both paths compose to the same code, else one per
+/// path, the ordinary (default) one first.
+pub fn run_case(gpu: &Gpu, case: &Case, samples: usize, seed: u64) -> Result<Vec<Report>, Error> {
+    let calls: Vec<Call> = NumericRange::ALL
+        .iter()
+        .map(|range| case.call.clone().with_defs(range.defs()))
+        .collect();
+    let [ordinary, full] = [&calls[0], &calls[1]].map(|call| gpu.composed_wgsl(call));
+    if ordinary? == full? {
+        let mut report = run_on(gpu, case, NumericRange::Ordinary, samples, seed)?;
+        report.range = None;
+        return Ok(vec![report]);
+    }
+    NumericRange::ALL
+        .iter()
+        .map(|&range| run_on(gpu, case, range, samples, seed))
+        .collect()
+}
+
+/// Runs `case` composed for `range`, its samples drawn from that path's domain.
+pub fn run_on(
+    gpu: &Gpu,
+    case: &Case,
+    range: NumericRange,
+    samples: usize,
+    seed: u64,
+) -> Result<Report, Error> {
     let mut rng = StdRng::seed_from_u64(seed);
     let floats = case.call.input_floats();
     // The contract is about finite inputs: stress sets built by arithmetic may overflow.
@@ -182,7 +212,7 @@ pub fn run_case(gpu: &Gpu, case: &Case, samples: usize, seed: u64) -> Result<Rep
         inputs.extend_from_slice(edge);
     }
     for _ in 0..samples {
-        let sample = (case.sample)(&mut rng);
+        let sample = (case.sample)(&mut rng, range);
         if sample.len() != floats {
             return Err(Error::Input(format!(
                 "a sample of {} has {} floats, not {floats}",
@@ -192,18 +222,26 @@ pub fn run_case(gpu: &Gpu, case: &Case, samples: usize, seed: u64) -> Result<Rep
         }
         inputs.extend(sample);
     }
-    let kernel = gpu.kernel(&case.call)?;
+    let call = case.call.clone().with_defs(range.defs());
+    let kernel = gpu.kernel(&call)?;
     let outputs = kernel.run(gpu, &inputs)?;
-    Ok(judge(case, &inputs, &outputs, edges.len()))
+    Ok(judge(case, range, &inputs, &outputs, edges.len()))
 }
 
-/// Compares every element's GPU result with the twin; the first `edge_cases` elements are the
-/// case's edge cases.
-pub fn judge(case: &Case, inputs: &[f32], outputs: &[f32], edge_cases: usize) -> Report {
+/// Compares every element's GPU result (composed for `range`) with the twin; the first
+/// `edge_cases` elements are the case's edge cases.
+pub fn judge(
+    case: &Case,
+    range: NumericRange,
+    inputs: &[f32],
+    outputs: &[f32],
+    edge_cases: usize,
+) -> Report {
     let floats = case.call.input_floats();
     let out_floats = case.call.ret.floats();
     let mut report = Report {
         function: case.name().to_string(),
+        range: Some(range),
         samples: (inputs.len() / floats).saturating_sub(edge_cases),
         edge_cases,
         max_error: 0.0,
@@ -219,7 +257,7 @@ pub fn judge(case: &Case, inputs: &[f32], outputs: &[f32], edge_cases: usize) ->
     let elements = inputs.chunks(floats).zip(outputs.chunks(out_floats));
     for (i, (args, result)) in elements.enumerate() {
         let mut reader = Args::new(&case.call.args, args);
-        let mut measure = (case.check)(&mut reader, result);
+        let mut measure = (case.check)(&mut reader, result, range);
         let misread = reader.finish().err();
         if misread.is_some() {
             // A check that misreads its arguments measured nothing: fail the element.
@@ -268,11 +306,11 @@ fn describe(args: &[f32], result: &[f32], measure: &Measure, misread: Option<&Er
     )
 }
 
-/// Runs every case; `samples` random elements each.
+/// Runs every case on each numeric path; `samples` random elements each.
 pub fn sweep(gpu: &Gpu, samples: usize, seed: u64) -> Result<Vec<Report>, Error> {
-    cases()
-        .iter()
-        .enumerate()
-        .map(|(i, case)| run_case(gpu, case, samples, seed.wrapping_add(i as u64)))
-        .collect()
+    let mut reports = Vec::new();
+    for (i, case) in cases().iter().enumerate() {
+        reports.extend(run_case(gpu, case, samples, seed.wrapping_add(i as u64))?);
+    }
+    Ok(reports)
 }

@@ -4,6 +4,7 @@
 mod common;
 
 use candela::gpu::{ArgType, Call};
+use candela::variant::NumericRange;
 use glam::{DMat3, DVec3, Mat3, Vec2, Vec3};
 
 fn naive() -> &'static candela::gpu::Gpu {
@@ -17,17 +18,33 @@ fn naive() -> &'static candela::gpu::Gpu {
 }
 
 fn run(function: &str, args: &[ArgType], ret: ArgType, inputs: &[f32]) -> Vec<f32> {
+    run_on(NumericRange::Ordinary, function, args, ret, inputs)
+}
+
+/// [`run`] with candela's modules composed for the numeric path `range`.
+fn run_on(
+    range: NumericRange,
+    function: &str,
+    args: &[ArgType],
+    ret: ArgType,
+    inputs: &[f32],
+) -> Vec<f32> {
     let gpu = naive();
-    let kernel = gpu
-        .kernel(&Call::new(function, args.iter().cloned(), ret))
-        .unwrap();
+    let call = Call::new(function, args.iter().cloned(), ret).with_defs(range.defs());
+    let kernel = gpu.kernel(&call).unwrap();
     kernel.run(gpu, inputs).unwrap()
 }
 
 /// The normal of `n` under `M = s R` by each method, as unit vectors (NaN where not finite).
-fn normals(function: &str, matrices: &[Mat3], n: Vec3) -> Vec<DVec3> {
+fn normals(range: NumericRange, function: &str, matrices: &[Mat3], n: Vec3) -> Vec<DVec3> {
     let inputs: Vec<f32> = matrices.iter().flat_map(|m| m.to_cols_array()).collect();
-    let out = run(function, &[ArgType::Mat3x3], ArgType::Mat3x3, &inputs);
+    let out = run_on(
+        range,
+        function,
+        &[ArgType::Mat3x3],
+        ArgType::Mat3x3,
+        &inputs,
+    );
     out.chunks(9)
         .map(|c| {
             let v = Mat3::from_cols_slice(c).as_dmat3() * n.as_dvec3();
@@ -46,12 +63,30 @@ fn inverse_transpose_fails_outside_its_scale_range_and_the_cofactor_does_not() {
     let n = Vec3::new(0.0, 0.6, 0.8);
     let scales = [1e-19, 1e-15, 1e-13, 1e-6, 1.0, 1e6, 1e12, 1e13, 1e15, 1e19];
     let matrices: Vec<Mat3> = scales.iter().map(|&s| (rotation * s).as_mat3()).collect();
-    let ours = normals("candela::normal::normal_matrix", &matrices, n);
-    let theirs = normals("baselines::naive::inverse_transpose", &matrices, n);
+    let cofactor = "candela::normal::normal_matrix";
+    let ours = normals(NumericRange::Full, cofactor, &matrices, n);
+    let ordinary = normals(NumericRange::Ordinary, cofactor, &matrices, n);
+    let theirs = normals(
+        NumericRange::Ordinary,
+        "baselines::naive::inverse_transpose",
+        &matrices,
+        n,
+    );
     let exact = (rotation * n.as_dvec3()).normalize();
     for (i, &s) in scales.iter().enumerate() {
         let ok = |v: DVec3| v.is_finite() && (v - exact).length() < 1e-5;
-        assert!(ok(ours[i]), "cofactor at scale {s:e}: {}", ours[i]);
+        assert!(
+            ok(ours[i]),
+            "full-range cofactor at scale {s:e}: {}",
+            ours[i]
+        );
+        // The ordinary path: right for its scales (2^-20 to 2^20), finite for all.
+        let ordinary_scale = (1e-6..=1e6).contains(&s);
+        assert!(
+            ok(ordinary[i]) || !ordinary_scale,
+            "ordinary cofactor at scale {s:e}: {}",
+            ordinary[i]
+        );
         // The numerics notes: inverse-transpose works only for s in about [2e-13, 7e12].
         let inside = (2e-13..=7e12).contains(&s);
         assert_eq!(
@@ -80,13 +115,10 @@ fn the_lectures_ripple_normal_is_nan_at_the_origin_and_ours_is_up() {
         &theirs[..3]
     );
     let phase = candela::phase(f64::from(t));
-    let inputs: Vec<f32> = p
-        .iter()
-        .flat_map(|p| [p.x, p.y, phase.x, phase.y])
-        .collect();
+    let inputs: Vec<f32> = p.iter().flat_map(|p| [p.x, p.y, phase]).collect();
     let ours = run(
         "candela::surface::ripple_normal",
-        &[ArgType::Vec2, ArgType::Vec2],
+        &[ArgType::Vec2, ArgType::F32],
         ArgType::Vec3,
         &inputs,
     );
@@ -111,13 +143,10 @@ fn an_f32_time_loses_the_phase_and_the_f64_phase_does_not() {
             &naive_in,
         );
         let phase = candela::phase(t);
-        let ours_in: Vec<f32> = points
-            .iter()
-            .flat_map(|p| [p.x, p.y, phase.x, phase.y])
-            .collect();
+        let ours_in: Vec<f32> = points.iter().flat_map(|p| [p.x, p.y, phase]).collect();
         let ours_out = run(
             "candela::surface::ripple",
-            &[ArgType::Vec2, ArgType::Vec2],
+            &[ArgType::Vec2, ArgType::F32],
             ArgType::Vec3,
             &ours_in,
         );
@@ -134,8 +163,8 @@ fn an_f32_time_loses_the_phase_and_the_f64_phase_does_not() {
             .fold(0.0, f64::max);
         let bound = points
             .iter()
-            .zip(ours_in.chunks(4))
-            .map(|(p, a)| candela::accuracy::ripple(*p, Vec2::new(a[2], a[3])).0[2].error)
+            .zip(ours_in.chunks(3))
+            .map(|(p, a)| candela::accuracy::ripple(*p, a[2], NumericRange::Ordinary).0[2].error)
             .fold(0.0, f64::max);
         // Our error stays within WGSL's bound (plus the phase's own f32 rounding) at every t.
         assert!(
@@ -201,7 +230,14 @@ fn naive_normalize_fails_on_zero_and_huge_vectors_and_ours_does_not() {
         ArgType::Vec3,
         &inputs,
     );
-    let ours = run(
+    let ours = run_on(
+        NumericRange::Full,
+        "candela::vector::normalize_or_zero",
+        &[ArgType::Vec3],
+        ArgType::Vec3,
+        &inputs,
+    );
+    let ordinary = run(
         "candela::vector::normalize_or_zero",
         &[ArgType::Vec3],
         ArgType::Vec3,
@@ -225,4 +261,7 @@ fn naive_normalize_fails_on_zero_and_huge_vectors_and_ours_does_not() {
     );
     assert_eq!(&ours[..3], &[0.0; 3]);
     assert!(unit(&ours[3..6]) && unit(&ours[6..9]), "{ours:?}");
+    // The ordinary path: 0 for 0, finite off its domain (5e19 and 5e-25 both are).
+    assert_eq!(&ordinary[..3], &[0.0; 3]);
+    assert!(ordinary.iter().all(|x| x.is_finite()), "{ordinary:?}");
 }

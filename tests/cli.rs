@@ -119,19 +119,40 @@ fn an_adapter_name_that_matches_nothing_is_reported_not_panicked() {
 }
 
 #[test]
-fn verify_prints_one_passing_row_per_function_with_the_adapter() {
+fn verify_prints_a_passing_row_per_function_and_numeric_path_with_the_adapter() {
     let (ok, out, err) = candela(&["verify", "--samples", "2000"]);
     assert!(ok, "{out}\n{err}");
     assert!(out.starts_with("adapter: "), "{out}");
-    let rows = out
+    let rows: Vec<(&str, &str)> = out
         .lines()
         .filter(|l| l.starts_with("| `candela::"))
-        .count();
-    let functions: usize = candela::MODULES
+        .map(|l| {
+            let cells: Vec<&str> = l.split('|').map(str::trim).collect();
+            (cells[1], cells[2])
+        })
+        .collect();
+    let functions: Vec<String> = candela::MODULES
         .iter()
-        .map(|m| candela::items(m).iter().filter(|i| i.kind == "fn").count())
-        .sum();
-    assert_eq!(rows, functions, "{out}");
+        .flat_map(|m| {
+            candela::items(m)
+                .into_iter()
+                .filter(|i| i.kind == "fn")
+                .map(|i| format!("`{}::{}`", m.import_path, i.name))
+        })
+        .collect();
+    // One row where both paths compose to the same code, else one per path.
+    for function in &functions {
+        let paths: Vec<&str> = rows
+            .iter()
+            .filter(|(f, _)| f == function)
+            .map(|(_, p)| *p)
+            .collect();
+        assert!(
+            paths == ["both (same code)"] || paths == ["ordinary", "full range"],
+            "{function}: {paths:?}\n{out}"
+        );
+    }
+    assert!(rows.len() > functions.len(), "{out}");
     assert!(
         out.lines()
             .filter(|l| l.starts_with("| `candela::"))

@@ -209,6 +209,7 @@ fn a_struct_outside_candela_or_unknown_is_an_error() {
 /// message, instead of reading the wrong floats.
 #[test]
 fn a_check_that_misreads_its_arguments_fails_with_a_message() {
+    use candela::variant::NumericRange;
     use candela::verify::{Args, Case, Measure, judge};
 
     let case = Case {
@@ -219,16 +220,16 @@ fn a_check_that_misreads_its_arguments_fails_with_a_message() {
         ),
         domain: "",
         rule: "",
-        sample: |_| vec![0.0; 6],
+        sample: |_, _| vec![0.0; 6],
         edges: Vec::new,
         stress: Vec::new,
-        check: |a: &mut Args<'_>, g| {
+        check: |a: &mut Args<'_>, g, _| {
             let (n, l) = (a.vec3(), a.f32());
             let twin = f64::from(n.dot(glam::Vec3::splat(l)));
             Measure::compare(g, &[twin], &[1.0], &[twin])
         },
     };
-    let report = judge(&case, &[0.0; 6], &[0.0], 0);
+    let report = judge(&case, NumericRange::Ordinary, &[0.0; 6], &[0.0], 0);
     assert_eq!(report.failures, 1);
     let failure = report.first_failure.unwrap();
     assert!(failure.contains("misread"), "{failure}");

@@ -6,6 +6,7 @@ mod common;
 
 use candela::accuracy::BVec3;
 use candela::gpu::{ArgType, Call};
+use candela::variant::NumericRange;
 use glam::{DMat3, DVec3, Mat3, Vec3};
 use rand::{Rng, SeedableRng};
 
@@ -66,7 +67,7 @@ fn transformed_normals_stay_perpendicular_and_outward_under_scales_rotations_and
     }
     // The shader computes both: normal_matrix(M), then transform_normal.
     let pairs: Vec<(Mat3, Vec3)> = cases.iter().map(|(m, n, _)| (*m, *n)).collect();
-    let (_, normals) = gpu_normals(&pairs);
+    let (_, normals) = gpu_normals(&pairs, NumericRange::Ordinary);
     let mut worst = 0.0f64;
     let mut sign_unknown = 0;
     for (i, (m, n, t)) in cases.iter().enumerate() {
@@ -164,9 +165,19 @@ fn mirrors_keep_outward_normals_outward() {
 #[test]
 fn uniform_scales_across_the_f32_range_keep_normals_outward_even_when_mirrored() {
     // The determinant of s R is s^3: 1e-54 to 1e54, far outside f32. The power-of-two scaling
-    // in normal_matrix keeps it in range, so the sign (and the mirror) is always resolved.
+    // of the full-range path keeps it in range, so the sign (and the mirror) is always resolved.
+    uniform_scales_keep_normals_outward(NumericRange::Full, &[-19, -18, -12, -6, 0, 6, 12, 18, 19]);
+}
+
+#[test]
+fn uniform_scales_of_the_ordinary_domain_keep_normals_outward_even_when_mirrored() {
+    // The ordinary path's scales, 2^-20 to 2^20: the determinant s^3 stays a normal f32.
+    uniform_scales_keep_normals_outward(NumericRange::Ordinary, &[-6, -3, 0, 3, 6]);
+}
+
+fn uniform_scales_keep_normals_outward(range: NumericRange, exponents: &[i32]) {
     let mut cases = Vec::new();
-    for exponent in [-19, -18, -12, -6, 0, 6, 12, 18, 19] {
+    for &exponent in exponents {
         let s = 10f64.powi(exponent);
         for mirror in [
             DVec3::ONE,
@@ -187,7 +198,7 @@ fn uniform_scales_across_the_f32_range_keep_normals_outward_even_when_mirrored()
             }
         }
     }
-    let (matrices, normals) = gpu_normals(&cases);
+    let (matrices, normals) = gpu_normals(&cases, range);
     assert!(
         matrices.iter().all(|x| x.is_finite()),
         "a non-finite normal matrix"
@@ -206,14 +217,15 @@ fn uniform_scales_across_the_f32_range_keep_normals_outward_even_when_mirrored()
 
 /// The shader's two steps on the GPU: `normal_matrix(M)`, then `transform_normal(N, n)`, for each
 /// (M, n); returns the matrices and the normals.
-fn gpu_normals(cases: &[(Mat3, Vec3)]) -> (Vec<f32>, Vec<f32>) {
+fn gpu_normals(cases: &[(Mat3, Vec3)], range: NumericRange) -> (Vec<f32>, Vec<f32>) {
     let inputs: Vec<f32> = cases.iter().flat_map(|(m, _)| m.to_cols_array()).collect();
     let matrices = common::run(
         &Call::new(
             "candela::normal::normal_matrix",
             [ArgType::Mat3x3],
             ArgType::Mat3x3,
-        ),
+        )
+        .with_defs(range.defs()),
         &inputs,
     );
     let mut second = Vec::new();
@@ -226,7 +238,8 @@ fn gpu_normals(cases: &[(Mat3, Vec3)]) -> (Vec<f32>, Vec<f32>) {
             "candela::normal::transform_normal",
             [ArgType::Mat3x3, ArgType::Vec3],
             ArgType::Vec3,
-        ),
+        )
+        .with_defs(range.defs()),
         &second,
     );
     (matrices, normals)

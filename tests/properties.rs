@@ -71,7 +71,7 @@ proptest! {
 
     #[test]
     fn normals_are_unit(p in (-50.0..50.0f64, -50.0..50.0f64), t in 0.0..1e4f64, du in unit(), dv in unit(), slope in (-1e6..1e6f64, -1e6..1e6f64)) {
-        let phase = DVec2::new((2.0 * t).cos(), (2.0 * t).sin());
+        let phase = candela::phase_angle(t);
         let n = reference::ripple_normal(DVec2::new(p.0, p.1), phase);
         prop_assert!((n.length() - 1.0).abs() < 1e-12 && n.z > 0.0, "{n}");
         let h = reference::height_field_normal(slope.0, slope.1);

@@ -13,7 +13,7 @@ const LAYOUT_SHADER: &str = "#import candela::scene::{Camera, Model, Wave}
 @group(0) @binding(1) var<uniform> model: Model;
 @group(0) @binding(2) var<uniform> wave: Wave;
 @vertex fn vs() -> @builtin(position) vec4<f32> {
-    return camera.view_proj * camera.view * model.model * vec4<f32>(model.normal_matrix[0] + camera.position, wave.phase.x);
+    return camera.view_proj * camera.view * model.model * vec4<f32>(model.normal_matrix[0] + camera.position, wave.phase);
 }";
 
 #[test]
@@ -85,5 +85,5 @@ fn the_cpu_normal_matrix_is_the_inverse_transpose_in_direction_and_finite_when_s
 
 #[test]
 fn wave_holds_the_phase() {
-    assert_eq!(Wave::at(0.25).phase, candela::phase(0.25).to_array());
+    assert_eq!(Wave::at(0.25).phase, candela::phase(0.25));
 }

@@ -152,19 +152,24 @@ fn light_colors_follow_the_lectures_sines() {
 }
 
 #[test]
-fn phase_is_cos_and_sin_of_twice_the_time_in_f64() {
-    for t in [0.0, 1.0, 1e3, 1e5, 1e7] {
-        let p = candela::phase(t);
-        assert_eq!(p.x, (2.0 * t).cos() as f32);
-        assert_eq!(p.y, (2.0 * t).sin() as f32);
+fn phase_is_twice_the_time_reduced_in_f64() {
+    use std::f64::consts::PI;
+    for t in [0.0, 1.0, 1.5, 1e3, 1e5, 1e7, 1e12, -3.0] {
+        let a = candela::phase_angle(t);
+        assert!((-PI..=PI).contains(&a), "{t}: {a}");
+        // The same angle as 2t: sin and cos agree to f64 rounding of 2t.
+        let tolerance = 4.0 * f64::EPSILON * (2.0 * t).abs().max(1.0);
+        assert!(((2.0 * t).sin() - a.sin()).abs() <= tolerance, "{t}");
+        assert!(((2.0 * t).cos() - a.cos()).abs() <= tolerance, "{t}");
+        assert_eq!(candela::phase(t), a as f32);
     }
+    assert!((candela::phase_angle(PI / 2.0 + 1e-9) - (-PI + 2e-9)).abs() < 1e-12);
     // Near t = 1e5 s an f32 time is off by up to 4 ms (ulp/2), so 2t by 8e-3 rad; the f64 phase
     // is good to f32 rounding.
     let t = 100_000.123f64;
     let naive_phase_error = (2.0 * f64::from(t as f32) - 2.0 * t).abs();
     assert!(naive_phase_error > 1e-3, "{naive_phase_error}");
-    let p = candela::phase(t);
-    let angle = f64::from(p.y).atan2(f64::from(p.x));
     let exact = candela::reference::wrap_angle(2.0 * t);
+    let angle = f64::from(candela::phase(t));
     assert!((angle - exact).abs() < 1e-6, "{angle} vs {exact}");
 }

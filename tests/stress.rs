@@ -10,16 +10,21 @@ fn one_million_samples_and_the_stress_cases_of_every_function() {
     let gpu = common::gpu();
     let mut failed = Vec::new();
     for (i, case) in candela::verify::cases().iter().enumerate() {
-        let report = candela::verify::run_case(gpu, case, 1_000_000, 1000 + i as u64)
+        let reports = candela::verify::run_case(gpu, case, 1_000_000, 1000 + i as u64)
             .expect("the kernel runs");
-        eprintln!("{}", report.table_row());
-        assert!(
-            report.edge_cases > 10,
-            "{}: too few stress cases",
-            report.function
-        );
-        if !report.passed() {
-            failed.push(format!("{}: {:?}", report.function, report.first_failure));
+        for report in reports {
+            eprintln!("{}", report.table_row());
+            assert!(
+                report.edge_cases > 10,
+                "{}: too few stress cases",
+                report.function
+            );
+            if !report.passed() {
+                failed.push(format!(
+                    "{} ({:?}): {:?}",
+                    report.function, report.range, report.first_failure
+                ));
+            }
         }
     }
     assert!(failed.is_empty(), "{failed:#?}");

@@ -5,6 +5,7 @@
 mod common;
 
 use candela::gpu::{ArgType, Call};
+use candela::variant::NumericRange;
 use glam::{DVec2, DVec3, Vec2};
 use rand::{Rng, SeedableRng};
 
@@ -16,6 +17,16 @@ fn wrap_angle_matches_twin() {
 #[test]
 fn ripple_matches_twin() {
     common::sweep("candela::surface::ripple");
+}
+
+#[test]
+fn polar_matches_twin() {
+    common::sweep("candela::surface::polar");
+}
+
+#[test]
+fn ripple_normal_unnormalized_matches_twin() {
+    common::sweep("candela::surface::ripple_normal_unnormalized");
 }
 
 #[test]
@@ -39,13 +50,13 @@ fn twin_ripple_is_the_lectures_surface() {
     for _ in 0..10_000 {
         let p = DVec2::new(rng.random_range(-5.0..5.0), rng.random_range(-5.0..5.0));
         let t: f64 = rng.random_range(0.0..100.0);
-        let phase = DVec2::new((2.0 * t).cos(), (2.0 * t).sin());
+        let phase = candela::phase_angle(t);
         let z = (2.0 * p.length() + 2.0 * t).cos();
         assert!(
             (candela::reference::ripple(p, phase) - p.extend(z))
                 .abs()
                 .max_element()
-                < 1e-12
+                < 1e-9
         );
     }
 }
@@ -70,22 +81,22 @@ fn ripple_normal_is_unit_and_perpendicular_to_both_tangents() {
         let p = Vec2::new(rng.random_range(-5.0..5.0), rng.random_range(-5.0..5.0));
         let t = rng.random_range(0.0..1e3);
         let phase = candela::phase(t);
-        inputs.extend_from_slice(&[p.x, p.y, phase.x, phase.y]);
+        inputs.extend_from_slice(&[p.x, p.y, phase]);
         points.push((p, phase));
     }
     let call = Call::new(
         "candela::surface::ripple_normal",
-        [ArgType::Vec2, ArgType::Vec2],
+        [ArgType::Vec2, ArgType::F32],
         ArgType::Vec3,
     );
     let out = common::run(&call, &inputs);
     for (i, (p, phase)) in points.iter().enumerate() {
         let n = glam::Vec3::from_slice(&out[3 * i..3 * i + 3]).as_dvec3();
-        // The phase the GPU saw, as an angle, so the tangents are those of the same surface.
-        let t = f64::from(phase.y).atan2(f64::from(phase.x)) / 2.0;
+        // The phase the GPU saw, so the tangents are those of the same surface.
+        let t = f64::from(*phase) / 2.0;
         let (tx, ty) = tangents(p.as_dvec2(), t);
         // The bound: accuracy::ripple_normal's componentwise bound moves n by at most its norm.
-        let bound = candela::accuracy::ripple_normal(*p, *phase)
+        let bound = candela::accuracy::ripple_normal(*p, *phase, NumericRange::Ordinary)
             .error()
             .length()
             + 1e-9;
@@ -111,12 +122,12 @@ fn ripple_normal_is_finite_at_and_near_the_origin() {
     ];
     let mut inputs = Vec::new();
     for &x in &points {
-        inputs.extend_from_slice(&[x, 0.0, phase.x, phase.y]);
-        inputs.extend_from_slice(&[-x, x, phase.x, phase.y]);
+        inputs.extend_from_slice(&[x, 0.0, phase]);
+        inputs.extend_from_slice(&[-x, x, phase]);
     }
     let call = Call::new(
         "candela::surface::ripple_normal",
-        [ArgType::Vec2, ArgType::Vec2],
+        [ArgType::Vec2, ArgType::F32],
         ArgType::Vec3,
     );
     let out = common::run(&call, &inputs);

@@ -9,7 +9,9 @@ use candela::cost::{self, Cost};
 use candela::gpu::{ArgType, Call};
 use candela::pipelines::PipelineShaders;
 use candela::render::Renderer;
-use candela::variant::{NormalTransform, Pipeline, SceneData, Shading, SpecularModel, Variant};
+use candela::variant::{
+    NormalTransform, NumericRange, Pipeline, SceneData, Shading, SpecularModel, Variant,
+};
 use candela::{Light, Material, defs, reference};
 use glam::{DMat3, DVec3, Mat3, Mat4, Vec3};
 use rand::{Rng, SeedableRng};
@@ -33,10 +35,11 @@ fn all_variants() -> Vec<(Pipeline, Variant)> {
 fn the_enumeration_is_complete_and_canonical() {
     let all = all_variants();
     // Lit and view space: 10 lighting combinations with direct light x 2 shading rates x 4 normal
-    // transforms, plus ambient-only and unlit; the surface twice that (animated or not); one lamp.
-    assert_eq!(Variant::all(Pipeline::Lit).len(), 10 * 2 * 4 + 2);
-    assert_eq!(Variant::all(Pipeline::LitViewSpace).len(), 82);
-    assert_eq!(Variant::all(Pipeline::Surface).len(), 164);
+    // transforms x 2 numeric paths, plus ambient-only and unlit (which normalize nothing, so
+    // have one path); the surface twice that (animated or not); one lamp.
+    assert_eq!(Variant::all(Pipeline::Lit).len(), 10 * 2 * 4 * 2 + 2);
+    assert_eq!(Variant::all(Pipeline::LitViewSpace).len(), 162);
+    assert_eq!(Variant::all(Pipeline::Surface).len(), 324);
     assert_eq!(Variant::all(Pipeline::Lamp).len(), 1);
     let mut names: Vec<String> = all.iter().map(|(p, v)| v.name(*p)).collect();
     names.sort();
@@ -182,7 +185,11 @@ fn dropped_terms_leave_no_trace_in_the_ir() {
                 v.animated,
                 "{name}: phase uniform"
             );
-            assert_eq!(vs.reaches("ripple_normal"), v.has_direct_light(), "{name}");
+            assert_eq!(
+                vs.reaches("ripple_normal_unnormalized"),
+                v.has_direct_light(),
+                "{name}"
+            );
         }
     }
 }
@@ -269,6 +276,7 @@ fn the_variant_follows_the_scene_data() {
         lights: Box::leak(Box::new(white)),
         models,
         animated,
+        ..SceneData::default()
     };
     let shiny: &'static [Material] = Box::leak(Box::new(shiny));
     let matte: &'static [Material] = Box::leak(Box::new(matte));
@@ -309,6 +317,7 @@ fn the_variant_follows_the_scene_data() {
         lights: Box::leak(Box::new([light([0.0; 3])])),
         models: &[],
         animated: false,
+        ..SceneData::default()
     };
     let v = Variant::for_scene(Variant::COMPLETE, &dark);
     assert_eq!((v.ambient, v.diffuse, v.specular), (true, true, None));
@@ -323,6 +332,71 @@ fn the_variant_follows_the_scene_data() {
     assert!(!v.ambient);
 }
 
+#[test]
+fn the_numeric_path_follows_the_scene() {
+    let shiny: &'static [Material] = Box::leak(Box::new([material([0.5; 3])]));
+    let near: &'static [Light] = Box::leak(Box::new([light([1.0; 3])]));
+    let far: &'static [Light] = Box::leak(Box::new([Light::new(
+        Vec3::new(0.0, 2e18, 0.0),
+        Vec3::ONE,
+        Vec3::ONE,
+        Vec3::ONE,
+    )]));
+    let scene = |lights, models: &'static [Mat4], cameras: &'static [Vec3], extent| SceneData {
+        materials: shiny,
+        lights,
+        models,
+        animated: false,
+        cameras,
+        extent,
+    };
+    let range = |data: &SceneData<'_>| Variant::for_scene(Variant::COMPLETE, data).range;
+    let unit: &'static [Mat4] = Box::leak(Box::new([Mat4::IDENTITY]));
+    let camera: &'static [Vec3] = Box::leak(Box::new([Vec3::new(0.0, 1.0, 5.0)]));
+    assert_eq!(
+        range(&scene(near, unit, camera, 10.0)),
+        NumericRange::Ordinary
+    );
+    // A light, a camera or geometry at 2^60 or beyond, or a scale outside 2^-20..2^20.
+    assert_eq!(range(&scene(far, unit, camera, 10.0)), NumericRange::Full);
+    let distant: &'static [Vec3] = Box::leak(Box::new([Vec3::new(-3e18, 0.0, 0.0)]));
+    assert_eq!(range(&scene(near, unit, distant, 10.0)), NumericRange::Full);
+    assert_eq!(
+        range(&scene(near, unit, camera, 1.2e18)),
+        NumericRange::Full
+    );
+    for (scale, expected) in [
+        (1e-5, NumericRange::Ordinary),
+        (1e5, NumericRange::Ordinary),
+        (1e-7, NumericRange::Full),
+        (1e7, NumericRange::Full),
+    ] {
+        let m: &'static [Mat4] = Box::leak(Box::new([
+            Mat4::from_rotation_z(0.3) * Mat4::from_scale(Vec3::new(1.0, scale, 1.0))
+        ]));
+        assert_eq!(range(&scene(near, m, camera, 10.0)), expected, "{scale}");
+    }
+    // Asked for, it stays.
+    let base = Variant {
+        range: NumericRange::Full,
+        ..Variant::COMPLETE
+    };
+    assert_eq!(
+        Variant::for_scene(base, &scene(near, unit, camera, 10.0)).range,
+        NumericRange::Full
+    );
+    // The full path's def, and the scaling it brings into the IR.
+    let mut shaders = PipelineShaders::new().unwrap();
+    let full = shaders.get(Pipeline::Lit, base).unwrap();
+    let ordinary = shaders.get(Pipeline::Lit, Variant::COMPLETE).unwrap();
+    assert!(
+        base.defs(Pipeline::Lit)
+            .iter()
+            .any(|(d, _)| d == defs::FULL_RANGE)
+    );
+    assert!(full.wgsl.contains("bitcast") && !ordinary.wgsl.contains("bitcast"));
+}
+
 fn shade_inputs(count: usize, seed: u64) -> Vec<f32> {
     let cases = candela::verify::cases();
     let case = cases
@@ -330,7 +404,9 @@ fn shade_inputs(count: usize, seed: u64) -> Vec<f32> {
         .find(|c| c.name() == "candela::phong::shade")
         .unwrap();
     let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
-    (0..count).flat_map(|_| (case.sample)(&mut rng)).collect()
+    (0..count)
+        .flat_map(|_| (case.sample)(&mut rng, NumericRange::Ordinary))
+        .collect()
 }
 
 /// `shade`'s arguments of one element, read by its call's types.
@@ -357,6 +433,7 @@ fn each_term_combination_matches_the_twin_and_the_uber_shader() {
         .into_iter()
         .filter(|v| v.shading == Shading::PerFragment || !v.has_direct_light())
         .filter(|v| v.normals == NormalTransform::Cofactor || !v.has_direct_light())
+        .filter(|v| v.range == NumericRange::Ordinary)
         .collect();
     assert_eq!(terms.len(), 12);
     for v in terms {
@@ -394,7 +471,8 @@ fn each_term_combination_matches_the_twin_and_the_uber_shader() {
                 p.as_dvec3(),
                 e.as_dvec3(),
             );
-            let bound = candela::accuracy::shade_uber(&m, &l, n, p, e, f).error();
+            let bound =
+                candela::accuracy::shade_uber(&m, &l, n, p, e, f, NumericRange::Ordinary).error();
             for c in 0..3 {
                 let s = f64::from(specialised[3 * i + c]);
                 let u = f64::from(uber[3 * i + c]);
@@ -520,7 +598,9 @@ fn view_space_lighting_gives_the_world_space_colours() {
         .find(|c| c.name() == "candela::scene::lit")
         .unwrap();
     let mut rng = rand::rngs::StdRng::seed_from_u64(29);
-    let inputs: Vec<f32> = (0..20_000).flat_map(|_| (case.sample)(&mut rng)).collect();
+    let inputs: Vec<f32> = (0..20_000)
+        .flat_map(|_| (case.sample)(&mut rng, NumericRange::Ordinary))
+        .collect();
     let defs = vec![(
         defs::VIEW_SPACE.to_string(),
         candela::ShaderDefValue::Bool(true),
@@ -532,7 +612,14 @@ fn view_space_lighting_gives_the_world_space_colours() {
         let (m, l, camera) = (args.material(), args.light(), args.camera());
         let (world_pos, world_normal) = (args.vec3(), args.vec3());
         args.finish().unwrap();
-        let bound = candela::accuracy::lit_view_space(&m, &l, &camera, world_pos, world_normal);
+        let bound = candela::accuracy::lit_view_space(
+            &m,
+            &l,
+            &camera,
+            world_pos,
+            world_normal,
+            NumericRange::Ordinary,
+        );
         let world = reference::shade(
             m.into(),
             l.into(),
@@ -578,7 +665,9 @@ fn angle_bound(normals: NormalTransform, m: Mat3, cpu_normal: Mat3, n: Vec3) -> 
         NormalTransform::None => return 1e-12,
         NormalTransform::Rigid => product(m, 0.0),
         NormalTransform::CpuMatrix => product(cpu_normal, U),
-        NormalTransform::Cofactor => candela::accuracy::world_normal(normals, m, cpu_normal, n),
+        NormalTransform::Cofactor => {
+            candela::accuracy::world_normal(normals, m, cpu_normal, n, NumericRange::Ordinary)
+        }
     };
     let turn = v.error_norm() / v.value().length();
     turn + if normals == NormalTransform::Rigid {

@@ -70,9 +70,9 @@ fn representative() -> Vec<(Pipeline, Variant)> {
 fn representative_variants() {
     let set = representative();
     let names: Vec<String> = set.iter().map(|(p, v)| v.name(*p)).collect();
-    // The set as the README describes it: 5 complete models, 8 defs that only `lit` needs to
+    // The set as the README describes it: 5 complete models, 9 defs that only `lit` needs to
     // show (view space, surface and static surface are pipelines' complete models), `lit.unlit`.
-    assert_eq!(set.len(), 14, "{names:#?}");
+    assert_eq!(set.len(), 15, "{names:#?}");
     for expected in [
         "lamp",
         "lit.ambient+diffuse+phong.per_fragment.cofactor",
@@ -83,6 +83,7 @@ fn representative_variants() {
         "lit.ambient+diffuse+blinn.per_fragment.cofactor",
         "lit.ambient+diffuse+phong.per_vertex.cofactor",
         "lit.ambient+diffuse+phong.per_fragment.cpu_matrix",
+        "lit.ambient+diffuse+phong.per_fragment.cofactor.full_range",
         "lit.unlit",
     ] {
         assert!(

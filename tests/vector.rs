@@ -5,6 +5,7 @@
 mod common;
 
 use candela::gpu::{ArgType, Call};
+use candela::variant::NumericRange;
 
 #[test]
 fn frexp_scale_matches_twin() {
@@ -24,12 +25,13 @@ fn normalize_or_zero_matches_twin() {
 }
 
 #[test]
-fn normalize_works_where_naive_normalize_overflows_or_underflows() {
+fn full_range_normalize_works_where_naive_normalize_overflows_or_underflows() {
     let call = Call::new(
         "candela::vector::normalize_or_zero",
         [ArgType::Vec3],
         ArgType::Vec3,
-    );
+    )
+    .with_defs(NumericRange::Full.defs());
     let inputs = [
         3e38f32, 2e38, 0.0, 1e-25, 1e-25, 0.0, 0.0, 0.0, 0.0, 1e-40, 0.0, 0.0,
     ];
@@ -51,4 +53,8 @@ fn normalize_works_where_naive_normalize_overflows_or_underflows() {
     );
     // Zero and subnormal vectors count as zero.
     assert_eq!(&out[6..12], &[0.0; 6]);
+    // The ordinary path: finite for all four, 0 for 0.
+    let ordinary = common::run(&call.clone().with_defs(Vec::new()), &inputs);
+    assert!(ordinary.iter().all(|x| x.is_finite()), "{ordinary:?}");
+    assert_eq!(&ordinary[6..9], &[0.0; 3]);
 }

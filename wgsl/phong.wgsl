@@ -23,8 +23,11 @@
 //   - no specular where diff == 0: a light behind the surface puts no highlight on it;
 //   - a zero normal, or the light or camera exactly at the fragment, gives a zero direction,
 //     so the terms that need it vanish and the ambient term remains (never NaN);
-//   - directions are normalized with candela::vector, and positions halved before they are
-//     subtracted (exact), so no difference overflows: good over the whole f32 range.
+//   - positions are halved before they are subtracted (exact), so no difference overflows, and
+//     directions are normalized with candela::vector: finite for every finite input. On the
+//     ordinary path (the default) within its bound for coordinates below 2^62 and points at
+//     least 2^-49 apart (and a normal of length 2^-50 or more); under CANDELA_FULL_RANGE over
+//     the whole f32 range.
 // A scene that does not use a term leaves it out (see candela::variant):
 //   CANDELA_NO_AMBIENT, CANDELA_NO_DIFFUSE, CANDELA_NO_SPECULAR drop a term;
 //   CANDELA_BLINN_PHONG takes Blinn-Phong's specular term instead of Phong's.

@@ -27,10 +27,11 @@ struct Model {
     normal_matrix: mat3x3<f32>,
 }
 
-// The animated surface's time, as the phase (cos 2t, sin 2t) computed in f64 (candela::phase).
-// Uniform layout: phase @0; 8 bytes.
+// The animated surface's time, as the phase angle 2t reduced to [-pi, pi] in f64
+// (candela::phase).
+// Uniform layout: phase @0; 4 bytes.
 struct Wave {
-    phase: vec2<f32>,
+    phase: f32,
 }
 
 // The lit colour of a world-space point with a world-space normal: shade in world space, as the

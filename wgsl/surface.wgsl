@@ -1,6 +1,6 @@
 #define_import_path candela::surface
 
-#import candela::vector::{frexp_scale, normalize_or, normalize_or_zero}
+#import candela::vector::{MIN_NORMAL, frexp_scale, normalize_or, normalize_or_zero}
 
 // f32 constants of the angle reduction. 2 pi = TWO_PI_HI + TWO_PI_LO, where TWO_PI_HI has 8
 // significant bits so that k * TWO_PI_HI is exact for |k| < 2^16 (Cody and Waite).
@@ -12,6 +12,9 @@ const PI_BELOW: f32 = 3.1415925;
 // Beyond |p| = 2^24 an f32 cannot resolve the ripple's phase at all; clamping the coordinates used
 // for the radius at 2^40 keeps every intermediate finite without changing any result below that.
 const RADIUS_CLAMP: f32 = 1099511627776.0;
+// The ordinary path's clamp of parametric_normal's tangents, 2^62: each product of the cross
+// product stays below 2^124, its differences finite.
+const TANGENT_CLAMP: f32 = 4.611686e18;
 
 // wrap_angle(x) = x - 2 pi k, k = round(x / (2 pi)), clamped to [-PI_BELOW, PI_BELOW]:
 // the same angle, moved into the only range on which WGSL bounds the error of sin and cos
@@ -22,35 +25,56 @@ fn wrap_angle(x: f32) -> f32 {
     return clamp(y, -PI_BELOW, PI_BELOW);
 }
 
+// The polar form of the grid point p: its unit direction and its radius,
+//   polar(p) = (p / r, r),   r = |q| = sqrt(x^2 + y^2),   q = clamp(p, -2^40, 2^40)
+// from one inverseSqrt: with d = q.q and s = inverseSqrt(max(d, 2^-126)), p / r = q s and r = d s.
+// No sqrt (WGSL's sqrt is 1 / inverseSqrt, undefined at 0): (0, 0, 0) exactly at p = 0. The
+// clamp keeps d below 2^82, so nothing overflows; beyond 2^24 an f32 cannot resolve the ripple's
+// phase anyway. Where d is not a normal f32 (|q| < 2^-63) r is still within 2^-63 of |q|, and
+// the direction is shorter than 1.
+// CANDELA_FULL_RANGE: the direction by normalize_or_zero (unit down to |q| = 2^-126), r = q.dir.
+fn polar(p: vec2<f32>) -> vec3<f32> {
+    let q = clamp(p, vec2<f32>(-RADIUS_CLAMP), vec2<f32>(RADIUS_CLAMP));
+#ifdef CANDELA_FULL_RANGE
+    let dir = normalize_or_zero(vec3<f32>(q, 0.0)).xy;
+    return vec3<f32>(dir, dot(q, dir));
+#else
+    let d = dot(q, q);
+    let s = inverseSqrt(max(d, MIN_NORMAL));
+    return vec3<f32>(q * s, d * s);
+#endif // CANDELA_FULL_RANGE
+}
+
 // The lecture's animated wave, a parametric surface over the grid point p = (x, y):
 //   f(x, y) = (x, y, cos(2 r + 2 t)),   r = sqrt(x^2 + y^2)
 //   p:     the grid point (x, y)
-//   phase: (cos 2t, sin 2t), computed on the CPU in f64 (candela::phase): an f32 time inside the
-//          shader loses the phase by itself (8e-3 at t = 1e5 s)
-// With angle addition, cos(2r + 2t) = cos(2r) cos(2t) - sin(2r) sin(2t).
-// r = q . (q / |q|): no sqrt (WGSL's sqrt is 1 / inverseSqrt, undefined at 0), exactly 0 at p = 0.
-fn ripple(p: vec2<f32>, phase: vec2<f32>) -> vec3<f32> {
-    let q = clamp(p, vec2<f32>(-RADIUS_CLAMP), vec2<f32>(RADIUS_CLAMP));
-    let r = dot(q, normalize_or_zero(vec3<f32>(q, 0.0)).xy);
-    let a = wrap_angle(2.0 * r);
-    return vec3<f32>(p, cos(a) * phase.x - sin(a) * phase.y);
+//   phase: the angle 2t reduced to [-pi, pi] on the CPU in f64 (candela::phase): an f32 time
+//          inside the shader loses the phase by itself (8e-3 at t = 1e5 s)
+// cos(2r + 2t) = cos(wrap_angle(2r + phase)): 2r is exact, the sum rounds once.
+fn ripple(p: vec2<f32>, phase: f32) -> vec3<f32> {
+    return vec3<f32>(p, cos(wrap_angle(2.0 * polar(p).z + phase)));
 }
 
-// The unit normal of ripple(p, phase), oriented +z: normalize(-dz/dx, -dz/dy, 1) of its gradient
+// The ripple's normal before normalization, oriented +z: (-dz/dx, -dz/dy, 1) of its gradient
 //   dz/dx = -2 x sin(2r + 2t) / r,   dz/dy = -2 y sin(2r + 2t) / r
 // p / r is the unit direction of p, so the gradient is a slope along it, with no quotient by r:
-//   grad z = -2 s dir,   s = sin(2r + 2t) = sin(2r) cos(2t) + cos(2r) sin(2t),   dir = p / |p|
-//   n = m / |m|,   m = (2 s dir, 1)
-// |s| <= 1 for a unit phase, so 1 <= |m|^2 <= 5 (and a little, for sin's own error): a plain
-// inverseSqrt, with neither overflow nor underflow to guard against.
-// r = 0 is a cone tip unless sin(2t) = 0: the gradient has no limit there, and the normal at the
-// origin (max(|x|, |y|) < 2^-126, where dir = 0) is the symmetric choice (0, 0, 1).
-fn ripple_normal(p: vec2<f32>, phase: vec2<f32>) -> vec3<f32> {
-    let q = clamp(p, vec2<f32>(-RADIUS_CLAMP), vec2<f32>(RADIUS_CLAMP));
-    let dir = normalize_or_zero(vec3<f32>(q, 0.0)).xy;
-    let a = wrap_angle(2.0 * dot(q, dir));
-    let slope = sin(a) * phase.x + cos(a) * phase.y;
-    let m = vec3<f32>(2.0 * slope * dir, 1.0);
+//   grad z = -2 s dir,   s = sin(2r + 2t),   dir = p / |p|
+//   m = (2 s dir, 1)
+// |s| <= 1, so 1 <= |m|^2 <= 5 (and a little, for sin's own error). For callers that normalize
+// anyway (candela::phong::shade does): passing m saves a normalize.
+// r = 0 is a cone tip unless sin(2t) = 0: the gradient has no limit there, and at the origin
+// (dir = 0) m is the symmetric choice (0, 0, 1).
+fn ripple_normal_unnormalized(p: vec2<f32>, phase: f32) -> vec3<f32> {
+    let polar = polar(p);
+    let slope = sin(wrap_angle(2.0 * polar.z + phase));
+    return vec3<f32>(2.0 * slope * polar.xy, 1.0);
+}
+
+// The unit normal of ripple(p, phase), oriented +z:
+//   n = m / |m|,   m = ripple_normal_unnormalized(p, phase)
+// 1 <= |m|^2 <= 5: a plain inverseSqrt, with neither overflow nor underflow to guard against.
+fn ripple_normal(p: vec2<f32>, phase: f32) -> vec3<f32> {
+    let m = ripple_normal_unnormalized(p, phase);
     return m * inverseSqrt(dot(m, m));
 }
 
@@ -64,9 +88,18 @@ fn height_field_normal(dz_dx: f32, dz_dy: f32) -> vec3<f32> {
 // The unit normal of a parametric surface f(u, v) from its two tangents:
 //   n(u) = (df/du x df/dv) / |df/du x df/dv|
 //   du: df/du,  dv: df/dv (any lengths; the orientation follows their order)
-// Each tangent is first scaled by a power of two (exact, same direction) so the cross product
-// neither overflows nor underflows. (0, 0, 0) where the tangents are parallel or zero: f is not an
-// immersion there and has no normal.
+// (0, 0, 0) where the tangents are parallel or zero: f is not an immersion there and has no
+// normal.
+// Ordinary path: the cross product as it is, within its bound where |du x dv| is in
+// normalize_or_zero's domain (tangents from about 2^-25 to 2^30 long). CANDELA_FULL_RANGE: each
+// tangent is first scaled by a power of two (exact, same direction), so the cross product neither
+// overflows nor underflows for any tangents.
 fn parametric_normal(du: vec3<f32>, dv: vec3<f32>) -> vec3<f32> {
+#ifdef CANDELA_FULL_RANGE
     return normalize_or_zero(cross(frexp_scale(du), frexp_scale(dv)));
+#else
+    let a = clamp(du, vec3<f32>(-TANGENT_CLAMP), vec3<f32>(TANGENT_CLAMP));
+    let b = clamp(dv, vec3<f32>(-TANGENT_CLAMP), vec3<f32>(TANGENT_CLAMP));
+    return normalize_or_zero(cross(a, b));
+#endif // CANDELA_FULL_RANGE
 }

@@ -1,20 +1,34 @@
 #define_import_path candela::vector
 
-// Vector helpers that stay finite for every finite input.
+// Vector helpers that stay finite for every finite input, on two numeric paths.
 //
-// WGSL's `normalize(v)` is `v / length(v)`: it is NaN for v = 0, and `dot(v, v)` overflows for
-// |v| > ~1.8e19 and underflows (to a subnormal or to zero) for |v| < ~1e-19. Scaling by a power of
-// two first is exact, so the helpers below lose nothing to it and work over the whole f32 range.
+// WGSL's `normalize(v)` is `v / length(v)`: it is NaN for v = 0, `dot(v, v)` overflows for
+// |v| > ~1.8e19 and underflows (to a subnormal or to zero) for |v| < ~1e-19, and an overflow is
+// an indeterminate value in WGSL, not a dependable infinity.
+//
+// The ordinary path (the default) is for the vectors of every scene anyone draws: components
+// below 2^63 in magnitude and lengths of 2^-50 or more (or exactly 0). There `dot(v, v)` neither
+// overflows nor underflows, and a plain `v * inverseSqrt(dot(v, v))` is within its bound. The
+// components are clamped to 2^63 first, exact on that domain, so that beyond it the result is
+// still finite (a unit vector in a nearby direction, or shorter than 1 below 2^-63).
+//
+// The full-range path (CANDELA_FULL_RANGE) scales by a power of two first, which is exact, so it
+// loses nothing over the whole f32 range (1e-38 to 3e38), for a few more operations.
 
-// The smallest normal f32, 2^-126. Vectors whose largest component is below it count as zero:
-// GPUs may flush subnormals, so their direction is not reliably available.
+// The smallest normal f32, 2^-126. Full range: vectors whose largest component is below it count
+// as zero (GPUs may flush subnormals, so their direction is not reliably available). Ordinary:
+// the floor of dot(v, v), so that inverseSqrt never sees 0.
 const MIN_NORMAL: f32 = 1.17549435e-38;
+
+// The ordinary path's clamp, 2^63: 3 (2^63)^2 = 1.5 2^127 is below the largest f32.
+const ORDINARY_CLAMP: f32 = 9.223372e18;
 
 // frexp_scale(v) = v * 2^k, the power of two k that brings max_i |v_i| into [0.5, 1).
 //   k = -exponent(max_i |v_i|), clamped to [-126, 126] so that 2^k is itself a normal f32;
 //   for max_i |v_i| >= 2^126 the largest component ends in [0.5, 4) instead.
 // Exact: only components below 2^-126 relative to the largest can be lost (flushed).
-// Returns v itself (a zero or subnormal vector) where max_i |v_i| < 2^-126.
+// Returns v itself (a zero or subnormal vector) where max_i |v_i| < 2^-126. The same on both
+// paths.
 fn frexp_scale(v: vec3<f32>) -> vec3<f32> {
     let m = max(max(abs(v.x), abs(v.y)), abs(v.z));
     // 2^k from m's biased exponent e (m >= 0: the sign bit is clear, no mask is needed), applied by
@@ -25,19 +39,37 @@ fn frexp_scale(v: vec3<f32>) -> vec3<f32> {
     return select(v, v * scale, m >= MIN_NORMAL);
 }
 
-// normalize_or(v, fallback) = v / |v|, or `fallback` where max_i |v_i| < 2^-126 (v counts as zero).
+// normalize_or(v, fallback) = v / |v|, or `fallback` where v counts as zero.
+// Ordinary path:
+//   w = clamp(v, -2^63, 2^63) (exact on the domain),   d = w.w,
+//   v / |v| = w * inverseSqrt(max(d, 2^-126)),   fallback where d < 2^-126.
+//   Within its bound for components below 2^63 and |v| >= 2^-50, and for v = 0 (fallback).
+// Full range (CANDELA_FULL_RANGE):
 //   t = frexp_scale(v) (exact), so 0.25 <= t.t < 48 and neither overflows nor underflows;
-//   v / |v| = t * inverseSqrt(t.t).
-// t is frexp_scale's product without its select, which the one below makes dead: for v below
-// 2^-126 it is v * 2^126 and unused. The max(., 0.25) keeps inverseSqrt away from 0 there.
+//   v / |v| = t * inverseSqrt(t.t),   fallback where max_i |v_i| < 2^-126.
+//   t is frexp_scale's product without its select, which the one below makes dead: for v below
+//   2^-126 it is v * 2^126 and unused. The max(., 0.25) keeps inverseSqrt away from 0 there.
 fn normalize_or(v: vec3<f32>, fallback: vec3<f32>) -> vec3<f32> {
+#ifdef CANDELA_FULL_RANGE
     let m = max(max(abs(v.x), abs(v.y)), abs(v.z));
     let t = v * bitcast<f32>(u32(max(253 - i32(bitcast<u32>(m) >> 23u), 1)) << 23u);
     let unit = t * inverseSqrt(max(dot(t, t), 0.25));
     return select(fallback, unit, m >= MIN_NORMAL);
+#else
+    let w = clamp(v, vec3<f32>(-ORDINARY_CLAMP), vec3<f32>(ORDINARY_CLAMP));
+    let d = dot(w, w);
+    return select(fallback, w * inverseSqrt(max(d, MIN_NORMAL)), d >= MIN_NORMAL);
+#endif // CANDELA_FULL_RANGE
 }
 
 // normalize_or_zero(v) = v / |v|, or (0, 0, 0) where v counts as zero (see normalize_or).
+// Ordinary path: w * inverseSqrt(max(w.w, 2^-126)), exactly 0 for v = 0 with no select; for
+// 0 < |v| < 2^-63 (off the domain) a vector shorter than 1 in v's direction.
 fn normalize_or_zero(v: vec3<f32>) -> vec3<f32> {
+#ifdef CANDELA_FULL_RANGE
     return normalize_or(v, vec3<f32>(0.0));
+#else
+    let w = clamp(v, vec3<f32>(-ORDINARY_CLAMP), vec3<f32>(ORDINARY_CLAMP));
+    return w * inverseSqrt(max(dot(w, w), MIN_NORMAL));
+#endif // CANDELA_FULL_RANGE
 }

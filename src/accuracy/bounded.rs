@@ -143,8 +143,12 @@ impl Neg for Bounded {
 impl Mul for Bounded {
     type Output = Bounded;
     fn mul(self, b: Bounded) -> Bounded {
-        let propagated =
-            self.value.abs() * b.error + b.value.abs() * self.error + self.error * b.error;
+        // An exact zero times anything is exactly zero, even where the other factor's bound is
+        // infinite (a clamped input): 0 * inf would otherwise poison the bound with NaN.
+        let times = |x: f64, e: f64| if x == 0.0 || e == 0.0 { 0.0 } else { x * e };
+        let propagated = times(self.value.abs(), b.error)
+            + times(b.value.abs(), self.error)
+            + times(self.error, b.error);
         Bounded::rounded(self.value * b.value, propagated, 0.5)
     }
 }

@@ -42,6 +42,9 @@ pub use normal::{normal_matrix, transform_normal, world_normal};
 pub use phong::{direct_light, shade, shade_blinn_phong};
 pub use scene::{lit, lit_view_space};
 pub use specular::{blinn_phong, phong, specular, specular_power};
-pub use surface::{height_field_normal, parametric_normal, ripple, ripple_normal, wrap_angle};
+pub use surface::{
+    height_field_normal, parametric_normal, polar, ripple, ripple_normal,
+    ripple_normal_unnormalized, wrap_angle,
+};
 pub use uber::shade_uber;
 pub use vector::{frexp_scale, normalize_or, normalize_or_zero};

@@ -3,19 +3,29 @@ use glam::{Mat3, Vec3};
 use super::vector::normalize_zero_bounded;
 use super::{BVec3, Bounded, FLUSH, sum};
 use crate::reference::power_of_two_scale;
-use crate::variant::NormalTransform;
+use crate::variant::{NormalTransform, NumericRange};
 
-/// `normal_matrix(M)`, column by column: three cross products, the determinant
-/// `dot(m2, m0 x m1)`, and its sign. Where the determinant's sign is within its error of either
-/// side, the whole matrix may come out negated, and the bound says so.
-pub fn normal_matrix(model: Mat3) -> [BVec3; 3] {
-    // The power-of-two scaling is exact but for entries it pushes below 2^-126 (flushed).
+/// The ordinary path's clamp of the model matrix's entries in `candela::normal`, 2^40.
+const MODEL_CLAMP: f64 = 1_099_511_627_776.0;
+
+/// `normal_matrix(M)` on the numeric path `range`, column by column: three cross products, the
+/// determinant `dot(m2, m0 x m1)`, and its sign. Where the determinant's sign is within its error
+/// of either side, the whole matrix may come out negated, and the bound says so. The value is
+/// the path's own scale of the result: `sign(det M) cof(M)` on the ordinary path (the twin),
+/// that times `4^k` on the full-range path ([`crate::reference::full_range_scale`]). On the ordinary
+/// path an entry beyond the clamp (2^40) leaves nothing promised but finiteness.
+pub fn normal_matrix(model: Mat3, range: NumericRange) -> [BVec3; 3] {
     let largest = model
         .abs()
         .to_cols_array()
         .iter()
         .fold(0.0f32, |m, x| m.max(*x));
-    let scale = power_of_two_scale(f64::from(largest));
+    // The power-of-two scaling is exact but for entries it pushes below 2^-126 (flushed).
+    let scale = match range {
+        NumericRange::Full => power_of_two_scale(f64::from(largest)),
+        NumericRange::Ordinary => 1.0,
+    };
+    let clamped = range == NumericRange::Ordinary && f64::from(largest) > MODEL_CLAMP;
     let [m0, m1, m2] = [model.x_axis, model.y_axis, model.z_axis].map(|c| {
         BVec3::input(c).map(|x| Bounded {
             value: x.value * scale,
@@ -32,7 +42,13 @@ pub fn normal_matrix(model: Mat3) -> [BVec3; 3] {
     let uncertain = det.lo() < 0.0 && det.hi() >= 0.0;
     columns.map(|c| {
         c.map(|x| {
-            let extra = if uncertain { 2.0 * x.value.abs() } else { 0.0 };
+            let extra = if clamped {
+                f64::INFINITY
+            } else if uncertain {
+                2.0 * x.value.abs()
+            } else {
+                0.0
+            };
             Bounded {
                 value: flip * x.value,
                 error: x.error + extra,
@@ -42,7 +58,7 @@ pub fn normal_matrix(model: Mat3) -> [BVec3; 3] {
 }
 
 /// `transform_normal(N, n) = normalize_or_zero(N n)`: each row a three-term dot product.
-pub fn transform_normal(normal_matrix: Mat3, normal: Vec3) -> BVec3 {
+pub fn transform_normal(normal_matrix: Mat3, normal: Vec3, range: NumericRange) -> BVec3 {
     let n = BVec3::input(normal);
     let columns = [
         normal_matrix.x_axis,
@@ -54,24 +70,25 @@ pub fn transform_normal(normal_matrix: Mat3, normal: Vec3) -> BVec3 {
         let terms: [super::Bounded; 3] = std::array::from_fn(|j| columns[j].0[row] * n.0[j]);
         sum(&terms)
     }));
-    normalize_zero_bounded(product)
+    normalize_zero_bounded(product, range)
 }
 
 /// `world_normal(M, N, n)` under the defs of `transform`: each row a three-term dot product of
 /// the matrix's entries with n, the matrix exact (`M`, `N`) or bounded (the cofactor of the
-/// complete model); `n` itself, exactly, without a transform.
+/// complete model, at the scale of `range`'s path); `n` itself, exactly, without a transform.
 pub fn world_normal(
     transform: NormalTransform,
     model: Mat3,
     cpu_normal: Mat3,
     normal: Vec3,
+    range: NumericRange,
 ) -> BVec3 {
     let exact = |m: Mat3| [m.x_axis, m.y_axis, m.z_axis].map(BVec3::input);
     let columns = match transform {
         NormalTransform::None => return BVec3::input(normal),
         NormalTransform::Rigid => exact(model),
         NormalTransform::CpuMatrix => exact(cpu_normal),
-        NormalTransform::Cofactor => normal_matrix(model),
+        NormalTransform::Cofactor => normal_matrix(model, range),
     };
     let n = BVec3::input(normal);
     BVec3(std::array::from_fn(|row| {

@@ -4,6 +4,7 @@ use super::diffuse::lambert_bounded;
 use super::specular::{blinn_phong_bounded, phong_bounded};
 use super::vector::normalize_zero_bounded;
 use super::{BVec3, Bounded, sum};
+use crate::variant::NumericRange;
 use crate::{Light, Material};
 
 /// `shade(material, light, normal, frag_pos, view_pos)`: the three normalized directions, Lambert,
@@ -15,8 +16,9 @@ pub fn shade(
     normal: Vec3,
     frag_pos: Vec3,
     view_pos: Vec3,
+    range: NumericRange,
 ) -> BVec3 {
-    shade_with(false, material, light, normal, frag_pos, view_pos)
+    shade_with(false, material, light, normal, frag_pos, view_pos, range)
 }
 
 /// [`shade`] under `CANDELA_BLINN_PHONG`.
@@ -26,8 +28,9 @@ pub fn shade_blinn_phong(
     normal: Vec3,
     frag_pos: Vec3,
     view_pos: Vec3,
+    range: NumericRange,
 ) -> BVec3 {
-    shade_with(true, material, light, normal, frag_pos, view_pos)
+    shade_with(true, material, light, normal, frag_pos, view_pos, range)
 }
 
 /// `direct_light(...)`: [`shade`] without the ambient term.
@@ -37,8 +40,9 @@ pub fn direct_light(
     normal: Vec3,
     frag_pos: Vec3,
     view_pos: Vec3,
+    range: NumericRange,
 ) -> BVec3 {
-    let terms = terms(false, material, light, normal, frag_pos, view_pos);
+    let terms = terms(false, material, light, normal, frag_pos, view_pos, range);
     BVec3(std::array::from_fn(|i| {
         sum(&[terms[1].0[i], terms[2].0[i]])
     }))
@@ -51,8 +55,10 @@ pub(crate) fn shade_with(
     normal: Vec3,
     frag_pos: Vec3,
     view_pos: Vec3,
+    range: NumericRange,
 ) -> BVec3 {
-    let [ambient, diffuse, specular] = terms(blinn, material, light, normal, frag_pos, view_pos);
+    let [ambient, diffuse, specular] =
+        terms(blinn, material, light, normal, frag_pos, view_pos, range);
     BVec3(std::array::from_fn(|i| {
         sum(&[ambient.0[i], diffuse.0[i], specular.0[i]])
     }))
@@ -66,6 +72,7 @@ fn terms(
     normal: Vec3,
     frag_pos: Vec3,
     view_pos: Vec3,
+    range: NumericRange,
 ) -> [BVec3; 3] {
     let geometry = Geometry {
         light_pos: BVec3::input(Vec3::from(light.position)),
@@ -73,7 +80,7 @@ fn terms(
         frag_pos: BVec3::input(frag_pos),
         view_pos: BVec3::input(view_pos),
     };
-    terms_bounded(blinn, material, light, &geometry)
+    terms_bounded(blinn, material, light, &geometry, range)
 }
 
 /// The points and the normal `shade` sees, each with its own bound (computed upstream, as in
@@ -91,18 +98,19 @@ pub(crate) fn terms_bounded(
     material: &Material,
     light: &Light,
     g: &Geometry,
+    range: NumericRange,
 ) -> [BVec3; 3] {
     let input = |v: [f32; 3]| BVec3::input(Vec3::from(v));
-    let norm = normalize_zero_bounded(g.normal);
+    let norm = normalize_zero_bounded(g.normal, range);
     // Halved before the difference, as the shader does.
     let half = |v: BVec3| v.map(|x| x * 0.5);
-    let light_dir = normalize_zero_bounded(half(g.light_pos) - half(g.frag_pos));
-    let view_dir = normalize_zero_bounded(half(g.view_pos) - half(g.frag_pos));
+    let light_dir = normalize_zero_bounded(half(g.light_pos) - half(g.frag_pos), range);
+    let view_dir = normalize_zero_bounded(half(g.view_pos) - half(g.frag_pos), range);
     let cosine = norm.dot(light_dir);
     let diff = lambert_bounded(norm, light_dir);
     let lobe = || {
         if blinn {
-            blinn_phong_bounded(norm, light_dir, view_dir, material.shininess)
+            blinn_phong_bounded(norm, light_dir, view_dir, material.shininess, range)
         } else {
             phong_bounded(norm, light_dir, view_dir, material.shininess)
         }

@@ -3,6 +3,7 @@ use glam::{Mat4, Vec3, Vec4};
 use super::phong::{Geometry, shade_with, terms_bounded};
 use super::{BVec3, Bounded, sum};
 use crate::layout::Camera;
+use crate::variant::NumericRange;
 use crate::{Light, Material};
 
 /// `lit(...)` without defs: [`super::shade`] with the camera's position.
@@ -12,6 +13,7 @@ pub fn lit(
     camera: &Camera,
     world_pos: Vec3,
     world_normal: Vec3,
+    range: NumericRange,
 ) -> BVec3 {
     shade_with(
         false,
@@ -20,6 +22,7 @@ pub fn lit(
         world_normal,
         world_pos,
         Vec3::from(camera.position),
+        range,
     )
 }
 
@@ -32,6 +35,7 @@ pub fn lit_view_space(
     camera: &Camera,
     world_pos: Vec3,
     world_normal: Vec3,
+    range: NumericRange,
 ) -> BVec3 {
     let view = Mat4::from_cols_array_2d(&camera.view);
     let columns = [view.x_axis, view.y_axis, view.z_axis, view.w_axis]
@@ -49,8 +53,8 @@ pub fn lit_view_space(
         frag_pos: transform(world_pos, 1.0),
         view_pos: BVec3::exact(glam::DVec3::ZERO),
     };
-    let [a, d, s] = terms_bounded(false, material, light, &geometry);
-    let world = lit(material, light, camera, world_pos, world_normal);
+    let [a, d, s] = terms_bounded(false, material, light, &geometry, range);
+    let world = lit(material, light, camera, world_pos, world_normal, range);
     BVec3(std::array::from_fn(|i| {
         let bound = sum(&[a.0[i], d.0[i], s.0[i]]);
         // The view-space computation's bound, around the exact world-space colour (a rigid view

@@ -3,6 +3,7 @@ use glam::Vec3;
 use super::vector::normalize_zero_bounded;
 use super::{BVec3, Bounded, U, ULP};
 use crate::reference;
+use crate::variant::NumericRange;
 
 /// `specular_power(cos_angle, shininess) = min(pow(saturate(x), max(s, 0)), 1)`, 0 where x <= 0.
 ///
@@ -59,17 +60,30 @@ pub(crate) fn phong_bounded(n: BVec3, l: BVec3, v: BVec3, shininess: f32) -> Bou
 
 /// `blinn_phong(n, l, v, s)`: the half vector `normalize_or_zero(l + v)`, `dot(n, h)`, then
 /// [`specular_power`].
-pub fn blinn_phong(normal: Vec3, light_dir: Vec3, view_dir: Vec3, shininess: f32) -> Bounded {
+pub fn blinn_phong(
+    normal: Vec3,
+    light_dir: Vec3,
+    view_dir: Vec3,
+    shininess: f32,
+    range: NumericRange,
+) -> Bounded {
     blinn_phong_bounded(
         BVec3::input(normal),
         BVec3::input(light_dir),
         BVec3::input(view_dir),
         shininess,
+        range,
     )
 }
 
-pub(crate) fn blinn_phong_bounded(n: BVec3, l: BVec3, v: BVec3, shininess: f32) -> Bounded {
-    let halfway = normalize_zero_bounded(l + v);
+pub(crate) fn blinn_phong_bounded(
+    n: BVec3,
+    l: BVec3,
+    v: BVec3,
+    shininess: f32,
+    range: NumericRange,
+) -> Bounded {
+    let halfway = normalize_zero_bounded(l + v, range);
     specular_power_bounded(n.dot(halfway), shininess)
 }
 

@@ -3,6 +3,7 @@ use glam::Vec3;
 use super::BVec3;
 use super::phong::shade_with;
 use crate::reference::{self, UBER_BLINN_PHONG};
+use crate::variant::NumericRange;
 use crate::{Light, Material};
 
 /// `shade_uber(..., flags)`: the complete model's bound with the switched-off terms' colours set
@@ -14,6 +15,7 @@ pub fn shade_uber(
     frag_pos: Vec3,
     view_pos: Vec3,
     flags: u32,
+    range: NumericRange,
 ) -> BVec3 {
     let material = Material::from(reference::uber_material((*material).into(), flags));
     shade_with(
@@ -23,5 +25,6 @@ pub fn shade_uber(
         normal,
         frag_pos,
         view_pos,
+        range,
     )
 }

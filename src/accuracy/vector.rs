@@ -2,6 +2,10 @@ use glam::{DVec3, Vec3};
 
 use super::{BVec3, Bounded, FLUSH, U, ULP, gamma};
 use crate::reference::{self, MIN_NORMAL};
+use crate::variant::NumericRange;
+
+/// The ordinary path's clamp of `candela::vector`, 2^63.
+const ORDINARY_CLAMP: f64 = 9_223_372_036_854_775_808.0;
 
 /// `frexp_scale(v)`: exact, but components that end up below 2^-126 may be flushed.
 pub fn frexp_scale(v: Vec3) -> BVec3 {
@@ -20,23 +24,54 @@ fn scaled(v: BVec3) -> BVec3 {
     }))
 }
 
-/// `normalize_or(v, fallback)` for an f32 input.
-pub fn normalize_or(v: Vec3, fallback: Vec3) -> BVec3 {
-    normalize_bounded(BVec3::input(v), fallback.as_dvec3())
+/// `normalize_or(v, fallback)` for an f32 input, on the numeric path `range`.
+pub fn normalize_or(v: Vec3, fallback: Vec3, range: NumericRange) -> BVec3 {
+    normalize_bounded(BVec3::input(v), fallback.as_dvec3(), range)
 }
 
-/// `normalize_or_zero(v)` for an f32 input.
-pub fn normalize_or_zero(v: Vec3) -> BVec3 {
-    normalize_bounded(BVec3::input(v), DVec3::ZERO)
+/// `normalize_or_zero(v)` for an f32 input, on the numeric path `range`.
+pub fn normalize_or_zero(v: Vec3, range: NumericRange) -> BVec3 {
+    normalize_zero_bounded(BVec3::input(v), range)
 }
 
 /// `normalize_or(v, fallback)` of a computed vector.
-///
-/// The power-of-two scaling is exact; `t * inverseSqrt(dot(t, t))` then costs
-/// `γ(3)/2 + 2 ULP + u` relative per component. An input error `e` moves the direction by at
-/// most `2 |e| / |v|`. Where the largest component could lie on either side of 2^-126, the
+pub(crate) fn normalize_bounded(v: BVec3, fallback: DVec3, range: NumericRange) -> BVec3 {
+    match range {
+        NumericRange::Full => normalize_full_range(v, fallback),
+        NumericRange::Ordinary => normalize_ordinary(v, fallback, true),
+    }
+}
+
+/// `normalize_or_zero(v)` of a computed vector.
+pub(crate) fn normalize_zero_bounded(v: BVec3, range: NumericRange) -> BVec3 {
+    match range {
+        NumericRange::Full => normalize_full_range(v, DVec3::ZERO),
+        NumericRange::Ordinary => normalize_ordinary(v, DVec3::ZERO, false),
+    }
+}
+
+/// Where the result may be the fallback or any unit vector (or, on the ordinary path, a vector
+/// shorter than 1): within `|fallback_i| + 1`, or 2, of the exact value.
+fn either(value: DVec3, fallback: DVec3) -> BVec3 {
+    BVec3(std::array::from_fn(|i| {
+        Bounded::exact(value[i]).with_error((1.0 + fallback[i].abs()).max(2.0))
+    }))
+}
+
+/// The unit vector `value` with direction error `direction` (from the input's errors) and an
+/// own relative error `own`; a component flushed at the end loses 2^-126 more.
+fn unit(value: DVec3, direction: f64, own: f64) -> BVec3 {
+    BVec3(std::array::from_fn(|i| {
+        let c = value[i];
+        Bounded::exact(c).with_error(direction + own * (c.abs() + direction) + 2.0 * FLUSH)
+    }))
+}
+
+/// The full-range path. The power-of-two scaling is exact; `t * inverseSqrt(dot(t, t))` then
+/// costs `γ(3)/2 + 2 ULP + u` relative per component. An input error `e` moves the direction by
+/// at most `2 |e| / |v|`. Where the largest component could lie on either side of 2^-126, the
 /// result may be the fallback or a unit vector.
-pub(crate) fn normalize_bounded(v: BVec3, fallback: DVec3) -> BVec3 {
+fn normalize_full_range(v: BVec3, fallback: DVec3) -> BVec3 {
     let exact = v.value();
     let m = exact.abs().max_element();
     let m_error = v.error().max_element();
@@ -48,22 +83,39 @@ pub(crate) fn normalize_bounded(v: BVec3, fallback: DVec3) -> BVec3 {
     // of a height field's normal) settles it whatever the others' errors.
     let least = (exact.abs() - v.error()).max_element();
     if least < MIN_NORMAL {
-        // The fallback, or any unit vector: within |fallback_i| + 1, or 2, of the exact value.
-        return BVec3(std::array::from_fn(|i| {
-            Bounded::exact(value[i]).with_error((1.0 + fallback[i].abs()).max(2.0))
-        }));
+        return either(value, fallback);
     }
     let direction = (2.0 * v.error_norm() / exact.length()).min(2.0);
-    let own = gamma(3) / 2.0 + 2.0 * ULP + U;
-    BVec3(std::array::from_fn(|i| {
-        let c = value[i];
-        // A flushed scaled component, times inverseSqrt(.) <= 2, loses up to 2^-125.
-        Bounded::exact(c).with_error(direction + own * (c.abs() + direction) + 2.0 * FLUSH)
-    }))
+    unit(value, direction, gamma(3) / 2.0 + 2.0 * ULP + U)
 }
 
-pub(crate) fn normalize_zero_bounded(v: BVec3) -> BVec3 {
-    normalize_bounded(v, DVec3::ZERO)
+/// The ordinary path: `w = clamp(v, -2^63, 2^63)`, `d = dot(w, w)`,
+/// `w * inverseSqrt(max(d, 2^-126))`, and the fallback where `d < 2^-126` (`select`, only
+/// with a fallback; without one the product itself is the result).
+/// - a component that may reach the clamp: nothing but finiteness is promised (error 2);
+/// - `d` costs `γ(3) d` and, for each square that may be flushed, 2^-126: `δ = γ(3) + 3 2^-126
+///   / d` relative, so inverseSqrt's argument is off by δ and the result by `δ/2 + 2 ULP + u`;
+/// - where `d` may fall below 2^-126 the result may be the fallback or a shorter vector.
+fn normalize_ordinary(v: BVec3, fallback: DVec3, select: bool) -> BVec3 {
+    let exact = v.value();
+    let value = reference::normalize_or(exact, fallback);
+    let error = v.error_norm();
+    if (exact.abs() + v.error()).max_element() > ORDINARY_CLAMP {
+        return either(value, fallback);
+    }
+    let length = exact.length();
+    let own = gamma(3) + 3.0 * FLUSH / (length * length).max(FLUSH);
+    let d_hi = (length + error).powi(2) * (1.0 + gamma(3)) + 3.0 * FLUSH;
+    let d_lo = (length - error).max(0.0).powi(2) * (1.0 - gamma(3)) - 3.0 * FLUSH;
+    if d_hi < MIN_NORMAL && value == fallback && (select || length + error == 0.0) {
+        // Certainly the fallback (or, without one, exactly 0 for an exact 0).
+        return BVec3::exact(value);
+    }
+    if d_lo < MIN_NORMAL {
+        return either(value, fallback);
+    }
+    let direction = (2.0 * error / length).min(2.0);
+    unit(value, direction, own / 2.0 + 2.0 * ULP + U)
 }
 
 pub(crate) fn scaled_bounded(v: BVec3) -> BVec3 {

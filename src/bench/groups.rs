@@ -61,8 +61,8 @@ pub(crate) struct Setting {
     pub material: reference::Material,
     pub light: reference::Light,
     pub view_pos: DVec3,
-    /// `(cos 2t, sin 2t)` in f64, not rounded.
-    pub phase: DVec2,
+    /// The angle 2t reduced to [-pi, pi] in f64, not rounded.
+    pub phase: f64,
     /// The model matrix the GPU gets, in f64.
     pub model: DMat3,
 }
@@ -196,19 +196,18 @@ fn setting(label: String, t: f64, model: Mat3) -> Setting {
         light,
         view_pos: view_pos.into(),
         time: t as f32,
-        phase: crate::phase(t).into(),
+        phase: crate::phase(t),
         model: [pad(model.x_axis), pad(model.y_axis), pad(model.z_axis)],
         normal_matrix: gpu_model.normal_matrix,
         ..Params::default()
     };
-    let (s, c) = (2.0 * t).sin_cos();
     Setting {
         label,
         params,
         material: material.into(),
         light: light.into(),
         view_pos: view_pos.as_dvec3(),
-        phase: DVec2::new(c, s),
+        phase: crate::phase_angle(t),
         model: model.as_dmat3(),
     }
 }

@@ -28,8 +28,8 @@ pub struct Params {
     pub view_pos: [f32; 3],
     /// Seconds, as an f32 (the lecture's `timer`).
     pub time: f32,
-    /// `(cos 2t, sin 2t)`, computed in f64 ([`crate::phase`]).
-    pub phase: [f32; 2],
+    /// The angle 2t reduced to [-pi, pi], computed in f64 ([`crate::phase`]).
+    pub phase: f32,
     /// The finite-difference step.
     pub step: f32,
     /// `candela::uber` term flags.
@@ -42,6 +42,8 @@ pub struct Params {
     pub reads: u32,
     /// vec4s the floor kernel writes (set by the harness).
     pub writes: u32,
+    /// The matrices' 16-byte alignment.
+    pub _pad: u32,
     /// The model matrix's upper 3 x 3, columns padded to 4 floats.
     pub model: [[f32; 4]; 3],
     /// Its normal matrix computed in f64 on the CPU, columns padded to 4 floats.

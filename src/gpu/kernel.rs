@@ -138,14 +138,24 @@ pub struct Kernel {
 }
 
 impl Gpu {
+    /// The kernel of `call` composed with its defs and compacted (only what it runs), as
+    /// readable WGSL text.
+    pub fn composed_wgsl(&self, call: &Call) -> Result<String, Error> {
+        Ok(crate::compact("candela_kernel.wgsl", self.compose(call)?)?.wgsl)
+    }
+
+    fn compose(&self, call: &Call) -> Result<crate::Composed, Error> {
+        let source = call.kernel_source()?;
+        self.shaders
+            .lock()
+            .map_err(|_| Error::Gpu("the shader composer was poisoned by a panic".into()))?
+            .compose("candela_kernel.wgsl", &source, &call.defs)
+    }
+
     /// Composes, validates and compiles the kernel for `call`.
     pub fn kernel(&self, call: &Call) -> Result<Kernel, Error> {
         let source = call.kernel_source()?;
-        let composed = self
-            .shaders
-            .lock()
-            .map_err(|_| Error::Gpu("the shader composer was poisoned by a panic".into()))?
-            .compose("candela_kernel.wgsl", &source, &call.defs)?;
+        let composed = self.compose(call)?;
         let device = &self.device;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {

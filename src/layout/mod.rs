@@ -6,4 +6,4 @@ mod material;
 mod scene;
 
 pub use material::{Light, Material};
-pub use scene::{Camera, Model, Wave, phase};
+pub use scene::{Camera, Model, Wave, phase, phase_angle};

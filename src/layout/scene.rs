@@ -1,6 +1,8 @@
 //! The pipeline shaders' uniforms (`candela::scene`) as uniform-buffer bytes.
 
-use glam::{DMat3, DVec3, Mat3, Mat4, Vec2, Vec3};
+use std::f64::consts::{PI, TAU};
+
+use glam::{DMat3, DVec3, Mat3, Mat4, Vec3};
 
 use crate::reference;
 
@@ -30,12 +32,12 @@ pub struct Model {
     pub normal_matrix: [[f32; 4]; 3],
 }
 
-/// The WGSL `candela::scene::Wave`: `phase` at byte 0; 8 bytes.
+/// The WGSL `candela::scene::Wave`: `phase` at byte 0; 4 bytes.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct Wave {
-    /// `(cos 2t, sin 2t)`, from [`phase`].
-    pub phase: [f32; 2],
+    /// The angle 2t reduced to [-pi, pi], from [`phase`].
+    pub phase: f32,
 }
 
 impl Camera {
@@ -92,22 +94,28 @@ impl Model {
 impl Wave {
     /// The wave at time `t` seconds.
     pub fn at(t: f64) -> Self {
-        Self {
-            phase: phase(t).into(),
-        }
+        Self { phase: phase(t) }
     }
 }
 
-/// The ripple's phase uniform `(cos 2t, sin 2t)`, computed in f64 and rounded to f32.
+/// The ripple's phase uniform: the angle `2t` reduced to [-pi, pi] in f64
+/// ([`phase_angle`]) and rounded to f32.
 ///
 /// An f32 time inside the shader loses the phase by itself (ulp(1e5 s) is 8 ms, an error of
-/// 8e-3 in the height); in f64 the phase is good to f32 rounding for any t below about 1e15 s.
+/// 8e-3 in the height); reduced in f64 the phase is good to f32 rounding for any t below about
+/// 1e15 s.
 ///
 /// ```
-/// let p = candela::phase(0.0);
-/// assert_eq!((p.x, p.y), (1.0, 0.0));
+/// assert_eq!(candela::phase(0.0), 0.0);
+/// assert!((candela::phase(1e5) - candela::phase_angle(1e5) as f32).abs() == 0.0);
 /// ```
-pub fn phase(t: f64) -> Vec2 {
-    let (s, c) = (2.0 * t).sin_cos();
-    Vec2::new(c as f32, s as f32)
+pub fn phase(t: f64) -> f32 {
+    phase_angle(t) as f32
+}
+
+/// `2t mod 2 pi`, in [-pi, pi], in f64: the exact phase that [`phase`] rounds to f32.
+pub fn phase_angle(t: f64) -> f64 {
+    // rem_euclid is exact in f64; so is the doubling.
+    let a = (2.0 * t).rem_euclid(TAU);
+    if a > PI { a - TAU } else { a }
 }

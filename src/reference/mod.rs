@@ -21,11 +21,14 @@ pub use ambient::ambient;
 pub use color::reflected;
 pub use diffuse::lambert;
 pub use material::{Light, Material};
-pub use normal::{normal_matrix, transform_normal, world_normal};
+pub use normal::{full_range_scale, normal_matrix, transform_normal, world_normal};
 pub use phong::{direct_light, shade, shade_blinn_phong, shade_for};
 pub use scene::{Camera, lit};
 pub use specular::{blinn_phong, phong, specular, specular_power};
-pub use surface::{height_field_normal, parametric_normal, ripple, ripple_normal, wrap_angle};
+pub use surface::{
+    height_field_normal, parametric_normal, polar, ripple, ripple_normal,
+    ripple_normal_unnormalized, wrap_angle,
+};
 pub use uber::{
     UBER_AMBIENT, UBER_BLINN_PHONG, UBER_DIFFUSE, UBER_SPECULAR, shade_uber, uber_material,
 };

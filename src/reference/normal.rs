@@ -4,16 +4,11 @@ use super::normalize_or_zero;
 use super::vector::power_of_two_scale;
 use crate::variant::NormalTransform;
 
-/// `sign(det S) cof(S) = |det S| (M^-1)^T / 2^k` for `S = 2^k M`, the power of two that brings
-/// M's largest entry into [0.5, 1) (none below 2^-126), with the cofactor matrix
-/// `cof(S) = [s1 x s2, s2 x s0, s0 x s1]` (columns) and sign(0) = +1.
-/// Twin of `candela::normal::normal_matrix`.
+/// `sign(det M) cof(M) = |det M| (M^-1)^T`, with the cofactor matrix
+/// `cof(M) = [m1 x m2, m2 x m0, m0 x m1]` (columns) and sign(0) = +1: the ordinary path's
+/// result. Under `CANDELA_FULL_RANGE` the shader scales M by a power of two 2^k first, which
+/// multiplies this by [`full_range_scale`] (`4^k`). Twin of `candela::normal::normal_matrix`.
 pub fn normal_matrix(model: DMat3) -> DMat3 {
-    let largest = model
-        .to_cols_array()
-        .iter()
-        .fold(0.0f64, |m, x| m.max(x.abs()));
-    let model = model * power_of_two_scale(largest);
     let [m0, m1, m2] = [model.x_axis, model.y_axis, model.z_axis];
     let cofactor = DMat3::from_cols(m1.cross(m2), m2.cross(m0), m0.cross(m1));
     if model.determinant() < 0.0 {
@@ -21,6 +16,17 @@ pub fn normal_matrix(model: DMat3) -> DMat3 {
     } else {
         cofactor
     }
+}
+
+/// `4^k`, the factor by which the full-range path's `normal_matrix(M)` exceeds
+/// [`normal_matrix`]: `S = 2^k M` with the power of two that brings M's largest entry into
+/// [0.5, 1) (1 where the largest entry is below 2^-126).
+pub fn full_range_scale(model: DMat3) -> f64 {
+    let largest = model
+        .to_cols_array()
+        .iter()
+        .fold(0.0f64, |m, x| m.max(x.abs()));
+    power_of_two_scale(largest).powi(2)
 }
 
 /// `normalize(N n)`, or zero where `N n` vanishes. Twin of `candela::normal::transform_normal`.

@@ -10,26 +10,38 @@ pub fn wrap_angle(x: f64) -> f64 {
     (x - TAU * (x / TAU).round()).clamp(-PI, PI)
 }
 
-/// `(x, y, cos(2r) cos(2t) - sin(2r) sin(2t))` with `r = |p|` and `phase = (cos 2t, sin 2t)`:
-/// the lecture's `(x, y, cos(2r + 2t))`. Twin of `candela::surface::ripple`.
-pub fn ripple(p: DVec2, phase: DVec2) -> DVec3 {
+/// `(p / |p|, |p|)`, the unit direction and the radius of the grid point; the direction is 0 at
+/// the origin (`max(|x|, |y|) < 2^-126`, where it is not reliably available in f32).
+/// Twin of `candela::surface::polar`.
+pub fn polar(p: DVec2) -> DVec3 {
     let r = p.length();
-    let z = (2.0 * r).cos() * phase.x - (2.0 * r).sin() * phase.y;
-    p.extend(z)
+    if p.abs().max_element() < MIN_NORMAL {
+        return DVec3::new(0.0, 0.0, r);
+    }
+    (p / r).extend(r)
 }
 
-/// The unit normal of [`ripple`], `normalize(-dz/dx, -dz/dy, 1)` with
-/// `grad z = -2 sin(2r + 2t) p / r`, `sin(2r + 2t) = sin(2r) cos(2t) + cos(2r) sin(2t)`;
-/// (0, 0, 1) at the origin (`max(|x|, |y|) < 2^-126`), where the gradient has no limit.
-/// Twin of `candela::surface::ripple_normal`.
-pub fn ripple_normal(p: DVec2, phase: DVec2) -> DVec3 {
+/// `(x, y, cos(2r + phase))` with `r = |p|` and `phase` the angle 2t: the lecture's
+/// `(x, y, cos(2r + 2t))`. Twin of `candela::surface::ripple`.
+pub fn ripple(p: DVec2, phase: f64) -> DVec3 {
+    p.extend((2.0 * p.length() + phase).cos())
+}
+
+/// `(-dz/dx, -dz/dy, 1) = (2 sin(2r + 2t) p / r, 1)`, the normal of [`ripple`] before
+/// normalization; (0, 0, 1) at the origin (`max(|x|, |y|) < 2^-126`), where the gradient has no
+/// limit. Twin of `candela::surface::ripple_normal_unnormalized`.
+pub fn ripple_normal_unnormalized(p: DVec2, phase: f64) -> DVec3 {
     if p.abs().max_element() < MIN_NORMAL {
         return DVec3::Z;
     }
     let r = p.length();
-    let sin_sum = (2.0 * r).sin() * phase.x + (2.0 * r).cos() * phase.y;
-    let grad = -2.0 * sin_sum * (p / r);
-    height_field_normal(grad.x, grad.y)
+    (2.0 * (2.0 * r + phase).sin() * (p / r)).extend(1.0)
+}
+
+/// The unit normal of [`ripple`], `normalize(-dz/dx, -dz/dy, 1)`; (0, 0, 1) at the origin.
+/// Twin of `candela::surface::ripple_normal`.
+pub fn ripple_normal(p: DVec2, phase: f64) -> DVec3 {
+    ripple_normal_unnormalized(p, phase).normalize()
 }
 
 /// `normalize(-dz_dx, -dz_dy, 1)`. Twin of `candela::surface::height_field_normal`.

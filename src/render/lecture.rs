@@ -1,6 +1,6 @@
 //! The lecture's scenes, as data a [`super::Renderer`] draws and the tests probe.
 
-use glam::{DVec3, Mat4, Vec2, Vec3};
+use glam::{DVec3, Mat4, Vec3};
 
 use super::camera::OrbitCamera;
 use crate::variant::{NormalTransform, Pipeline, SceneData, Shading, SpecularModel, Variant};
@@ -56,8 +56,8 @@ pub struct Scene {
     pub objects: Vec<Object>,
     /// The clear colour, linear RGBA.
     pub clear: [f64; 4],
-    /// The surface's phase `(cos 2t, sin 2t)`.
-    pub phase: Vec2,
+    /// The surface's phase, the angle 2t reduced to [-pi, pi] ([`crate::phase`]).
+    pub phase: f32,
 }
 
 /// The lecture's background, `glClearColor(0.1, 0.1, 0.1, 1.0)`.
@@ -95,6 +95,7 @@ fn needs(base: Variant, material: &Material, light: &Light, model: &Mat4) -> Var
             lights: std::slice::from_ref(light),
             models: std::slice::from_ref(model),
             animated: false,
+            ..SceneData::default()
         },
     )
 }

@@ -89,7 +89,7 @@ impl<'a> Probe<'a> {
                 (1.0 - clip.y / clip.w) * 0.5 * f64::from(height),
             )
         };
-        let phase = scene.phase.as_dvec2();
+        let phase = f64::from(scene.phase);
         let mut triangles = Vec::new();
         for (index, object) in scene.objects.iter().enumerate() {
             let built = object.mesh.build();
@@ -100,7 +100,7 @@ impl<'a> Probe<'a> {
                     let g = g.as_dvec2();
                     (
                         reference::ripple(g, phase).as_vec3(),
-                        reference::ripple_normal(g, phase).as_vec3(),
+                        reference::ripple_normal_unnormalized(g, phase).as_vec3(),
                     )
                 });
                 let world = model.transform_point3(p.as_dvec3());

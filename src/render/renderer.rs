@@ -383,9 +383,7 @@ impl Renderer {
         let camera = scene.camera.uniform(aspect);
         queue.write_buffer(&frame.camera, 0, bytemuck::bytes_of(&camera));
         queue.write_buffer(&frame.light, 0, bytemuck::bytes_of(&scene.light));
-        let wave = Wave {
-            phase: scene.phase.into(),
-        };
+        let wave = Wave { phase: scene.phase };
         queue.write_buffer(&frame.wave, 0, bytemuck::bytes_of(&wave));
         for (object, slot) in scene.objects.iter().zip(&self.objects) {
             queue.write_buffer(&slot.material, 0, bytemuck::bytes_of(&object.material));

@@ -10,14 +10,15 @@ const BEGIN: &str = "<!-- candela verify: ";
 const END: &str = "<!-- end candela verify -->";
 
 /// The header of [`Report::table_row`]'s markdown table.
-pub const TABLE_HEADER: &str = "| function | samples | edge and stress cases | max error | max bound | worst error/bound | unresolved | result |\n|---|---:|---:|---:|---:|---:|---:|---|";
+pub const TABLE_HEADER: &str = "| function | path | samples | edge and stress cases | max error | max bound | worst error/bound | unresolved | result |\n|---|---|---:|---:|---:|---:|---:|---:|---|";
 
 impl Report {
     /// One markdown row of the verify table.
     pub fn table_row(&self) -> String {
         format!(
-            "| `{}` | {} | {} | {:.2e} | {:.2e} | {:.3} | {} | {} |",
+            "| `{}` | {} | {} | {} | {:.2e} | {:.2e} | {:.3} | {} | {} |",
             self.function,
+            self.range.map_or("both (same code)", |r| r.label()),
             self.samples,
             self.edge_cases,
             self.max_error,

@@ -133,8 +133,33 @@ pub fn stress_vectors() -> Vec<Vec3> {
     out.push(Vec3::new(1e20, 1e-20, 1.0));
     out.push(Vec3::new(-3e38, 1e-40, 0.0));
     out.push(Vec3::new(1e-40, -1e-40, 1e-40));
+    // The ordinary path's domain edges, a step inside and a step outside: lengths 2^-50 and
+    // 2^-63 (where dot(v, v) stops being a normal f32), components 2^60 and the clamp 2^63.
+    for edge in ORDINARY_EDGES {
+        for d in [
+            Vec3::X,
+            Vec3::new(-0.6, 0.0, 0.8),
+            Vec3::splat(3f32.sqrt().recip()),
+        ] {
+            out.push(d * edge);
+        }
+    }
     out
 }
+
+/// Lengths and magnitudes at the ordinary path's edges, a binade inside and outside each:
+/// 2^-50 (the domain's shortest vector), 2^-63 (dot(v, v) leaves the normal range), 2^60 (its
+/// largest coordinate), 2^63 (the clamp).
+pub const ORDINARY_EDGES: [f32; 8] = [
+    8.881_784e-16,   // 2^-50
+    4.440_892e-16,   // 2^-51
+    1.084_202_2e-19, // 2^-63
+    5.421_011e-20,   // 2^-64
+    1.152_921_5e18,  // 2^60
+    2.305_843e18,    // 2^61
+    9.223_372e18,    // 2^63
+    1.844_674_4e19,  // 2^64
+];
 
 /// Pairs (n, l) that are parallel, antiparallel, perpendicular, grazing from either side (by
 /// 1e-3 and 1e-7 rad) and behind.
@@ -176,6 +201,12 @@ pub fn stress_matrices() -> Vec<Mat3> {
     for e in [-19, -15, -13, -10, -5, 0, 5, 10, 12, 13, 15, 19] {
         diagonals.push(DVec3::splat(10f64.powi(e)));
         diagonals.push(DVec3::new(-1.0, 1.0, 1.0) * 10f64.powi(e));
+    }
+    // The ordinary path's scales, 2^-20 to 2^20, a binade inside and outside each end, and its
+    // clamp of the entries, 2^40.
+    for e in [-21, -20, 20, 21, 40, 41] {
+        diagonals.push(DVec3::splat(2f64.powi(e)));
+        diagonals.push(DVec3::new(-1.0, 1.0, 1.0) * 2f64.powi(e));
     }
     let mut out = Vec::new();
     for r in rotations {

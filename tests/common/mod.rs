@@ -25,8 +25,9 @@ pub fn call(function: &str) -> candela::gpu::Call {
         .call
 }
 
-/// Runs the verify case of `function` (100k random inputs plus its edge cases) and asserts that
-/// every result is finite and within the bound from WGSL's accuracy rules.
+/// Runs the verify case of `function` (100k random inputs plus its edge cases) on each numeric
+/// path and asserts that every result is finite and within the bound from WGSL's accuracy
+/// rules. Returns the ordinary (default) path's report.
 pub fn sweep(function: &str) -> Report {
     let cases = verify::cases();
     let case = cases
@@ -34,9 +35,17 @@ pub fn sweep(function: &str) -> Report {
         .find(|c| c.name() == function)
         .unwrap_or_else(|| panic!("no verify case for {function}"));
     let seed = function.bytes().map(u64::from).sum();
-    let report = verify::run_case(gpu(), case, SAMPLES, seed).expect("the kernel runs");
+    let reports = verify::run_case(gpu(), case, SAMPLES, seed).expect("the kernel runs");
+    for report in &reports {
+        check_report(function, case, report);
+    }
+    reports.into_iter().next().expect("at least one path")
+}
+
+fn check_report(function: &str, case: &verify::Case, report: &Report) {
     eprintln!(
-        "{function} on {}: {} samples + {} edge cases, max error {:.3e}, worst error/bound {:.3} (rule: {})",
+        "{function} ({}) on {}: {} samples + {} edge cases, max error {:.3e}, worst error/bound {:.3} (rule: {})",
+        report.range.map_or("both paths", |r| r.label()),
         gpu().describe(),
         report.samples,
         report.edge_cases,
@@ -57,7 +66,6 @@ pub fn sweep(function: &str) -> Report {
     );
     assert_eq!(report.samples, SAMPLES);
     assert!(report.edge_cases > 0);
-    report
 }
 
 /// Runs `function` once per element of `inputs` and returns the packed results.

@@ -11,8 +11,8 @@ struct Params {
     view_pos: vec3<f32>,
     // Seconds, as an f32: how the lecture's shaders receive the time (the baselines).
     time: f32,
-    // (cos 2t, sin 2t), computed in f64 on the CPU: how candela receives it.
-    phase: vec2<f32>,
+    // The angle 2t reduced to [-pi, pi], computed in f64 on the CPU: how candela receives it.
+    phase: f32,
     // The finite-difference step of baselines::surface.
     step: f32,
     // candela::uber's term flags.

@@ -10,14 +10,15 @@
 //                         candela::phong::shade's own specialisations
 
 #import bench::layout::{params, element, read2, write3}
-#import candela::surface::{ripple, ripple_normal}
+#import candela::surface::{ripple, ripple_normal_unnormalized}
 #import candela::phong::shade
 #import candela::uber::shade_uber
 #import baselines::specular as alternative
 
 fn color(p: vec2<f32>) -> vec3<f32> {
     let position = ripple(p, params.phase);
-    let normal = ripple_normal(p, params.phase);
+    // shade normalizes: the unnormalized normal saves one normalize.
+    let normal = ripple_normal_unnormalized(p, params.phase);
 #ifdef BENCH_UBER
     return shade_uber(params.material, params.light, normal, position, params.view_pos, params.flags);
 #else ifdef BENCH_POWER

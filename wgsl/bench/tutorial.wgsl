@@ -23,7 +23,7 @@ struct Params {
     light: Light,
     view_pos: vec3<f32>,
     time: f32,
-    phase: vec2<f32>,
+    phase: f32,
     step: f32,
     flags: u32,
     count: u32,

@@ -19,7 +19,7 @@
 #import candela::material::{Material, Light}
 #import candela::scene::{Camera, Model, Wave, lit}
 #import candela::normal::world_normal
-#import candela::surface::{ripple, ripple_normal}
+#import candela::surface::{ripple, ripple_normal_unnormalized}
 
 @group(0) @binding(0) var<uniform> camera: Camera;
 @group(0) @binding(1) var<uniform> light: Light;
@@ -63,24 +63,25 @@ fn vertex_out(object_pos: vec3<f32>, object_normal: vec3<f32>) -> VertexOut {
 }
 
 #ifdef CANDELA_SURFACE
-fn phase() -> vec2<f32> {
+fn phase() -> f32 {
 #ifdef CANDELA_STATIC_SURFACE
-    return vec2<f32>(1.0, 0.0);
+    return 0.0;
 #else
     return wave.phase;
 #endif // CANDELA_STATIC_SURFACE
 }
 
-// The ripple's normal, where a term reads it.
-fn surface_normal(grid: vec2<f32>, phase: vec2<f32>) -> vec3<f32> {
+// The ripple's normal, where a term reads it, not normalized: world_normal and shade do not
+// need a unit normal, and shade normalizes after interpolation anyway.
+fn surface_normal(grid: vec2<f32>, phase: f32) -> vec3<f32> {
 #ifdef CANDELA_NO_DIFFUSE
 #ifdef CANDELA_NO_SPECULAR
     return vec3<f32>(0.0, 0.0, 1.0);
 #else
-    return ripple_normal(grid, phase);
+    return ripple_normal_unnormalized(grid, phase);
 #endif // CANDELA_NO_SPECULAR
 #else
-    return ripple_normal(grid, phase);
+    return ripple_normal_unnormalized(grid, phase);
 #endif // CANDELA_NO_DIFFUSE
 }
 

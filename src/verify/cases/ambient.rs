@@ -12,10 +12,10 @@ pub(super) fn cases() -> Vec<Case> {
         call: call("candela::ambient::ambient", &[F32, Vec3], Vec3),
         domain: "strength in [0, 1), light colour in [-1, 2)",
         rule: "* correctly rounded",
-        sample: |rng| flat(&[&[uniform(rng, 0.0, 1.0)], &color(rng, -1.0, 2.0).to_array()]),
+        sample: |rng, _| flat(&[&[uniform(rng, 0.0, 1.0)], &color(rng, -1.0, 2.0).to_array()]),
         edges: || vec![vec![0.1, 1.0, 1.0, 1.0], vec![0.0, 1.0, 0.5, 0.31]],
         stress: stress_ambient,
-        check: |a, g| {
+        check: |a, g, _| {
             let (strength, light) = (a.f32(), a.vec3());
             three(
                 g,

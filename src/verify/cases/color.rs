@@ -12,7 +12,7 @@ pub(super) fn cases() -> Vec<Case> {
         call: call("candela::color::reflected", &[Vec3, Vec3], Vec3),
         domain: "light in [-1, 2), surface in [0, 1)",
         rule: "* correctly rounded",
-        sample: |rng| {
+        sample: |rng, _| {
             flat(&[
                 &color(rng, -1.0, 2.0).to_array(),
                 &color(rng, 0.0, 1.0).to_array(),
@@ -27,7 +27,7 @@ pub(super) fn cases() -> Vec<Case> {
             ]
         },
         stress: stress_two_colors,
-        check: |a, g| {
+        check: |a, g, _| {
             let (light, surface) = (a.vec3(), a.vec3());
             three(
                 g,

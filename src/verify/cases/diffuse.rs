@@ -12,7 +12,7 @@ pub(super) fn cases() -> Vec<Case> {
         call: call("candela::diffuse::lambert", &[Vec3, Vec3], F32),
         domain: "unit normal and light direction",
         rule: "dot γ(3) Σ|n_i l_i|; max exact",
-        sample: |rng| flat(&[&unit(rng).to_array(), &unit(rng).to_array()]),
+        sample: |rng, _| flat(&[&unit(rng).to_array(), &unit(rng).to_array()]),
         edges: || {
             vec![
                 vec![0.0, 0.0, 1.0, 0.0, 0.0, 1.0],
@@ -22,7 +22,7 @@ pub(super) fn cases() -> Vec<Case> {
             ]
         },
         stress: stress_lambert,
-        check: |a, g| {
+        check: |a, g, _| {
             let (n, l) = (a.vec3(), a.vec3());
             one(
                 g,

@@ -25,6 +25,7 @@ use super::sample::{log_uniform, unit};
 use super::{Case, Measure};
 use crate::accuracy::{BVec3, Bounded};
 use crate::gpu::{ArgType, Call};
+use crate::variant::NumericRange;
 
 /// Every public WGSL function, in module order.
 pub fn cases() -> Vec<Case> {
@@ -78,19 +79,39 @@ fn packed<T: bytemuck::Pod>(ty: &ArgType, value: &T) -> Vec<f32> {
     ty.pack(bytemuck::bytes_of(value)).unwrap_or_default()
 }
 
-/// A component of magnitude log-uniform in [1e-30, 1e30], either sign, sometimes exactly 0.
-fn wide(rng: &mut StdRng) -> f32 {
-    if rng.random_bool(0.05) {
-        return 0.0;
-    }
-    let m = log_uniform(rng, 1e-30, 1e30);
-    (if rng.random_bool(0.5) { m } else { -m }) as f32
-}
-
 /// A random direction scaled by a length log-uniform in [1e-30, 1e30].
 fn wide_vector(rng: &mut StdRng) -> Vec3 {
+    wide_vector_between(rng, 1e-30, 1e30)
+}
+
+/// A random direction scaled by a length log-uniform in [lo, hi], or one time in five three
+/// independent components of such magnitudes (either sign, sometimes 0).
+fn wide_vector_between(rng: &mut StdRng, lo: f64, hi: f64) -> Vec3 {
     if rng.random_bool(0.2) {
-        return Vec3::new(wide(rng), wide(rng), wide(rng));
+        return loop {
+            let mut c = || {
+                if rng.random_bool(0.05) {
+                    return 0.0;
+                }
+                let m = log_uniform(rng, lo, hi);
+                (if rng.random_bool(0.5) { m } else { -m }) as f32
+            };
+            let v = Vec3::new(c(), c(), c());
+            // The length, not only the components, in [lo, hi] (or exactly 0).
+            let length = f64::from(v.length());
+            if v == Vec3::ZERO || (lo..=hi).contains(&length) {
+                break v;
+            }
+        };
     }
-    (unit(rng).as_dvec3() * log_uniform(rng, 1e-30, 1e30)).as_vec3()
+    (unit(rng).as_dvec3() * log_uniform(rng, lo, hi)).as_vec3()
+}
+
+/// A vector from the domain of `candela::vector`'s normalizations on the path `range`: lengths
+/// 1e-15 to 1e18 (inside 2^-50 to 2^60) on the ordinary path, 1e-30 to 1e30 on the full one.
+fn vector_in(rng: &mut StdRng, range: NumericRange) -> Vec3 {
+    match range {
+        NumericRange::Ordinary => wide_vector_between(rng, 1e-15, 1e18),
+        NumericRange::Full => wide_vector(rng),
+    }
 }

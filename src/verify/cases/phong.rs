@@ -18,16 +18,16 @@ pub(super) fn cases() -> Vec<Case> {
             call: call("candela::phong::shade", &args, Vec3),
             domain: "colours in [0, 1), light intensities in [-1, 1), points in [-10, 10)^3, normals of length 0.1..10",
             rule: "normalize's rule thrice, Lambert, Phong, sum of 3 terms γ(2) in any order",
-            sample: |rng| shade_args(&scene_sample(rng)),
+            sample: |rng, _| shade_args(&scene_sample(rng)),
             edges: || scene_edges().iter().map(shade_args).collect(),
             stress: || stress_scenes().iter().map(shade_args).collect(),
-            check: |a, g| {
+            check: |a, g, range| {
                 let (m, l, n, p, v) = (a.material(), a.light(), a.vec3(), a.vec3(), a.vec3());
                 let (n64, p64, v64) = (n.as_dvec3(), p.as_dvec3(), v.as_dvec3());
                 three(
                     g,
                     reference::shade(m.into(), l.into(), n64, p64, v64),
-                    accuracy::shade(&m, &l, n, p, v),
+                    accuracy::shade(&m, &l, n, p, v, range),
                 )
             },
         },
@@ -35,16 +35,16 @@ pub(super) fn cases() -> Vec<Case> {
             call: call("candela::phong::direct_light", &args, Vec3),
             domain: "as for shade",
             rule: "as for shade, without the ambient term",
-            sample: |rng| shade_args(&scene_sample(rng)),
+            sample: |rng, _| shade_args(&scene_sample(rng)),
             edges: || scene_edges().iter().map(shade_args).collect(),
             stress: || stress_scenes().iter().map(shade_args).collect(),
-            check: |a, g| {
+            check: |a, g, range| {
                 let (m, l, n, p, v) = (a.material(), a.light(), a.vec3(), a.vec3(), a.vec3());
                 let (n64, p64, v64) = (n.as_dvec3(), p.as_dvec3(), v.as_dvec3());
                 three(
                     g,
                     reference::direct_light(m.into(), l.into(), n64, p64, v64),
-                    accuracy::direct_light(&m, &l, n, p, v),
+                    accuracy::direct_light(&m, &l, n, p, v, range),
                 )
             },
         },
@@ -135,7 +135,10 @@ pub(super) fn scene_edges() -> Vec<Scene> {
 pub(super) fn stress_scenes() -> Vec<Scene> {
     let mut out = Vec::new();
     let dirs = [Vec3::new(0.0, 0.6, 0.8), Vec3::new(0.0, -0.6, 0.8)];
-    for scale in [1e-20f32, 1e-10, 1.0, 1e10, 1e20] {
+    // 1e-20 to 1e20, and the ordinary path's edges a little inside and outside: points 2^-49 and
+    // 2^-52 apart, coordinates near 2^59 and 2^62.
+    let edges = [-49, -52, 59, 62].map(|e| 2f32.powi(e));
+    for scale in [1e-20f32, 1e-10, 1.0, 1e10, 1e20].into_iter().chain(edges) {
         let frag = Vec3::new(0.3, -0.2, 0.1) * scale;
         let configurations = [
             (frag + dirs[0] * scale, frag + dirs[1] * scale * 2.0),

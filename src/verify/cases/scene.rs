@@ -25,10 +25,10 @@ pub(super) fn cases() -> Vec<Case> {
         ),
         domain: "as for shade, the camera looking from a random point at the origin",
         rule: "as for shade (without defs lit is shade in world space)",
-        sample: |rng| lit_args(&scene_sample(rng)),
+        sample: |rng, _| lit_args(&scene_sample(rng)),
         edges: || scene_edges().iter().map(lit_args).collect(),
         stress: || stress_scenes().iter().map(lit_args).collect(),
-        check: |a, g| {
+        check: |a, g, range| {
             let (m, l, camera) = (a.material(), a.light(), a.camera());
             let (world_pos, world_normal) = (a.vec3(), a.vec3());
             let twin_camera = reference::Camera {
@@ -45,7 +45,7 @@ pub(super) fn cases() -> Vec<Case> {
                     world_pos.as_dvec3(),
                     world_normal.as_dvec3(),
                 ),
-                accuracy::lit(&m, &l, &camera, world_pos, world_normal),
+                accuracy::lit(&m, &l, &camera, world_pos, world_normal, range),
             )
         },
     }]

@@ -19,7 +19,7 @@ pub(super) fn cases() -> Vec<Case> {
             call: call("candela::specular::specular_power", &[F32, F32], F32),
             domain: "cos in [-0.2, 1], shininess 1..256 and 1e-3..1e4",
             rule: "pow = exp2(s log2 x): log2 2^-21 abs on [0.5, 2] else 3 ULP, exp2 3 + 2|x| ULP",
-            sample: |rng| {
+            sample: |rng, _| {
                 let x = if rng.random_bool(0.5) {
                     uniform(rng, -0.2, 1.0)
                 } else {
@@ -41,7 +41,7 @@ pub(super) fn cases() -> Vec<Case> {
                 ]
             },
             stress: stress_specular_power,
-            check: |a, g| {
+            check: |a, g, _| {
                 let (x, s) = (a.f32(), a.f32());
                 one(
                     g,
@@ -54,28 +54,32 @@ pub(super) fn cases() -> Vec<Case> {
             call: call("candela::specular::phong", &args, F32),
             domain: "unit n, l, v (half of the v near the mirror direction), shininess 1e-3..1e4",
             rule: "reflect and dot by their formulas (γ(3)), then pow's rule",
-            sample: |rng| phong_sample(rng, false),
+            sample: |rng, _| phong_sample(rng, false),
             edges: specular_edges,
             stress: stress_specular,
-            check: |a, g| check_specular(a, g, reference::phong, accuracy::phong),
+            check: |a, g, _| check_specular(a, g, reference::phong, accuracy::phong),
         },
         Case {
             call: call("candela::specular::blinn_phong", &args, F32),
             domain: "unit n, l, v (half of the v near the mirror direction), shininess 1e-3..1e4",
             rule: "half vector by normalize's rule, dot γ(3), then pow's rule",
-            sample: |rng| phong_sample(rng, true),
+            sample: |rng, _| phong_sample(rng, true),
             edges: specular_edges,
             stress: stress_specular,
-            check: |a, g| check_specular(a, g, reference::blinn_phong, accuracy::blinn_phong),
+            check: |a, g, range| {
+                check_specular(a, g, reference::blinn_phong, |n, l, v, s| {
+                    accuracy::blinn_phong(n, l, v, s, range)
+                })
+            },
         },
         Case {
             call: call("candela::specular::specular", &args, F32),
             domain: "as for phong (no defs: specular is phong)",
             rule: "as for phong",
-            sample: |rng| phong_sample(rng, false),
+            sample: |rng, _| phong_sample(rng, false),
             edges: specular_edges,
             stress: stress_specular,
-            check: |a, g| check_specular(a, g, reference::specular, accuracy::specular),
+            check: |a, g, _| check_specular(a, g, reference::specular, accuracy::specular),
         },
     ]
 }
@@ -85,7 +89,7 @@ fn check_specular(
     a: &mut Args<'_>,
     gpu: &[f32],
     twin: fn(glam::DVec3, glam::DVec3, glam::DVec3, f64) -> f64,
-    bound: fn(glam::Vec3, glam::Vec3, glam::Vec3, f32) -> accuracy::Bounded,
+    bound: impl Fn(glam::Vec3, glam::Vec3, glam::Vec3, f32) -> accuracy::Bounded,
 ) -> Measure {
     let (n, l, v, s) = (a.vec3(), a.vec3(), a.vec3(), a.f32());
     one(

@@ -18,7 +18,7 @@ pub(super) fn cases() -> Vec<Case> {
         ),
         domain: "as for shade, flags 0..16",
         rule: "as for shade, with the switched-off terms' colours zero",
-        sample: |rng| {
+        sample: |rng, _| {
             let mut args = shade_args(&scene_sample(rng));
             args.push(f32::from_bits(rng.random_range(0..16)));
             args
@@ -32,14 +32,14 @@ pub(super) fn cases() -> Vec<Case> {
                 .collect()
         },
         stress: stress_uber,
-        check: |a, g| {
+        check: |a, g, range| {
             let (m, l, n, p, v) = (a.material(), a.light(), a.vec3(), a.vec3(), a.vec3());
             let flags = a.u32();
             let (n64, p64, v64) = (n.as_dvec3(), p.as_dvec3(), v.as_dvec3());
             three(
                 g,
                 reference::shade_uber(m.into(), l.into(), n64, p64, v64, flags),
-                accuracy::shade_uber(&m, &l, n, p, v, flags),
+                accuracy::shade_uber(&m, &l, n, p, v, flags, range),
             )
         },
     }]

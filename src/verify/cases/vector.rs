@@ -1,6 +1,6 @@
 //! `candela::vector`: frexp_scale, normalize_or, normalize_or_zero.
 
-use super::{NORMALIZE, call, flat, three, wide_vector};
+use super::{NORMALIZE, call, flat, three, vector_in, wide_vector};
 use crate::gpu::ArgType;
 use crate::verify::Case;
 use crate::verify::sample::{stress_vectors, unit};
@@ -15,7 +15,7 @@ pub(super) fn cases() -> Vec<Case> {
             call: call("candela::vector::frexp_scale", &[Vec3], Vec3),
             domain: "components of magnitude 1e-30..1e30 and 0",
             rule: COINCIDENT,
-            sample: |rng| wide_vector(rng).to_array().to_vec(),
+            sample: |rng, _| wide_vector(rng).to_array().to_vec(),
             edges: || {
                 let mut edges = vec![
                     vec![0.0, 0.0, 0.0],
@@ -35,7 +35,7 @@ pub(super) fn cases() -> Vec<Case> {
                 edges
             },
             stress: stress_one_vector,
-            check: |a, g| {
+            check: |a, g, _| {
                 let v = a.vec3();
                 three(
                     g,
@@ -46,9 +46,9 @@ pub(super) fn cases() -> Vec<Case> {
         },
         Case {
             call: call("candela::vector::normalize_or", &[Vec3, Vec3], Vec3),
-            domain: "v of length 1e-30..1e30, fallback a unit vector",
+            domain: "v of length 1e-15..1e18 (ordinary), 1e-30..1e30 (full range); fallback a unit vector",
             rule: NORMALIZE,
-            sample: |rng| flat(&[&wide_vector(rng).to_array(), &unit(rng).to_array()]),
+            sample: |rng, range| flat(&[&vector_in(rng, range).to_array(), &unit(rng).to_array()]),
             edges: || {
                 vec![
                     vec![0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
@@ -59,28 +59,28 @@ pub(super) fn cases() -> Vec<Case> {
                 ]
             },
             stress: stress_normalize_or,
-            check: |a, g| {
+            check: |a, g, range| {
                 let (v, fallback) = (a.vec3(), a.vec3());
                 three(
                     g,
                     reference::normalize_or(v.as_dvec3(), fallback.as_dvec3()),
-                    accuracy::normalize_or(v, fallback),
+                    accuracy::normalize_or(v, fallback, range),
                 )
             },
         },
         Case {
             call: call("candela::vector::normalize_or_zero", &[Vec3], Vec3),
-            domain: "v of length 1e-30..1e30",
+            domain: "v of length 1e-15..1e18 (ordinary), 1e-30..1e30 (full range)",
             rule: NORMALIZE,
-            sample: |rng| wide_vector(rng).to_array().to_vec(),
+            sample: |rng, range| vector_in(rng, range).to_array().to_vec(),
             edges: || vec![vec![0.0; 3], vec![-1e-39, 0.0, 0.0], vec![0.0, 5e37, 0.0]],
             stress: stress_one_vector,
-            check: |a, g| {
+            check: |a, g, range| {
                 let v = a.vec3();
                 three(
                     g,
                     reference::normalize_or_zero(v.as_dvec3()),
-                    accuracy::normalize_or_zero(v),
+                    accuracy::normalize_or_zero(v, range),
                 )
             },
         },
