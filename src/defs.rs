@@ -26,6 +26,9 @@ pub const VIEW_SPACE: &str = "CANDELA_VIEW_SPACE";
 pub const SURFACE: &str = "CANDELA_SURFACE";
 /// The surface does not move: no phase uniform.
 pub const STATIC_SURFACE: &str = "CANDELA_STATIC_SURFACE";
+/// The guarded path that is good over the whole f32 range (exact power-of-two scaling before
+/// each normalize) instead of the cheaper ordinary-range one.
+pub const FULL_RANGE: &str = "CANDELA_FULL_RANGE";
 
 /// Every def, in the order of this page.
 pub const ALL: [&str; 11] = [

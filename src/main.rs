@@ -65,7 +65,8 @@ enum Command {
         /// A quick run (64 Ki elements, 3 rounds, small grids) that checks the benchmark works.
         #[arg(long)]
         quick: bool,
-        /// Elements per dispatch [default: 4194304, or 65536 with --quick].
+        /// Elements per dispatch, on any adapter [default: 4194304 on a CPU adapter and 33554432
+        /// on others, so the data does not fit in a GPU's cache; 65536 with --quick].
         #[arg(long)]
         elements: Option<usize>,
         /// Interleaved rounds [default: 11, or 3 with --quick].
@@ -116,7 +117,10 @@ fn main() -> ExitCode {
             } else {
                 candela::bench::Config::full()
             };
-            config.elements = elements.unwrap_or(config.elements);
+            if let Some(n) = elements {
+                config.elements = n;
+                config.gpu_elements = n;
+            }
             config.rounds = rounds.unwrap_or(config.rounds);
             config.seed = seed;
             if no_frames {

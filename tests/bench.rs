@@ -14,6 +14,7 @@ fn report() -> &'static Report {
     REPORT.get_or_init(|| {
         let config = Config {
             elements: 16 << 10,
+            gpu_elements: 16 << 10,
             rounds: 3,
             grids: vec![8, 16],
             frame_size: 64,
@@ -52,16 +53,29 @@ fn every_variant_is_timed_and_every_lighting_result_compared_with_the_twin() {
     let keys: Vec<&str> = report.groups.iter().map(|g| g.key.as_str()).collect();
     assert_eq!(
         keys,
-        ["specular", "specialisation", "ripple", "time", "normals"]
+        [
+            "specular",
+            "specialisation",
+            "shade",
+            "vertex",
+            "materials",
+            "ripple",
+            "time",
+            "normals"
+        ]
     );
     for group in &report.groups {
-        let defaults = group
-            .rows
-            .iter()
-            .filter(|r| r.role == Role::Default)
-            .count();
-        let floors = group.rows.iter().filter(|r| r.role == Role::Floor).count();
-        assert_eq!((defaults, floors), (1, 1), "{}", group.key);
+        let count = |role: Role| group.rows.iter().filter(|r| r.role == role).count();
+        assert_eq!(
+            (
+                count(Role::Default),
+                count(Role::Floor),
+                count(Role::ArithmeticFloor)
+            ),
+            (1, 1, 1),
+            "{}",
+            group.key
+        );
         assert!(group.reps >= 1);
         for row in &group.rows {
             let what = format!("{}/{}", group.key, row.key);
@@ -70,15 +84,17 @@ fn every_variant_is_timed_and_every_lighting_result_compared_with_the_twin() {
                 "{what}"
             );
             assert!(row.time.low <= row.time.median && row.time.median <= row.time.high);
-            match row.role {
-                Role::Floor => assert!(row.errors.is_none(), "{what}"),
-                _ => {
-                    let e = row.errors.unwrap_or_else(|| panic!("{what} has no errors"));
-                    assert!(e.median <= e.max, "{what}: {e:?}");
-                    assert!(!row.per_setting.is_empty(), "{what}");
-                }
+            if row.role.has_errors() {
+                let e = row.errors.unwrap_or_else(|| panic!("{what} has no errors"));
+                assert!(e.median <= e.max, "{what}: {e:?}");
+                assert!(!row.per_setting.is_empty(), "{what}");
+            } else {
+                assert!(row.errors.is_none(), "{what}");
             }
             assert_eq!(row.rounds.len(), report.config.rounds, "{what}");
+            // Both floors are in every group, so every row has both ratios.
+            assert!(row.floor_ratio.median > 0.0, "{what}");
+            assert!(row.arithmetic_ratio.median > 0.0, "{what}");
         }
     }
 }
@@ -118,12 +134,96 @@ fn candela_defaults_are_finite_everywhere_and_the_baselines_fail_where_the_maths
     assert_eq!(searched, ["forward", "central"]);
 }
 
+/// `a`'s max error is within the group's usual error of `b`'s: no more than twice it, or both
+/// at f32 rounding (2^-21).
+fn as_accurate(group: &str, a: &str, b: &str) {
+    let (ea, eb) = (max_error(group, a), max_error(group, b));
+    let floor = bench::pareto::ERROR_FLOOR;
+    assert!(
+        ea <= 2.0 * eb.max(floor) && eb <= 2.0 * ea.max(floor),
+        "{group}: {a} {ea:e} against {b} {eb:e}"
+    );
+}
+
+#[test]
+fn the_kernels_written_by_hand_compute_what_candela_does() {
+    // The twin of each is its scene's, shade_for(variant): a missing term or guard shows as an
+    // error far beyond the specialised kernel's.
+    for (specialised, hand) in [
+        ("full", "hand-full"),
+        ("no-specular", "hand-no-specular"),
+        ("blinn", "hand-blinn"),
+    ] {
+        as_accurate("specialisation", hand, specialised);
+        as_accurate("specialisation", hand, &format!("uber-{specialised}"));
+    }
+    as_accurate("shade", "hand", "shade");
+    as_accurate("shade", "full-range", "shade");
+    as_accurate("specular", "full-range", "pow");
+    // The lecture's Phong needs no guard on the waves' own inputs.
+    as_accurate("shade", "lecture", "shade");
+    // Leaving the specular term out is not the same lighting: a different twin, and against the
+    // complete one it would be off by the highlight.
+    assert!(max_error("specialisation", "hand-no-specular") < 1e-4);
+}
+
+#[test]
+fn the_material_pass_shades_every_element_with_its_own_material_either_way() {
+    // The results are cleared before each variant runs, so an element that the classification
+    // lost would read as black, far from its twin.
+    as_accurate("materials", "specialised", "uber");
+    assert!(max_error("materials", "uber") < 1e-4);
+    // The lecture's shader has the 0/0 of its normal at the origin, as in the tutorial.
+    assert!(max_error("materials", "lecture") > 1e-2);
+    let g = report().group("materials").unwrap();
+    assert!(g.row("classify").unwrap().errors.is_none());
+    assert!(g.comparison("classify", "specialised").is_some());
+}
+
+#[test]
+fn the_vertex_stage_without_a_normal_hands_on_the_constant_one() {
+    as_accurate("vertex", "no-normal", "normal");
+    assert!(max_error("vertex", "normal") < 1e-4);
+    // The lecture's chain-rule normal is 0/0 at the origin.
+    assert!(max_error("vertex", "lecture") > 1e-2);
+}
+
+#[test]
+fn each_ratio_of_leaving_terms_out_has_its_ceiling() {
+    let g = report().group("specialisation").unwrap();
+    for (a, b) in [
+        ("uber-full", "full"),
+        ("uber-no-specular", "no-specular"),
+        ("uber-blinn", "blinn"),
+        ("full", "no-specular"),
+    ] {
+        let c = g
+            .comparison(a, b)
+            .unwrap_or_else(|| panic!("no comparison {a} / {b}"));
+        let ceiling = c
+            .ceiling
+            .unwrap_or_else(|| panic!("{a} / {b} has no ceiling"));
+        let part = g.row(c.part.as_deref().unwrap()).unwrap();
+        assert_eq!(part.role, Role::Part);
+        // The ceiling is a's time over the shared part's, round by round.
+        let expected = g.row(a).unwrap().ratio_to(part);
+        assert_eq!(ceiling, expected);
+    }
+    for (a, b) in [
+        ("full", "hand-full"),
+        ("no-specular", "hand-no-specular"),
+        ("blinn", "hand-blinn"),
+    ] {
+        assert!(g.comparison(a, b).is_some_and(|c| c.ceiling.is_none()));
+    }
+}
+
 #[test]
 fn the_front_and_the_targets_are_judged_from_the_rows() {
     let report = report();
     for group in &report.groups {
         for row in &group.rows {
-            let compared = group.front && row.role != Role::Floor;
+            let compared = group.front && row.role.has_errors();
             assert_eq!(
                 row.on_front.is_some(),
                 compared,
@@ -145,10 +245,23 @@ fn the_front_and_the_targets_are_judged_from_the_rows() {
             }
         }
     }
-    assert_eq!(report.targets.len(), 9);
+    // Complete kernel and shade alone against the hand-written lighting, the full range in both,
+    // three specialised kernels against their hand-written ones, four fronts.
+    assert_eq!(report.targets.len(), 11);
     for t in &report.targets {
         assert_ne!(t.measured, "not measured", "{t:?}");
+        assert_eq!(
+            t.why.is_some(),
+            !t.met || t.goal_met == Some(false),
+            "{t:?}"
+        );
     }
+    let goals: Vec<bool> = report
+        .targets
+        .iter()
+        .map(|t| t.goal_met.is_some())
+        .collect();
+    assert_eq!(goals.iter().filter(|&&g| g).count(), 2);
 }
 
 #[test]
@@ -169,8 +282,10 @@ fn the_benchmark_uniform_matches_both_wgsl_structs() {
         ("model", offset_of!(bench::Params, model)),
         ("normal_matrix", offset_of!(bench::Params, normal_matrix)),
     ];
-    // The tutorial declares its own copy, by hand, as a tutorial would.
-    common::assert_layout(bench::TUTORIAL, "Params", size_of::<bench::Params>(), &rust);
+    // The tutorial and the kernels written by hand declare their own copies, as they would.
+    for source in [bench::TUTORIAL, bench::HAND] {
+        common::assert_layout(source, "Params", size_of::<bench::Params>(), &rust);
+    }
     // bench::layout's, as the composed kernels see it.
     let mut shaders = candela::Shaders::new().unwrap();
     shaders.add_module("layout.wgsl", bench::LAYOUT).unwrap();
@@ -224,12 +339,29 @@ fn the_table_and_the_plot_name_the_adapter_and_show_every_row() {
     let md = report.markdown();
     assert!(md.contains(&report.adapter), "{md}");
     assert!(md.contains("**A quick run**"));
+    assert_eq!(
+        md.contains("Branches: **predicated**"),
+        report.device_type == "Cpu"
+    );
     for group in &report.groups {
         assert!(md.contains(&format!("## {}", group.title)));
         for row in &group.rows {
             assert!(md.contains(&format!("| {} |", row.name)), "{}", row.name);
         }
+        for c in &group.comparisons {
+            assert!(md.contains(&format!("| {} |", c.name)), "{}", c.name);
+        }
     }
+    assert!(md.contains("| x arithmetic floor | x bandwidth floor |"));
+    assert_eq!(
+        md.matches("Limit that binds here: ").count(),
+        report.groups.len()
+    );
+    assert!(md.contains("| comparison | ratio (IQR) | ceiling (Amdahl) | notes |"));
+    let summary = report.summary();
+    assert!(
+        summary.contains("x arithmetic floor") && !summary.contains("| classification alone |")
+    );
     let dir = std::env::temp_dir().join(format!("candela-bench-test-{}", std::process::id()));
     let [md_path, svg, png] = report.write(&dir.join("report.md")).unwrap();
     assert_eq!(svg, dir.join("report.svg"));
@@ -238,7 +370,7 @@ fn the_table_and_the_plot_name_the_adapter_and_show_every_row() {
     let svg_text = std::fs::read_to_string(&svg).unwrap();
     assert!(svg_text.contains("<svg") && svg_text.contains("Specular power"));
     let image = image::open(&png).unwrap();
-    assert_eq!((image.width(), image.height()), (1500, 1000));
+    assert_eq!((image.width(), image.height()), (1500, 1400));
     // Drawn on, not blank: the plot has dark text and coloured points on white.
     let rgb = image.to_rgb8();
     let dark = rgb
@@ -269,4 +401,21 @@ fn an_empty_benchmark_is_refused_with_a_reason() {
     };
     let e = bench::run(common::gpu(), &config).unwrap_err().to_string();
     assert!(e.contains("at least one element"), "{e}");
+}
+
+#[test]
+fn a_benchmark_larger_than_the_adapter_binds_is_refused_before_it_runs() {
+    // 2^31 elements of six floats: 48 GiB, past any adapter's storage binding.
+    let config = Config {
+        elements: 1 << 31,
+        gpu_elements: 1 << 31,
+        ..Config::quick()
+    };
+    // Refused before any input is generated: 2^31 elements would not fit in this machine's
+    // memory either.
+    let e = bench::run(common::gpu(), &config).unwrap_err().to_string();
+    assert!(
+        e.contains("binds at most") && e.contains("elements or fewer"),
+        "{e}"
+    );
 }

@@ -8,6 +8,7 @@ use rand::{Rng, SeedableRng, rngs::StdRng};
 use super::kernels::Params;
 use super::stats::Unit;
 use crate::layout::Model;
+use crate::material_table::TABLE;
 use crate::reference;
 use crate::variant::{SpecularModel, Variant};
 use crate::{Light, defs};
@@ -24,6 +25,14 @@ pub const TIME: &str = include_str!("../../wgsl/bench/time.wgsl");
 pub const NORMALS: &str = include_str!("../../wgsl/bench/normals.wgsl");
 /// `wgsl/bench/floor.wgsl`.
 pub const FLOOR: &str = include_str!("../../wgsl/bench/floor.wgsl");
+/// `wgsl/bench/hand.wgsl`.
+pub const HAND: &str = include_str!("../../wgsl/bench/hand.wgsl");
+/// `wgsl/bench/shade.wgsl`.
+pub const SHADE: &str = include_str!("../../wgsl/bench/shade.wgsl");
+/// `wgsl/bench/vertex.wgsl`.
+pub const VERTEX: &str = include_str!("../../wgsl/bench/vertex.wgsl");
+/// `wgsl/bench/material.wgsl`.
+pub const MATERIAL: &str = include_str!("../../wgsl/bench/material.wgsl");
 
 /// The scene time of the shading and normal groups: 17 minutes into a run.
 const SCENE_TIME: f64 = 1000.0;
@@ -37,6 +46,32 @@ pub enum Role {
     Alternative,
     /// Moves the same bytes and computes nothing: the memory-bandwidth floor.
     Floor,
+    /// The group's result by the lecture's formulas without guards, with the same loads and
+    /// stores and one invocation an element: the arithmetic floor. It computes the same thing, so
+    /// it has errors and a place on the front.
+    ArithmeticFloor,
+    /// A part of other variants' work timed alone (the work every lighting variant shares, or a
+    /// classification): what no choice among them can save. Not a result; no errors.
+    Part,
+}
+
+impl Role {
+    /// Whether its results are compared with a twin.
+    pub fn has_errors(self) -> bool {
+        !matches!(self, Role::Floor | Role::Part)
+    }
+}
+
+/// How a variant's kernels are dispatched.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Program {
+    /// One kernel, one dispatch over every element (the bandwidth floor: over every vec4).
+    Kernel,
+    /// The material pass specialised per material: classify the elements by material, then one
+    /// dispatch per material over its list, each with the pipeline composed for its terms.
+    Classified,
+    /// The classification alone.
+    Classify,
 }
 
 /// The exact result a variant is measured against.
@@ -50,6 +85,11 @@ pub(crate) enum Truth {
     Height,
     /// `normalize((M^-1)^T n)`.
     WorldNormal,
+    /// The vertex stage's position and normal for this variant: the ripple's normal where a term
+    /// reads it, (0, 0, 1) where none does.
+    Vertex(Variant),
+    /// Each element shaded with its own material of the table and that material's terms.
+    Materials,
     /// Nothing: the floor's bytes are not a lighting result.
     None,
 }
@@ -75,28 +115,54 @@ pub(crate) enum Input {
     Points,
     /// Unit normals, uniform on the sphere.
     Normals,
+    /// What a fragment stage is handed on the waves: the ripple's unit normal and its position
+    /// (six floats) at the grid points of [`Input::Points`], at the scene time, from the f64
+    /// twin rounded to f32.
+    Lit,
+    /// Grid points with a material index into [`TABLE`], uniformly random from the seed: the
+    /// materials mixed per pixel.
+    Materials,
 }
 
 impl Input {
     pub fn floats(self) -> usize {
         match self {
             Input::Points => 2,
-            Input::Normals => 3,
+            Input::Normals | Input::Materials => 3,
+            Input::Lit => 6,
         }
     }
 
     /// `n` elements: the first `n` grid points, row by row, on the smallest odd grid with at
     /// least `n` (its centre, the origin, is among them for `n` >= 13); or `n` random normals
-    /// from `seed`.
+    /// from `seed`; or the ripple there; or the grid points with random materials.
     pub fn generate(self, n: usize, seed: u64) -> Vec<f32> {
         let mut out = Vec::with_capacity(n * self.floats());
+        let side = ((n as f64).sqrt().ceil() as usize).max(3) | 1;
+        let at = |i: usize| (10.0 * (i as f64 / (side - 1) as f64 - 0.5)) as f32;
         match self {
             Input::Points => {
-                let side = ((n as f64).sqrt().ceil() as usize).max(3) | 1;
-                let at = |i: usize| (10.0 * (i as f64 / (side - 1) as f64 - 0.5)) as f32;
                 for k in 0..n {
                     out.push(at(k / side));
                     out.push(at(k % side));
+                }
+            }
+            Input::Lit => {
+                let phase = scene_setting()[0].phase;
+                for k in 0..n {
+                    let p = DVec2::new(at(k / side).into(), at(k % side).into());
+                    let normal = reference::ripple_normal(p, phase).as_vec3();
+                    let position = reference::ripple(p, phase).as_vec3();
+                    out.extend_from_slice(&normal.to_array());
+                    out.extend_from_slice(&position.to_array());
+                }
+            }
+            Input::Materials => {
+                let mut rng = StdRng::seed_from_u64(seed);
+                for k in 0..n {
+                    out.push(at(k / side));
+                    out.push(at(k % side));
+                    out.push(rng.random_range(0..TABLE.len()) as f32);
                 }
             }
             Input::Normals => {
@@ -134,8 +200,20 @@ pub(crate) struct VariantSpec {
     pub step_search: bool,
     /// Whether the kernel is built from its composed WGSL text rather than the naga module.
     pub as_text: bool,
+    pub program: Program,
     /// What the table says about it.
     pub about: &'static str,
+}
+
+/// A ratio between two of a group's variants that the table shows on its own line.
+pub(crate) struct ComparisonSpec {
+    pub name: &'static str,
+    /// The ratio is `a`'s time over `b`'s, round by round.
+    pub a: &'static str,
+    pub b: &'static str,
+    /// A part of `a`'s work that `b` shares (a [`Role::Part`] row): `a`'s time over the part's
+    /// is the most that leaving out what `a` does beyond it could gain (Amdahl's law).
+    pub part: Option<&'static str>,
 }
 
 /// Variants that compute the same thing, measured in one unit.
@@ -152,6 +230,16 @@ pub(crate) struct GroupSpec {
     pub front: bool,
     pub settings: Vec<Setting>,
     pub variants: Vec<VariantSpec>,
+    pub comparisons: Vec<ComparisonSpec>,
+}
+
+fn comparison(
+    name: &'static str,
+    a: &'static str,
+    b: &'static str,
+    part: Option<&'static str>,
+) -> ComparisonSpec {
+    ComparisonSpec { name, a, b, part }
 }
 
 fn variant(key: &'static str, name: &'static str, truth: Truth) -> VariantSpec {
@@ -165,7 +253,42 @@ fn variant(key: &'static str, name: &'static str, truth: Truth) -> VariantSpec {
         truth,
         step_search: false,
         as_text: false,
+        program: Program::Kernel,
         about: "",
+    }
+}
+
+/// The tutorial's kernel, the lecture's formulas without guards, under `defs`: the arithmetic
+/// floor of a lighting group.
+fn tutorial(
+    key: &'static str,
+    name: &'static str,
+    defs: &'static [&'static str],
+    truth: Truth,
+    about: &'static str,
+) -> VariantSpec {
+    VariantSpec {
+        role: Role::ArithmeticFloor,
+        source: Some(("tutorial.wgsl", TUTORIAL)),
+        defs,
+        about,
+        ..variant(key, name, truth)
+    }
+}
+
+/// A kernel of `wgsl/bench/hand.wgsl`: candela's formulas for one scene, inlined by hand.
+fn hand(
+    key: &'static str,
+    name: &'static str,
+    defs: &'static [&'static str],
+    truth: Truth,
+    about: &'static str,
+) -> VariantSpec {
+    VariantSpec {
+        source: Some(("hand.wgsl", HAND)),
+        defs,
+        about,
+        ..variant(key, name, truth)
     }
 }
 
@@ -232,6 +355,61 @@ const BLINN_PHONG: Variant = Variant {
     ..Variant::COMPLETE
 };
 
+/// The ambient term alone: no term reads the normal.
+const AMBIENT_ONLY: Variant = Variant {
+    diffuse: false,
+    specular: None,
+    ..Variant::COMPLETE
+};
+
+// wgsl/bench/material.wgsl counts each workgroup's materials in workgroup memory, one slot an
+// invocation.
+const _: () = assert!(TABLE.len() <= crate::gpu::WORKGROUP as usize);
+
+/// The table's materials that the material pass shades without a specular term: the rubbers,
+/// whose highlight is the dullest and widest of the table (shininess 10).
+pub(crate) fn matte(index: usize) -> bool {
+    TABLE[index].name.ends_with("rubber")
+}
+
+/// The terms material `index` of the table is shaded with in the material pass.
+pub(crate) fn material_variant(index: usize) -> Variant {
+    if matte(index) {
+        NO_SPECULAR
+    } else {
+        Variant::COMPLETE
+    }
+}
+
+/// The material pass's table as the GPU reads it (`Entry` of `wgsl/bench/material.wgsl`): each
+/// material's 48 bytes, its candela::uber flags, padding to 64 bytes.
+pub(crate) fn material_table() -> Vec<u8> {
+    let mut bytes = Vec::with_capacity(64 * TABLE.len());
+    for (i, m) in TABLE.iter().enumerate() {
+        bytes.extend_from_slice(bytemuck::bytes_of(&m.gpu()));
+        bytes.extend_from_slice(&material_variant(i).uber_flags().to_le_bytes());
+        bytes.extend_from_slice(&[0; 12]);
+    }
+    bytes
+}
+
+/// The defs of the specialised pipeline for `variant`'s terms.
+pub(crate) fn term_defs(variant: Variant) -> Vec<&'static str> {
+    let mut out = Vec::new();
+    if !variant.ambient {
+        out.push(defs::NO_AMBIENT);
+    }
+    if !variant.diffuse {
+        out.push(defs::NO_DIFFUSE);
+    }
+    match variant.specular {
+        None => out.push(defs::NO_SPECULAR),
+        Some(SpecularModel::BlinnPhong) => out.push(defs::BLINN_PHONG),
+        Some(SpecularModel::Phong) => {}
+    }
+    out
+}
+
 fn scene_setting() -> Vec<Setting> {
     vec![setting(
         format!("t = {SCENE_TIME} s"),
@@ -240,8 +418,29 @@ fn scene_setting() -> Vec<Setting> {
     )]
 }
 
+/// The defs of the full-range path and what the table says about them: `CANDELA_FULL_RANGE`
+/// where candela's modules test for it; where none does yet, the full-range path is the modules'
+/// only one, composed without defs.
+fn full_range() -> (&'static [&'static str], &'static str) {
+    let tested = crate::modules::MODULES
+        .iter()
+        .any(|m| m.source.contains(defs::FULL_RANGE));
+    if tested {
+        (
+            &[defs::FULL_RANGE],
+            "CANDELA_FULL_RANGE: exact power-of-two scaling before each normalize",
+        )
+    } else {
+        (
+            &[],
+            "no module tests CANDELA_FULL_RANGE yet: the modules' only path, the full range",
+        )
+    }
+}
+
 /// Every group, in the order the report shows them.
 pub(crate) fn groups() -> Vec<GroupSpec> {
+    let (full_range, full_range_about) = full_range();
     vec![
         GroupSpec {
             key: "specular",
@@ -249,8 +448,8 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
             about: "The waves' lighting, one surface point an element: the ripple's position and \
                     analytic normal, then ambient + Lambert diffuse + Phong specular (shininess 64). \
                     Only the way the lobe's cosine is raised to the shininess differs; beside \
-                    them, candela's composed text compiled as one file, and the tutorial's \
-                    shader written by hand in one file.",
+                    them, the full-range path, candela's composed text compiled as one file, and \
+                    the tutorial's shader written by hand in one file (the arithmetic floor).",
             file: "shading.wgsl",
             source: SHADING,
             input: Input::Points,
@@ -287,6 +486,15 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
                     ..variant("schlick", "Schlick", Truth::Shade(Variant::COMPLETE))
                 },
                 VariantSpec {
+                    defs: full_range,
+                    about: full_range_about,
+                    ..variant(
+                        "full-range",
+                        "pow(x, s) (candela), full range",
+                        Truth::Shade(Variant::COMPLETE),
+                    )
+                },
+                VariantSpec {
                     as_text: true,
                     about: "the default's composed WGSL text, compiled as one file",
                     ..variant(
@@ -295,25 +503,27 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
                         Truth::Shade(Variant::COMPLETE),
                     )
                 },
-                VariantSpec {
-                    source: Some(("tutorial.wgsl", TUTORIAL)),
-                    about: "the lecture's shader by hand in one file: f32 time, the chain-rule \
-                            normal, no guards",
-                    ..variant(
-                        "tutorial",
-                        "hand-written tutorial",
-                        Truth::Shade(Variant::COMPLETE),
-                    )
-                },
+                tutorial(
+                    "tutorial",
+                    "hand-written tutorial",
+                    &[],
+                    Truth::Shade(Variant::COMPLETE),
+                    "the lecture's shader by hand in one file: f32 time, the chain-rule normal, \
+                     no guards",
+                ),
                 floor(),
             ],
+            comparisons: vec![],
         },
         GroupSpec {
             key: "specialisation",
             title: "Specialised pipelines against the uber-shader",
-            about: "The same lighting kernel composed for what a scene uses (shader defs) and as \
-                    one uber-shader that picks its terms from a uniform at run time \
-                    (candela::uber). Each is measured against its own model's twin.",
+            about: "The same lighting kernel composed for what a scene uses (shader defs), as one \
+                    uber-shader that picks its terms from a uniform at run time (candela::uber), \
+                    and written by hand for exactly that scene with candela's formulas \
+                    (wgsl/bench/hand.wgsl, no imports). Each is measured against its own model's \
+                    twin. The ripple and its normal, which every variant computes, are timed \
+                    alone: leaving terms out can save no more than the rest (the ceilings).",
             file: "shading.wgsl",
             source: SHADING,
             input: Input::Points,
@@ -340,6 +550,13 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
                         Truth::Shade(Variant::COMPLETE),
                     )
                 },
+                hand(
+                    "hand-full",
+                    "hand-written: every term",
+                    &[],
+                    Truth::Shade(Variant::COMPLETE),
+                    "candela's formulas for this scene, inlined by hand",
+                ),
                 VariantSpec {
                     defs: &[defs::NO_SPECULAR],
                     about: "CANDELA_NO_SPECULAR",
@@ -359,6 +576,13 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
                         Truth::Shade(NO_SPECULAR),
                     )
                 },
+                hand(
+                    "hand-no-specular",
+                    "hand-written: no specular",
+                    &["BENCH_NO_SPECULAR"],
+                    Truth::Shade(NO_SPECULAR),
+                    "candela's formulas for this scene, inlined by hand",
+                ),
                 VariantSpec {
                     defs: &[defs::BLINN_PHONG],
                     about: "CANDELA_BLINN_PHONG",
@@ -374,7 +598,250 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
                     about: "flags = every term | Blinn-Phong",
                     ..variant("uber-blinn", "uber: Blinn-Phong", Truth::Shade(BLINN_PHONG))
                 },
+                hand(
+                    "hand-blinn",
+                    "hand-written: Blinn-Phong",
+                    &["BENCH_BLINN_PHONG"],
+                    Truth::Shade(BLINN_PHONG),
+                    "candela's formulas for this scene, inlined by hand",
+                ),
+                VariantSpec {
+                    role: Role::Part,
+                    defs: &["BENCH_SHARED"],
+                    about: "the ripple's position plus its normal, no lighting: what every \
+                            variant shares",
+                    ..variant("shared", "shared: ripple and normal", Truth::None)
+                },
+                tutorial(
+                    "tutorial",
+                    "hand-written tutorial",
+                    &[],
+                    Truth::Shade(Variant::COMPLETE),
+                    "the lecture's shader by hand (every term), no guards",
+                ),
                 floor(),
+            ],
+            comparisons: vec![
+                comparison(
+                    "every term: uber-shader over specialised",
+                    "uber-full",
+                    "full",
+                    Some("shared"),
+                ),
+                comparison(
+                    "no specular: uber-shader over specialised",
+                    "uber-no-specular",
+                    "no-specular",
+                    Some("shared"),
+                ),
+                comparison(
+                    "Blinn-Phong: uber-shader over specialised",
+                    "uber-blinn",
+                    "blinn",
+                    Some("shared"),
+                ),
+                comparison(
+                    "specialised, every term over no specular: what leaving the term out saves",
+                    "full",
+                    "no-specular",
+                    Some("shared"),
+                ),
+                comparison(
+                    "uber-shader, specular on over off: what switching it off saves",
+                    "uber-full",
+                    "uber-no-specular",
+                    Some("shared"),
+                ),
+                comparison(
+                    "every term: specialised over hand-written",
+                    "full",
+                    "hand-full",
+                    None,
+                ),
+                comparison(
+                    "no specular: specialised over hand-written",
+                    "no-specular",
+                    "hand-no-specular",
+                    None,
+                ),
+                comparison(
+                    "Blinn-Phong: specialised over hand-written",
+                    "blinn",
+                    "hand-blinn",
+                    None,
+                ),
+            ],
+        },
+        GroupSpec {
+            key: "shade",
+            title: "Shade alone",
+            about: "candela::phong::shade and nothing else, on what a fragment stage of the waves \
+                    is handed (the ripple's unit normal and position, shininess 64): against \
+                    candela's formulas inlined by hand, the full-range path, and the lecture's \
+                    Phong by hand (WGSL normalize and pow, no guards: the arithmetic floor). These \
+                    inputs need no guard, so no front: the guards' worth is over the whole f32 \
+                    range (docs/accuracy.md).",
+            file: "shade.wgsl",
+            source: SHADE,
+            input: Input::Lit,
+            unit: Unit::Color,
+            front: false,
+            settings: scene_setting(),
+            variants: vec![
+                VariantSpec {
+                    role: Role::Default,
+                    about: "candela::phong::shade",
+                    ..variant("shade", "shade (candela)", Truth::Shade(Variant::COMPLETE))
+                },
+                VariantSpec {
+                    defs: full_range,
+                    about: full_range_about,
+                    ..variant(
+                        "full-range",
+                        "shade (candela), full range",
+                        Truth::Shade(Variant::COMPLETE),
+                    )
+                },
+                hand(
+                    "hand",
+                    "candela's formulas by hand",
+                    &["BENCH_SHADE_ALONE"],
+                    Truth::Shade(Variant::COMPLETE),
+                    "the ordinary-range path inlined by hand",
+                ),
+                tutorial(
+                    "lecture",
+                    "lecture's Phong by hand",
+                    &["BENCH_SHADE_ALONE"],
+                    Truth::Shade(Variant::COMPLETE),
+                    "normalize, pow(max(dot(v, r), 0), s), no guards",
+                ),
+                floor(),
+            ],
+            comparisons: vec![
+                comparison(
+                    "shade over candela's formulas by hand: what composition costs",
+                    "shade",
+                    "hand",
+                    None,
+                ),
+                comparison(
+                    "candela's formulas by hand over the lecture's: what the guards cost",
+                    "hand",
+                    "lecture",
+                    None,
+                ),
+                comparison("full range over the default", "full-range", "shade", None),
+            ],
+        },
+        GroupSpec {
+            key: "vertex",
+            title: "Vertex stage",
+            about: "The surface pipeline's vertex stage for per-fragment shading: the ripple's \
+                    position and the normal handed to the fragment stage. A variant whose terms \
+                    read no normal (ambient only) hands on (0, 0, 1) and skips ripple_normal; \
+                    the uber-shader chooses its terms at run time, so its vertex stage always \
+                    computes the normal.",
+            file: "vertex.wgsl",
+            source: VERTEX,
+            input: Input::Points,
+            unit: Unit::Varyings,
+            front: false,
+            settings: scene_setting(),
+            variants: vec![
+                VariantSpec {
+                    role: Role::Default,
+                    about: "every variant with diffuse or specular, and the uber-shader whatever \
+                            its flags",
+                    ..variant(
+                        "normal",
+                        "with the normal (uber-shader)",
+                        Truth::Vertex(Variant::COMPLETE),
+                    )
+                },
+                VariantSpec {
+                    defs: &[defs::NO_DIFFUSE, defs::NO_SPECULAR],
+                    about: "CANDELA_NO_DIFFUSE + CANDELA_NO_SPECULAR",
+                    ..variant(
+                        "no-normal",
+                        "specialised: ambient only, no normal",
+                        Truth::Vertex(AMBIENT_ONLY),
+                    )
+                },
+                tutorial(
+                    "lecture",
+                    "lecture's vertex stage by hand",
+                    &["BENCH_VERTEX"],
+                    Truth::Vertex(Variant::COMPLETE),
+                    "f32 time, the chain-rule normal, normalize",
+                ),
+                floor(),
+            ],
+            comparisons: vec![comparison(
+                "the uber-shader's vertex stage over the specialised one without a normal",
+                "normal",
+                "no-normal",
+                None,
+            )],
+        },
+        GroupSpec {
+            key: "materials",
+            title: "Material pass",
+            about: "The lecture's 24 materials mixed per pixel (each element's material drawn at \
+                    random; the six rubbers without a specular term): the uber-shader, its \
+                    flags per element from the table, against classification (count, offsets, \
+                    scatter) and then one specialised pipeline per material over its list \
+                    (indirect dispatches, the material a uniform), the classification included.",
+            file: "material.wgsl",
+            source: MATERIAL,
+            input: Input::Materials,
+            unit: Unit::Color,
+            front: false,
+            settings: scene_setting(),
+            variants: vec![
+                VariantSpec {
+                    role: Role::Default,
+                    about: "candela::uber::shade_uber with each element's flags",
+                    ..variant("uber", "uber-shader, flags per element", Truth::Materials)
+                },
+                VariantSpec {
+                    program: Program::Classified,
+                    about: "classification + one dispatch per material",
+                    ..variant(
+                        "specialised",
+                        "specialised per material, classification included",
+                        Truth::Materials,
+                    )
+                },
+                VariantSpec {
+                    role: Role::Part,
+                    program: Program::Classify,
+                    about: "count, offsets, scatter: no shading",
+                    ..variant("classify", "classification alone", Truth::None)
+                },
+                tutorial(
+                    "lecture",
+                    "lecture's Phong by hand, material per element",
+                    &["BENCH_MATERIALS"],
+                    Truth::Materials,
+                    "the tutorial with the element's material; its specular colour zeroed where \
+                     the flags have no specular",
+                ),
+                floor(),
+            ],
+            comparisons: vec![
+                comparison(
+                    "specialised per material (classification included) over the uber-shader",
+                    "specialised",
+                    "uber",
+                    None,
+                ),
+                comparison(
+                    "classification's share of the specialised pass",
+                    "classify",
+                    "specialised",
+                    None,
+                ),
             ],
         },
         GroupSpec {
@@ -383,9 +850,10 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
             about: "The animated ripple's unit normal at a surface point: analytic against \
                     finite differences of the height at the step that is best on this adapter \
                     (the smallest max error away from the origin), and the lecture's own \
-                    formula. At the origin the moving ripple has a cone tip that no difference \
-                    quotient resolves, whatever its step: their max errors come from there. \
-                    Time and error are each variant's worst over t = 1 and 1e5 s.",
+                    formula (the arithmetic floor). At the origin the moving ripple has a cone \
+                    tip that no difference quotient resolves, whatever its step: their max \
+                    errors come from there. Time and error are each variant's worst over t = 1 \
+                    and 1e5 s.",
             file: "ripple.wgsl",
             source: RIPPLE,
             input: Input::Points,
@@ -412,20 +880,22 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
                     ..variant("central", "central differences", Truth::RippleNormal)
                 },
                 VariantSpec {
+                    role: Role::ArithmeticFloor,
                     defs: &["BENCH_NORMAL_LECTURE"],
                     about: "-2 x / r sin(2r + 2t), f32 t; NaN at r = 0",
                     ..variant("lecture", "lecture's formula", Truth::RippleNormal)
                 },
                 floor(),
             ],
+            comparisons: vec![],
         },
         GroupSpec {
             key: "time",
             title: "How time enters",
             about: "The ripple's height at a surface point as the run goes on: candela's phase \
                     (cos 2t, sin 2t) computed in f64 on the CPU, against the lecture's \
-                    cos(2r + 2t) with t an f32 uniform. Time and error are each variant's worst \
-                    over t = 1, 1e3 and 1e5 s.",
+                    cos(2r + 2t) with t an f32 uniform (the arithmetic floor). Time and error \
+                    are each variant's worst over t = 1, 1e3 and 1e5 s.",
             file: "time.wgsl",
             source: TIME,
             input: Input::Points,
@@ -442,19 +912,22 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
                     ..variant("phase", "phase from the CPU (candela)", Truth::Height)
                 },
                 VariantSpec {
+                    role: Role::ArithmeticFloor,
                     defs: &["BENCH_TIME_F32"],
                     about: "baselines::naive::ripple_height",
                     ..variant("f32-time", "f32 t in the shader", Truth::Height)
                 },
                 floor(),
             ],
+            comparisons: vec![],
         },
         GroupSpec {
             key: "normals",
             title: "Normal transforms",
             about: "An object-space unit normal taken to world space under a rotation times the \
                     scale (3, 1, 1/4), and the same model times 1e-15. Time and error are each \
-                    variant's worst over both.",
+                    variant's worst over both. The arithmetic floor is the lecture's efficient \
+                    form: the normal matrix from the CPU, then WGSL's normalize.",
             file: "normals.wgsl",
             source: NORMALS,
             input: Input::Normals,
@@ -502,8 +975,15 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
                         Truth::WorldNormal,
                     )
                 },
+                VariantSpec {
+                    role: Role::ArithmeticFloor,
+                    defs: &["BENCH_NORMALS_LECTURE"],
+                    about: "normalize(N n), N from the CPU: no guard",
+                    ..variant("lecture", "lecture's CPU normal matrix", Truth::WorldNormal)
+                },
                 floor(),
             ],
+            comparisons: vec![],
         },
     ]
 }
@@ -512,14 +992,24 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
 /// kernels pack theirs (empty for [`Truth::None`]).
 pub(crate) fn exact(truth: Truth, setting: &Setting, input: Input, inputs: &[f32]) -> Vec<f64> {
     let point = |c: &[f32]| DVec2::new(c[0].into(), c[1].into());
+    let vec3 = |c: &[f32]| DVec3::new(c[0].into(), c[1].into(), c[2].into());
     let phase = setting.phase;
-    let shade = |c: &[f32], variant: &Variant| {
-        let p = point(c);
-        let position = reference::ripple(p, phase);
-        let normal = reference::ripple_normal(p, phase);
+    // The normal and the position a lighting kernel shades at this element.
+    let surface = |c: &[f32]| match input {
+        Input::Lit => (vec3(&c[..3]), vec3(&c[3..])),
+        _ => {
+            let p = point(c);
+            (
+                reference::ripple_normal(p, phase),
+                reference::ripple(p, phase),
+            )
+        }
+    };
+    let shade = |c: &[f32], variant: &Variant, material: reference::Material| {
+        let (normal, position) = surface(c);
         reference::shade_for(
             variant,
-            setting.material,
+            material,
             setting.light,
             normal,
             position,
@@ -529,15 +1019,28 @@ pub(crate) fn exact(truth: Truth, setting: &Setting, input: Input, inputs: &[f32
     let normal_matrix = setting.model.inverse().transpose();
     let one = |c: &[f32]| -> Vec<f64> {
         match truth {
-            Truth::Shade(variant) => shade(c, &variant).to_array().to_vec(),
+            Truth::Shade(variant) => shade(c, &variant, setting.material).to_array().to_vec(),
+            Truth::Materials => {
+                let index = (c[2] as usize).min(TABLE.len() - 1);
+                let material = TABLE[index].gpu().into();
+                shade(c, &material_variant(index), material)
+                    .to_array()
+                    .to_vec()
+            }
+            Truth::Vertex(variant) => {
+                let (normal, position) = surface(c);
+                let normal = if variant.has_direct_light() {
+                    normal
+                } else {
+                    DVec3::Z
+                };
+                [position.to_array(), normal.to_array()].concat()
+            }
             Truth::RippleNormal => reference::ripple_normal(point(c), phase)
                 .to_array()
                 .to_vec(),
             Truth::Height => vec![reference::ripple(point(c), phase).z],
-            Truth::WorldNormal => {
-                let n = DVec3::new(c[0].into(), c[1].into(), c[2].into());
-                (normal_matrix * n).normalize().to_array().to_vec()
-            }
+            Truth::WorldNormal => (normal_matrix * vec3(c)).normalize().to_array().to_vec(),
             Truth::None => Vec::new(),
         }
     };

@@ -1,6 +1,8 @@
 //! The benchmark kernels' harness: one bind-group layout for every kernel in `wgsl/bench/`
-//! (inputs, results, [`Params`]), pipelines built from composed modules, and a clock that times
-//! dispatches with GPU timestamps where the adapter has them and the wall clock otherwise.
+//! (inputs, results, [`Params`]; the material pass adds its table and its classification
+//! buffers), pipelines built from composed modules, programs of one or more dispatches, and a
+//! clock that times them with GPU timestamps where the adapter has them and the wall clock
+//! otherwise.
 
 use std::borrow::Cow;
 use std::time::{Duration, Instant};
@@ -60,11 +62,35 @@ pub enum Clock {
     Wall,
 }
 
+/// Which bind-group layout a kernel is built for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Bindings {
+    /// Inputs, results and the uniform (bindings 0-2).
+    Plain,
+    /// Those, the material table (3) and the classification's counts and offsets (4), indirect
+    /// dispatch sizes (5) and lists (6): `wgsl/bench/material.wgsl`.
+    Classes,
+}
+
 /// A compiled benchmark kernel.
 pub(crate) struct Kernel {
     pipeline: wgpu::ComputePipeline,
+    bindings: Bindings,
     /// The time `create_compute_pipeline` took.
     pub build: Duration,
+}
+
+/// The material pass's table and classification buffers.
+struct ClassBuffers {
+    table: wgpu::Buffer,
+    classes: wgpu::Buffer,
+    args: wgpu::Buffer,
+    lists: wgpu::Buffer,
+    /// Bound in place of `args` where a dispatch reads `args` as its indirect sizes: one buffer
+    /// cannot be both in one dispatch.
+    no_args: wgpu::Buffer,
+    /// Entries in the table.
+    count: u32,
 }
 
 /// Inputs and results of one group's elements, on the GPU.
@@ -75,13 +101,41 @@ pub(crate) struct Buffers {
     elements: u32,
     input_floats: usize,
     output_floats: usize,
+    classes: Option<ClassBuffers>,
 }
 
-/// A kernel's bind group over a group's buffers with its own copy of the parameters, and the
-/// invocations it dispatches.
-pub(crate) struct Bound {
+/// How one step of a program is dispatched.
+enum Dispatch {
+    /// Enough workgroups for this many invocations (a 2-D dispatch past 65535 workgroups).
+    Direct(u32),
+    /// The sizes at this byte offset of the classification's `args` buffer.
+    Indirect(u64),
+}
+
+/// One dispatch: a pipeline, its bind group (over a group's buffers, with its own copy of the
+/// parameters) and its size.
+struct Step {
+    pipeline: wgpu::ComputePipeline,
     group: wgpu::BindGroup,
-    invocations: u32,
+    dispatch: Dispatch,
+}
+
+/// What one sample runs, once per repetition: one dispatch, or the material pass's
+/// classification and per-material dispatches, in order in one compute pass.
+pub(crate) struct Bound {
+    steps: Vec<Step>,
+    /// The classification's indirect sizes, for the steps that read them.
+    args: Option<wgpu::Buffer>,
+}
+
+/// The kernels of the material pass specialised per material.
+pub(crate) struct Classified {
+    pub count: Kernel,
+    pub offsets: Kernel,
+    pub scatter: Kernel,
+    /// The distinct specialised pipelines, and for each class (material) the one it uses.
+    pub shade: Vec<Kernel>,
+    pub class_kernel: Vec<usize>,
 }
 
 struct Timestamps {
@@ -90,12 +144,14 @@ struct Timestamps {
     readback: wgpu::Buffer,
 }
 
-/// The shared layout, the composer with the bench modules, and the clock.
+/// The shared layouts, the composer with the bench modules, and the clock.
 pub(crate) struct Harness<'g> {
     pub gpu: &'g Gpu,
     shaders: Shaders,
     layout: wgpu::BindGroupLayout,
     pipeline_layout: wgpu::PipelineLayout,
+    class_layout: wgpu::BindGroupLayout,
+    class_pipeline_layout: wgpu::PipelineLayout,
     pub clock: Clock,
     timestamps: Option<Timestamps>,
     fallbacks: std::cell::Cell<usize>,
@@ -131,6 +187,24 @@ impl<'g> Harness<'g> {
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
+        let class_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("candela bench classes"),
+            entries: &[
+                entry(0, T::Storage { read_only: true }),
+                entry(1, T::Storage { read_only: false }),
+                entry(2, T::Uniform),
+                entry(3, T::Storage { read_only: true }),
+                entry(4, T::Storage { read_only: false }),
+                entry(5, T::Storage { read_only: false }),
+                entry(6, T::Storage { read_only: false }),
+            ],
+        });
+        let class_pipeline_layout =
+            device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some("candela bench classes"),
+                bind_group_layouts: &[Some(&class_layout)],
+                immediate_size: 0,
+            });
         let (clock, timestamps) = if gpu.has_timestamps() {
             let buffer = |label, usage| {
                 device.create_buffer(&wgpu::BufferDescriptor {
@@ -160,6 +234,8 @@ impl<'g> Harness<'g> {
             shaders,
             layout,
             pipeline_layout,
+            class_layout,
+            class_pipeline_layout,
             clock,
             timestamps,
             fallbacks: std::cell::Cell::new(0),
@@ -171,15 +247,16 @@ impl<'g> Harness<'g> {
         self.fallbacks.get()
     }
 
-    /// Composes `source` with `defs` and builds its compute pipeline (entry point `main`) from
-    /// the composed naga module, or with `as_text` from the composed WGSL text, compiled as one
-    /// file the way a project that copies candela's output would.
+    /// Composes `source` with `defs` and builds its compute pipeline (entry point `main`) for
+    /// `bindings` from the composed naga module, or with `as_text` from the composed WGSL text,
+    /// compiled as one file the way a project that copies candela's output would.
     pub fn kernel(
         &mut self,
         file: &str,
         source: &str,
         defs: &[&str],
         as_text: bool,
+        bindings: Bindings,
     ) -> Result<Kernel, Error> {
         let defs: Vec<(String, ShaderDefValue)> = defs
             .iter()
@@ -198,9 +275,13 @@ impl<'g> Harness<'g> {
             label: Some(file),
             source,
         });
+        let layout = match bindings {
+            Bindings::Plain => &self.pipeline_layout,
+            Bindings::Classes => &self.class_pipeline_layout,
+        };
         let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
             label: Some(file),
-            layout: Some(&self.pipeline_layout),
+            layout: Some(layout),
             module: &module,
             entry_point: Some("main"),
             compilation_options: Default::default(),
@@ -210,27 +291,31 @@ impl<'g> Harness<'g> {
         if let Some(e) = pollster::block_on(scope.pop()) {
             return Err(Error::Gpu(format!("benchmark kernel {file} {defs:?}: {e}")));
         }
-        Ok(Kernel { pipeline, build })
+        Ok(Kernel {
+            pipeline,
+            bindings,
+            build,
+        })
     }
 
-    /// Uploads `inputs` (`input_floats` per element) and makes room for the results.
-    pub fn buffers(
-        &self,
-        inputs: &[f32],
-        input_floats: usize,
-        output_floats: usize,
-    ) -> Result<Buffers, Error> {
-        let elements = inputs.len() / input_floats.max(1);
+    /// The largest buffer one binding of this adapter can hold, in bytes.
+    pub fn binding_limit(&self) -> u64 {
         let limits = self.gpu.device().limits();
-        let largest = 4 * (elements * input_floats.max(output_floats)) as u64;
-        if largest
-            > limits
-                .max_storage_buffer_binding_size
-                .min(limits.max_buffer_size)
-        {
+        limits
+            .max_storage_buffer_binding_size
+            .min(limits.max_buffer_size)
+    }
+
+    /// Refuses `elements` elements of `floats` f32s each where their buffer would not bind or
+    /// their dispatch would be too large, naming the limit and the count that would fit.
+    pub fn check_size(&self, elements: usize, floats: usize) -> Result<(), Error> {
+        let limit = self.binding_limit();
+        let largest = 4 * (elements as u64) * floats as u64;
+        if largest > limit {
+            let fits = limit / (4 * floats as u64);
             return Err(Error::Input(format!(
-                "{elements} elements need a {largest}-byte buffer; this adapter binds at most {}",
-                limits.max_storage_buffer_binding_size
+                "{elements} elements of {floats} floats need a {largest}-byte buffer; this \
+                 adapter binds at most {limit} bytes: ask for {fits} elements or fewer"
             )));
         }
         let groups = u32::try_from(elements)
@@ -239,6 +324,20 @@ impl<'g> Harness<'g> {
         if groups.div_ceil(MAX_GROUPS_PER_DIM) > MAX_GROUPS_PER_DIM {
             return Err(Error::Input(format!("{elements} elements is too many")));
         }
+        Ok(())
+    }
+
+    /// Uploads `inputs` (`input_floats` per element) and makes room for the results; with a
+    /// `table` (the material pass's entries, 64 bytes each), also its classification buffers.
+    pub fn buffers(
+        &self,
+        inputs: &[f32],
+        input_floats: usize,
+        output_floats: usize,
+        table: Option<&[u8]>,
+    ) -> Result<Buffers, Error> {
+        let elements = inputs.len() / input_floats.max(1);
+        self.check_size(elements, input_floats.max(output_floats))?;
         let device = self.gpu.device();
         // Whole vec4s, for the floor kernel's 16-byte accesses.
         let buffer = |label, bytes: u64, usage| {
@@ -259,9 +358,40 @@ impl<'g> Harness<'g> {
         self.gpu
             .queue()
             .write_buffer(&input, 0, bytemuck::cast_slice(inputs));
+        let classes = table.map(|table| {
+            let count = (table.len() / 64) as u32;
+            let table_buffer = buffer(
+                "candela bench table",
+                table.len() as u64,
+                B::STORAGE | B::COPY_DST,
+            );
+            self.gpu.queue().write_buffer(&table_buffer, 0, table);
+            let words = |n: u64| 4 * n;
+            ClassBuffers {
+                table: table_buffer,
+                classes: buffer(
+                    "candela bench classes",
+                    words(5 * u64::from(count)),
+                    B::STORAGE,
+                ),
+                args: buffer(
+                    "candela bench indirect sizes",
+                    words(3 * u64::from(count)),
+                    B::STORAGE | B::INDIRECT,
+                ),
+                lists: buffer("candela bench lists", words(elements as u64), B::STORAGE),
+                no_args: buffer("candela bench no sizes", 16, B::STORAGE),
+                count,
+            }
+        });
         Ok(Buffers {
             input,
-            output: buffer("candela bench output", out_bytes, B::STORAGE | B::COPY_SRC),
+            classes,
+            output: buffer(
+                "candela bench output",
+                out_bytes,
+                B::STORAGE | B::COPY_SRC | B::COPY_DST,
+            ),
             readback: buffer(
                 "candela bench readback",
                 out_bytes,
@@ -273,24 +403,105 @@ impl<'g> Harness<'g> {
         })
     }
 
-    /// Binds `buffers` with `params`, its count and row set to cover every element.
-    pub fn bind(&self, buffers: &Buffers, params: Params) -> Bound {
-        self.bind_invocations(buffers, params, buffers.elements)
+    /// `kernel` over every element of `buffers`, with `params` (its count and row set to cover
+    /// them).
+    pub fn bind(&self, kernel: &Kernel, buffers: &Buffers, params: Params) -> Bound {
+        self.single(kernel, buffers, params, buffers.elements)
     }
 
-    /// Binds `buffers` for the floor kernel (`wgsl/bench/floor.wgsl`): one invocation per vec4
-    /// of the larger of the inputs and the results.
-    pub fn bind_floor(&self, buffers: &Buffers, mut params: Params) -> Bound {
+    /// The floor kernel (`wgsl/bench/floor.wgsl`) over `buffers`: one invocation per vec4 of the
+    /// larger of the inputs and the results.
+    pub fn bind_floor(&self, kernel: &Kernel, buffers: &Buffers, mut params: Params) -> Bound {
         let vec4s = |floats: usize| (buffers.elements as usize * floats).div_ceil(4) as u32;
         params.reads = vec4s(buffers.input_floats);
         params.writes = vec4s(buffers.output_floats);
-        self.bind_invocations(buffers, params, params.reads.max(params.writes))
+        self.single(kernel, buffers, params, params.reads.max(params.writes))
     }
 
-    fn bind_invocations(&self, buffers: &Buffers, mut params: Params, invocations: u32) -> Bound {
-        let (x, _) = dispatch_size(invocations);
-        params.count = invocations;
-        params.row = x * WORKGROUP;
+    fn single(
+        &self,
+        kernel: &Kernel,
+        buffers: &Buffers,
+        params: Params,
+        invocations: u32,
+    ) -> Bound {
+        let step = self.step(
+            kernel,
+            buffers,
+            params,
+            Dispatch::Direct(invocations),
+            false,
+        );
+        Bound {
+            steps: vec![step],
+            args: None,
+        }
+    }
+
+    /// The material pass specialised per material: count, offsets and scatter over every
+    /// element, then (unless `classify_only`) for each class its pipeline over its list, with
+    /// `class_params[c]` (its material, and `c` in `flags`). `None` without a table.
+    pub fn bind_classified(
+        &self,
+        kernels: &Classified,
+        buffers: &Buffers,
+        params: Params,
+        class_params: &[Params],
+        classify_only: bool,
+    ) -> Option<Bound> {
+        let classes = buffers.classes.as_ref()?;
+        let all = buffers.elements;
+        let mut steps = vec![
+            self.step(
+                &kernels.count,
+                buffers,
+                params,
+                Dispatch::Direct(all),
+                false,
+            ),
+            self.step(
+                &kernels.offsets,
+                buffers,
+                params,
+                Dispatch::Direct(1),
+                false,
+            ),
+            self.step(
+                &kernels.scatter,
+                buffers,
+                params,
+                Dispatch::Direct(all),
+                false,
+            ),
+        ];
+        if !classify_only {
+            for (c, p) in class_params.iter().enumerate().take(classes.count as usize) {
+                let kernel = &kernels.shade[kernels.class_kernel[c]];
+                let mut p = *p;
+                p.count = all;
+                let at = Dispatch::Indirect(12 * c as u64);
+                steps.push(self.step(kernel, buffers, p, at, true));
+            }
+        }
+        Some(Bound {
+            steps,
+            args: Some(classes.args.clone()),
+        })
+    }
+
+    fn step(
+        &self,
+        kernel: &Kernel,
+        buffers: &Buffers,
+        mut params: Params,
+        dispatch: Dispatch,
+        reads_args: bool,
+    ) -> Step {
+        if let Dispatch::Direct(invocations) = dispatch {
+            let (x, _) = dispatch_size(invocations);
+            params.count = invocations;
+            params.row = x * WORKGROUP;
+        }
         let uniform = wgpu::util::DeviceExt::create_buffer_init(
             self.gpu.device(),
             &wgpu::util::BufferInitDescriptor {
@@ -299,18 +510,25 @@ impl<'g> Harness<'g> {
                 usage: wgpu::BufferUsages::UNIFORM,
             },
         );
-        let group = crate::gpu::bind_buffers(
-            self.gpu.device(),
-            &self.layout,
-            "candela bench",
-            &[&buffers.input, &buffers.output, &uniform],
-        );
-        Bound { group, invocations }
+        let mut bound = vec![&buffers.input, &buffers.output, &uniform];
+        let layout = match (kernel.bindings, &buffers.classes) {
+            (Bindings::Classes, Some(c)) => {
+                let args = if reads_args { &c.no_args } else { &c.args };
+                bound.extend([&c.table, &c.classes, args, &c.lists]);
+                &self.class_layout
+            }
+            _ => &self.layout,
+        };
+        let group = crate::gpu::bind_buffers(self.gpu.device(), layout, "candela bench", &bound);
+        Step {
+            pipeline: kernel.pipeline.clone(),
+            group,
+            dispatch,
+        }
     }
 
-    /// Seconds for `reps` dispatches of `kernel` with `bound`, one after another in one compute
-    /// pass.
-    pub fn time(&self, kernel: &Kernel, bound: &Bound, reps: u32) -> Result<f64, Error> {
+    /// Seconds for `reps` runs of `bound`'s dispatches, one after another in one compute pass.
+    pub fn time(&self, bound: &Bound, reps: u32) -> Result<f64, Error> {
         let device = self.gpu.device();
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let mut encoder = device.create_command_encoder(&Default::default());
@@ -327,11 +545,21 @@ impl<'g> Harness<'g> {
                 label: Some("candela bench"),
                 timestamp_writes: writes,
             });
-            pass.set_pipeline(&kernel.pipeline);
-            pass.set_bind_group(0, &bound.group, &[]);
-            let (x, y) = dispatch_size(bound.invocations);
             for _ in 0..reps.max(1) {
-                pass.dispatch_workgroups(x, y, 1);
+                for step in &bound.steps {
+                    pass.set_pipeline(&step.pipeline);
+                    pass.set_bind_group(0, &step.group, &[]);
+                    match (&step.dispatch, &bound.args) {
+                        (Dispatch::Direct(invocations), _) => {
+                            let (x, y) = dispatch_size(*invocations);
+                            pass.dispatch_workgroups(x, y, 1);
+                        }
+                        (Dispatch::Indirect(offset), Some(args)) => {
+                            pass.dispatch_workgroups_indirect(args, *offset);
+                        }
+                        (Dispatch::Indirect(_), None) => {}
+                    }
+                }
             }
         }
         if let Some(t) = &self.timestamps {
@@ -365,14 +593,16 @@ impl<'g> Harness<'g> {
         })
     }
 
-    /// Runs `kernel` once over every element and reads the results back.
-    pub fn results(
-        &self,
-        kernel: &Kernel,
-        bound: &Bound,
-        buffers: &Buffers,
-    ) -> Result<Vec<f32>, Error> {
-        self.time(kernel, bound, 1)?;
+    /// Clears the results, runs `bound` once and reads the results back: an element the
+    /// program leaves out reads as zero, not as another variant's result.
+    pub fn results(&self, bound: &Bound, buffers: &Buffers) -> Result<Vec<f32>, Error> {
+        let mut encoder = self
+            .gpu
+            .device()
+            .create_command_encoder(&Default::default());
+        encoder.clear_buffer(&buffers.output, 0, None);
+        self.gpu.queue().submit([encoder.finish()]);
+        self.time(bound, 1)?;
         let bytes = 4 * (buffers.elements as usize * buffers.output_floats) as u64;
         let mut encoder = self
             .gpu

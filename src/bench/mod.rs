@@ -1,7 +1,16 @@
 //! Run time against error, on the current adapter, for every choice candela makes: the specular
 //! power, the ripple's normal, how time enters, the normal transform, specialised pipelines
-//! against the uber-shader, candela's composed shader against a tutorial's hand-written one, and
-//! the memory-bandwidth floor. `cargo bench` and `candela bench` both run [`run`].
+//! against the uber-shader and against kernels written by hand for their scene, the lighting
+//! alone, the vertex stage, a material pass with the materials mixed per pixel, and candela's
+//! composed shader against a tutorial's hand-written one. `cargo bench` and `candela bench` both
+//! run [`run`].
+//!
+//! Two limits beside every group: the bandwidth floor (a kernel that moves the same bytes in
+//! 16-byte accesses and computes nothing) and the arithmetic floor (the group's result by the
+//! lecture's formulas without guards, with the same loads and stores, one invocation an
+//! element). On a CPU adapter the arithmetic binds: its loads and stores are loops over lanes and
+//! its branches predicated. On a GPU the bandwidth floor binds for these kernels once the data
+//! does not fit in a cache, so adapters that are not CPUs run [`Config::gpu_elements`] elements.
 //!
 //! Method:
 //! - every kernel reads its inputs from a buffer and writes every result, so nothing is dead
@@ -33,7 +42,6 @@ mod plot;
 pub mod stats;
 mod targets;
 
-use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use indicatif::{ProgressBar, ProgressStyle};
@@ -41,21 +49,26 @@ use indicatif::{ProgressBar, ProgressStyle};
 pub use composition::ComposeTimes;
 pub use frames::FrameTime;
 pub use groups::Role;
-pub use groups::{FLOOR, NORMALS, RIPPLE, SHADING, TIME, TUTORIAL};
+pub use groups::{FLOOR, HAND, MATERIAL, NORMALS, RIPPLE, SHADE, SHADING, TIME, TUTORIAL, VERTEX};
 pub use kernels::{Clock, LAYOUT, Params};
 pub use targets::Target;
 
 use crate::Error;
 use crate::gpu::Gpu;
-use groups::{GroupSpec, Truth};
-use kernels::Harness;
+use groups::{GroupSpec, Input, Program, Truth};
+use kernels::{Bindings, Harness};
 use stats::{Errors, Spread, Unit};
 
 /// How much to measure.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Config {
-    /// Elements per dispatch (at least 4 Mi for figures worth reporting).
+    /// Elements per dispatch on a CPU adapter (device type `Cpu`; at least 4 Mi for figures worth
+    /// reporting).
     pub elements: usize,
+    /// Elements per dispatch on every other adapter (at least 16 Mi for figures worth
+    /// reporting): 16 Mi elements of the narrowest group move 192 MB a dispatch, more than any
+    /// GPU's cache holds, so its bandwidth floor is its memory's.
+    pub gpu_elements: usize,
     /// Interleaved rounds (at least 9 for figures worth reporting).
     pub rounds: usize,
     /// Seed of the inputs.
@@ -71,10 +84,12 @@ pub struct Config {
 }
 
 impl Config {
-    /// The full benchmark: 4 Mi elements, 11 rounds, grids from 100 x 100 to 1000 x 1000.
+    /// The full benchmark: 4 Mi elements on a CPU adapter and 32 Mi on others, 11 rounds, grids
+    /// from 100 x 100 to 1000 x 1000.
     pub fn full() -> Self {
         Self {
             elements: 4 << 20,
+            gpu_elements: 32 << 20,
             rounds: 11,
             seed: 1,
             grids: vec![100, 200, 500, 1000],
@@ -84,11 +99,12 @@ impl Config {
         }
     }
 
-    /// A quick run that checks the benchmark works (64 Ki elements, 3 rounds, small grids): its
-    /// times say little.
+    /// A quick run that checks the benchmark works (64 Ki elements on every adapter, 3 rounds,
+    /// small grids): its times say little.
     pub fn quick() -> Self {
         Self {
             elements: 64 << 10,
+            gpu_elements: 64 << 10,
             rounds: 3,
             grids: vec![20, 50],
             frame_size: 128,
@@ -96,10 +112,25 @@ impl Config {
         }
     }
 
-    /// Whether the run is big enough for its figures to be reported: 4 Mi elements and at least
-    /// 9 rounds, the sizes at which the method's ratios are stable.
-    pub fn is_full_size(&self) -> bool {
-        self.elements >= 4 << 20 && self.rounds >= 9
+    /// Elements per dispatch on an adapter of this device type.
+    pub fn elements_for(&self, device_type: wgpu::DeviceType) -> usize {
+        if device_type == wgpu::DeviceType::Cpu {
+            self.elements
+        } else {
+            self.gpu_elements
+        }
+    }
+
+    /// Whether a run on an adapter of this device type is big enough for its figures to be
+    /// reported: 4 Mi elements on a CPU, 16 Mi on others, and at least 9 rounds, the sizes at which
+    /// the method's ratios are stable (and a GPU's data does not fit in its cache).
+    pub fn is_full_size(&self, device_type: wgpu::DeviceType) -> bool {
+        let least = if device_type == wgpu::DeviceType::Cpu {
+            4 << 20
+        } else {
+            16 << 20
+        };
+        self.elements_for(device_type) >= least && self.rounds >= 9
     }
 }
 
@@ -120,9 +151,12 @@ pub struct Row {
     pub rounds: Vec<f64>,
     /// Time over the group's default's, per round.
     pub ratio: Spread,
-    /// Time over the group's floor's, per round.
+    /// Time over the group's bandwidth floor's, per round.
     pub floor_ratio: Spread,
-    /// Errors against the twin, worst over the settings (`None` for the floor).
+    /// Time over the group's arithmetic floor's, per round.
+    pub arithmetic_ratio: Spread,
+    /// Errors against the twin, worst over the settings (`None` for the bandwidth floor and the
+    /// parts).
     pub errors: Option<Errors>,
     /// Errors in each setting: `(label, errors)`.
     pub per_setting: Vec<(String, Errors)>,
@@ -149,11 +183,52 @@ pub struct Group {
     pub unit: Unit,
     /// Whether its variants share one time-error plane (and a front).
     pub front: bool,
-    /// Dispatches per sample.
+    /// Dispatches (runs of a program) per sample.
     pub reps: u32,
     /// The rows, in the group's order.
     pub rows: Vec<Row>,
+    /// Ratios between rows shown on their own lines, with their ceilings.
+    pub comparisons: Vec<Comparison>,
 }
+
+/// One row's time over another's, with the most it could be.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Comparison {
+    /// What is compared.
+    pub name: String,
+    /// The slower side's row key, and the other's: `ratio` is `a`'s time over `b`'s.
+    pub a: String,
+    /// See `a`.
+    pub b: String,
+    /// Medians of per-round ratios.
+    pub ratio: Spread,
+    /// The ceiling (Amdahl's law): `a`'s time over that of the part of it that `b` shares, the
+    /// ratio if everything `a` does beyond the part were free in `b`.
+    pub ceiling: Option<Spread>,
+    /// The part's row key.
+    pub part: Option<String>,
+}
+
+/// Which limit binds a group on this adapter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Limit {
+    /// The lecture's arithmetic takes [`ARITHMETIC_BOUND`] times the bandwidth floor or more.
+    Arithmetic {
+        /// The arithmetic floor's time over the bandwidth floor's.
+        over_bandwidth: f64,
+    },
+    /// The lecture's arithmetic runs within [`ARITHMETIC_BOUND`] times the bandwidth floor: memory
+    /// sets the time.
+    Memory {
+        /// The arithmetic floor's time over the bandwidth floor's.
+        over_bandwidth: f64,
+    },
+}
+
+/// The arithmetic floor's time over the bandwidth floor's at and above which a group counts as
+/// bound by arithmetic: below it, the scalar loads and stores of one invocation an element alone
+/// can account for the difference.
+pub const ARITHMETIC_BOUND: f64 = 1.5;
 
 impl Row {
     /// This row's time over `other`'s, round by round (both ran in the same rounds).
@@ -178,6 +253,29 @@ impl Group {
     pub fn default_row(&self) -> Option<&Row> {
         self.rows.iter().find(|r| r.role == Role::Default)
     }
+
+    /// The group's row with this role (the first).
+    pub fn role(&self, role: Role) -> Option<&Row> {
+        self.rows.iter().find(|r| r.role == role)
+    }
+
+    /// The comparison of these two rows.
+    pub fn comparison(&self, a: &str, b: &str) -> Option<&Comparison> {
+        self.comparisons.iter().find(|c| c.a == a && c.b == b)
+    }
+
+    /// Which of its two floors binds the group on this adapter, from their per-round ratio.
+    pub fn limit(&self) -> Option<Limit> {
+        let over_bandwidth = self
+            .role(Role::ArithmeticFloor)?
+            .ratio_to(self.role(Role::Floor)?)
+            .median;
+        Some(if over_bandwidth >= ARITHMETIC_BOUND {
+            Limit::Arithmetic { over_bandwidth }
+        } else {
+            Limit::Memory { over_bandwidth }
+        })
+    }
 }
 
 /// Everything one run measured, on one adapter.
@@ -191,6 +289,14 @@ pub struct Report {
     pub backend: String,
     /// The adapter's type (`Cpu`, `DiscreteGpu`, ...).
     pub device_type: String,
+    /// Whether the adapter predicates branches: a CPU adapter runs both sides of every `if`
+    /// under a mask, so a uniform flag saves nothing of the side it switches off.
+    pub predicated: bool,
+    /// Elements per dispatch on this adapter ([`Config::elements_for`]).
+    pub elements: usize,
+    /// Whether the run is big enough for its figures to be reported
+    /// ([`Config::is_full_size`]).
+    pub full_size: bool,
     /// How samples were timed.
     pub clock: Clock,
     /// Samples timed by the wall clock because the adapter's timestamps were not usable
@@ -306,12 +412,22 @@ pub fn file_stem(report: &Report) -> String {
 
 /// Runs every group, then the composition and frame-time measurements, on `gpu`.
 pub fn run(gpu: &Gpu, config: &Config) -> Result<Report, Error> {
-    if config.elements == 0 || config.rounds == 0 {
+    let info = gpu.adapter_info();
+    let elements = config.elements_for(info.device_type);
+    if elements == 0 || config.rounds == 0 {
         return Err(Error::Input(
             "a benchmark needs at least one element and one round".into(),
         ));
     }
     let specs = groups::groups();
+    let mut harness = Harness::new(gpu)?;
+    // Refused before anything runs: the widest group's buffers must bind on this adapter.
+    let widest = specs
+        .iter()
+        .map(|g| g.input.floats().max(g.unit.floats()))
+        .max()
+        .unwrap_or(1);
+    harness.check_size(elements, widest)?;
     let samples: usize = specs
         .iter()
         .map(|g| g.variants.len() * g.settings.len() * config.rounds)
@@ -327,11 +443,10 @@ pub fn run(gpu: &Gpu, config: &Config) -> Result<Report, Error> {
             .unwrap_or_else(|_| ProgressStyle::default_bar())
             .progress_chars("=> "),
     );
-    let mut harness = Harness::new(gpu)?;
     let mut groups = Vec::new();
     for spec in &specs {
         progress.set_message(spec.title.to_string());
-        groups.push(run_group(&mut harness, spec, config, &progress)?);
+        groups.push(run_group(&mut harness, spec, config, elements, &progress)?);
     }
     let compose = if config.compose {
         progress.set_message("composition");
@@ -344,12 +459,14 @@ pub fn run(gpu: &Gpu, config: &Config) -> Result<Report, Error> {
     progress.set_message("waves frame time");
     let frames = frames::measure(gpu, config, &progress)?;
     progress.finish_and_clear();
-    let info = gpu.adapter_info();
     let mut report = Report {
         adapter: gpu.describe(),
         name: info.name.clone(),
         backend: format!("{:?}", info.backend),
         device_type: format!("{:?}", info.device_type),
+        predicated: info.device_type == wgpu::DeviceType::Cpu,
+        elements,
+        full_size: config.is_full_size(info.device_type),
         clock: harness.clock,
         clock_fallbacks: harness.fallbacks(),
         config: config.clone(),
@@ -362,35 +479,130 @@ pub fn run(gpu: &Gpu, config: &Config) -> Result<Report, Error> {
     Ok(report)
 }
 
-/// One kernel of a group in one setting, ready to time.
+/// One program of a group in one setting, ready to time.
 struct Case {
     variant: usize,
     setting: usize,
     bound: kernels::Bound,
 }
 
+/// A variant's kernels, compiled.
+enum Built {
+    One(kernels::Kernel),
+    Classified(kernels::Classified),
+}
+
+impl Built {
+    fn build_seconds(&self) -> f64 {
+        match self {
+            Built::One(k) => k.build.as_secs_f64(),
+            Built::Classified(c) => [&c.count, &c.offsets, &c.scatter]
+                .into_iter()
+                .chain(&c.shade)
+                .map(|k| k.build.as_secs_f64())
+                .sum(),
+        }
+    }
+}
+
+fn build(
+    harness: &mut Harness<'_>,
+    spec: &GroupSpec,
+    v: &groups::VariantSpec,
+) -> Result<Built, Error> {
+    let bindings = if spec.input == Input::Materials {
+        Bindings::Classes
+    } else {
+        Bindings::Plain
+    };
+    let (file, source) = v.source.unwrap_or((spec.file, spec.source));
+    if v.program == Program::Kernel {
+        return Ok(Built::One(
+            harness.kernel(file, source, v.defs, v.as_text, bindings)?,
+        ));
+    }
+    let mut one = |defs: &[&str]| harness.kernel(file, source, defs, false, bindings);
+    let count = one(&["BENCH_CLASSIFY_COUNT"])?;
+    let offsets = one(&["BENCH_CLASSIFY_OFFSETS"])?;
+    let scatter = one(&["BENCH_CLASSIFY_SCATTER"])?;
+    let mut variants: Vec<crate::variant::Variant> = Vec::new();
+    let mut shade = Vec::new();
+    let mut class_kernel = Vec::new();
+    for index in 0..crate::material_table::TABLE.len() {
+        let variant = groups::material_variant(index);
+        let k = match variants.iter().position(|&w| w == variant) {
+            Some(k) => k,
+            None => {
+                let mut defs = vec!["BENCH_CLASSIFIED"];
+                defs.extend(groups::term_defs(variant));
+                shade.push(one(&defs)?);
+                variants.push(variant);
+                variants.len() - 1
+            }
+        };
+        class_kernel.push(k);
+    }
+    Ok(Built::Classified(kernels::Classified {
+        count,
+        offsets,
+        scatter,
+        shade,
+        class_kernel,
+    }))
+}
+
+fn bind(
+    harness: &Harness<'_>,
+    built: &Built,
+    v: &groups::VariantSpec,
+    buffers: &kernels::Buffers,
+    params: Params,
+) -> Result<kernels::Bound, Error> {
+    match built {
+        Built::One(k) if v.role == Role::Floor => Ok(harness.bind_floor(k, buffers, params)),
+        Built::One(k) => Ok(harness.bind(k, buffers, params)),
+        Built::Classified(c) => {
+            let class_params: Vec<Params> = crate::material_table::TABLE
+                .iter()
+                .zip(0..)
+                .map(|(m, index)| Params {
+                    material: m.gpu(),
+                    flags: index,
+                    ..params
+                })
+                .collect();
+            let only = v.program == Program::Classify;
+            harness
+                .bind_classified(c, buffers, params, &class_params, only)
+                .ok_or_else(|| Error::Input(format!("{}: a material pass needs its table", v.key)))
+        }
+    }
+}
+
 fn run_group(
     harness: &mut Harness<'_>,
     spec: &GroupSpec,
     config: &Config,
+    elements: usize,
     progress: &ProgressBar,
 ) -> Result<Group, Error> {
-    let inputs = spec.input.generate(config.elements, config.seed);
+    let inputs = spec.input.generate(elements, config.seed);
     let (in_floats, out_floats) = (spec.input.floats(), spec.unit.floats());
-    let buffers = harness.buffers(&inputs, in_floats, out_floats)?;
-    let mut kernels = Vec::new();
+    let table = (spec.input == Input::Materials).then(groups::material_table);
+    let buffers = harness.buffers(&inputs, in_floats, out_floats, table.as_deref())?;
+    let mut built = Vec::new();
     for v in &spec.variants {
-        let (file, source) = v.source.unwrap_or((spec.file, spec.source));
-        kernels.push(harness.kernel(file, source, v.defs, v.as_text)?);
+        built.push(build(harness, spec, v)?);
     }
     let steps: Vec<Option<f32>> = spec
         .variants
         .iter()
-        .zip(&kernels)
-        .map(|(v, k)| {
-            v.step_search
-                .then(|| best_step(harness, k, spec, v.truth, &inputs))
-                .transpose()
+        .zip(&built)
+        .map(|(v, b)| match b {
+            Built::One(k) if v.step_search => {
+                best_step(harness, k, spec, v.truth, &inputs).map(Some)
+            }
+            _ => Ok(None),
         })
         .collect::<Result<_, _>>()?;
     let mut cases = Vec::new();
@@ -399,47 +611,51 @@ fn run_group(
             let mut params = s.params;
             params.flags = v.flags;
             params.step = steps[vi].unwrap_or(0.0);
-            let bound = if v.role == Role::Floor {
-                harness.bind_floor(&buffers, params)
-            } else {
-                harness.bind(&buffers, params)
-            };
             cases.push(Case {
                 variant: vi,
                 setting: si,
-                bound,
+                bound: bind(harness, &built[vi], v, &buffers, params)?,
             });
         }
     }
-    // Results first (which also warms every pipeline up), against the twin.
-    let mut truths: HashMap<(Truth, usize), Vec<f64>> = HashMap::new();
+    // Results first (which also warms every pipeline up), against the twin: one twin at a time,
+    // each dropped once every case that needs it has been compared.
     let mut errors: Vec<Vec<(String, Errors)>> = vec![Vec::new(); spec.variants.len()];
+    let mut keys: Vec<(Truth, usize)> = Vec::new();
     for case in &cases {
-        let v = &spec.variants[case.variant];
-        let results = harness.results(&kernels[case.variant], &case.bound, &buffers)?;
-        if v.truth == Truth::None {
-            continue;
+        let key = (spec.variants[case.variant].truth, case.setting);
+        if !keys.contains(&key) {
+            keys.push(key);
         }
-        let setting = &spec.settings[case.setting];
-        let exact = truths
-            .entry((v.truth, case.setting))
-            .or_insert_with(|| groups::exact(v.truth, setting, spec.input, &inputs));
-        errors[case.variant].push((
-            setting.label.clone(),
-            Errors::of(spec.unit, &results, exact),
-        ));
     }
-    drop(truths);
-    let default = spec
-        .variants
-        .iter()
-        .position(|v| v.role == Role::Default)
-        .unwrap_or(0);
-    let floor = spec.variants.iter().position(|v| v.role == Role::Floor);
-    let reps = calibrate(harness, &kernels[default], &cases, default)?;
+    for key in keys {
+        let (truth, si) = key;
+        let mut exact = None;
+        for case in cases
+            .iter()
+            .filter(|c| (spec.variants[c.variant].truth, c.setting) == key)
+        {
+            let results = harness.results(&case.bound, &buffers)?;
+            if truth == Truth::None {
+                continue;
+            }
+            let setting = &spec.settings[si];
+            let exact =
+                exact.get_or_insert_with(|| groups::exact(truth, setting, spec.input, &inputs));
+            errors[case.variant].push((
+                setting.label.clone(),
+                Errors::of(spec.unit, &results, exact),
+            ));
+        }
+    }
+    let position = |role: Role| spec.variants.iter().position(|v| v.role == role);
+    let default = position(Role::Default).unwrap_or(0);
+    let floor = position(Role::Floor);
+    let arithmetic = position(Role::ArithmeticFloor);
+    let reps = calibrate(harness, &cases, default)?;
     // times[case][round], seconds per element.
     let mut times = vec![Vec::with_capacity(config.rounds); cases.len()];
-    let per_element = f64::from(reps) * config.elements as f64;
+    let per_element = f64::from(reps) * elements as f64;
     for round in 0..config.rounds {
         let order: Vec<usize> = if round % 2 == 0 {
             (0..cases.len()).collect()
@@ -447,8 +663,7 @@ fn run_group(
             (0..cases.len()).rev().collect()
         };
         for i in order {
-            let case = &cases[i];
-            let t = harness.time(&kernels[case.variant], &case.bound, reps)?;
+            let t = harness.time(&cases[i].bound, reps)?;
             times[i].push(t / per_element);
             progress.inc(1);
         }
@@ -480,7 +695,14 @@ fn run_group(
                 .collect()
         })
         .collect();
-    let ratio_to = |vi: usize, base: usize| {
+    let ratio_to = |vi: usize, base: Option<usize>| {
+        let Some(base) = base else {
+            return Spread {
+                median: f64::NAN,
+                low: f64::NAN,
+                high: f64::NAN,
+            };
+        };
         let ratios: Vec<f64> = worst[vi]
             .iter()
             .zip(&worst[base])
@@ -502,27 +724,42 @@ fn run_group(
                 about: v.about.to_string(),
                 time: Spread::of(&worst[vi]),
                 rounds: worst[vi].clone(),
-                ratio: ratio_to(vi, default),
-                floor_ratio: floor.map_or(
-                    Spread {
-                        median: f64::NAN,
-                        low: f64::NAN,
-                        high: f64::NAN,
-                    },
-                    |f| ratio_to(vi, f),
-                ),
+                ratio: ratio_to(vi, Some(default)),
+                floor_ratio: ratio_to(vi, floor),
+                arithmetic_ratio: ratio_to(vi, arithmetic),
                 errors,
                 per_setting,
                 step: steps[vi],
                 on_front: None,
                 dominated_by: None,
-                build: kernels[vi].build.as_secs_f64(),
+                build: built[vi].build_seconds(),
             }
         })
         .collect();
     if spec.front {
         mark_front(&mut rows);
     }
+    let row = |key: &str| {
+        rows.iter()
+            .find(|r| r.key == key)
+            .ok_or_else(|| Error::Input(format!("{}: no row {key} to compare", spec.key)))
+    };
+    let comparisons = spec
+        .comparisons
+        .iter()
+        .map(|c| {
+            let a = row(c.a)?;
+            let ceiling = c.part.map(|p| row(p).map(|p| a.ratio_to(p))).transpose()?;
+            Ok(Comparison {
+                name: c.name.to_string(),
+                a: c.a.to_string(),
+                b: c.b.to_string(),
+                ratio: a.ratio_to(row(c.b)?),
+                ceiling,
+                part: c.part.map(str::to_string),
+            })
+        })
+        .collect::<Result<Vec<_>, Error>>()?;
     Ok(Group {
         key: spec.key.to_string(),
         title: spec.title.to_string(),
@@ -531,13 +768,15 @@ fn run_group(
         front: spec.front,
         reps,
         rows,
+        comparisons,
     })
 }
 
-/// Sets `on_front` and `dominated_by` for every row but the floor's.
+/// Sets `on_front` and `dominated_by` for every row with errors (not the bandwidth floor's nor
+/// the parts').
 fn mark_front(rows: &mut [Row]) {
     let compared: Vec<usize> = (0..rows.len())
-        .filter(|&i| rows[i].role != Role::Floor && rows[i].errors.is_some())
+        .filter(|&i| rows[i].role.has_errors() && rows[i].errors.is_some())
         .collect();
     let points: Vec<pareto::Point> = compared
         .iter()
@@ -555,12 +794,7 @@ fn mark_front(rows: &mut [Row]) {
 
 /// Dispatches per sample: enough that the default's sample lasts 2 ms on GPU timestamps or
 /// 20 ms on the wall clock, at most 1000.
-fn calibrate(
-    harness: &Harness<'_>,
-    kernel: &kernels::Kernel,
-    cases: &[Case],
-    default: usize,
-) -> Result<u32, Error> {
+fn calibrate(harness: &Harness<'_>, cases: &[Case], default: usize) -> Result<u32, Error> {
     let Some(case) = cases.iter().find(|c| c.variant == default) else {
         return Ok(1);
     };
@@ -569,7 +803,7 @@ fn calibrate(
         Clock::Wall => 20e-3,
     };
     let once = (0..3)
-        .map(|_| harness.time(kernel, &case.bound, 1))
+        .map(|_| harness.time(&case.bound, 1))
         .collect::<Result<Vec<f64>, Error>>()?;
     let once = Spread::of(&once).median.max(1e-9);
     Ok((target / once).ceil().clamp(1.0, 1000.0) as u32)
@@ -599,7 +833,7 @@ fn best_step(
     if subset.is_empty() {
         return Ok(0.25);
     }
-    let buffers = harness.buffers(&subset, floats, spec.unit.floats())?;
+    let buffers = harness.buffers(&subset, floats, spec.unit.floats(), None)?;
     let setting = &spec.settings[0];
     let exact = groups::exact(truth, setting, spec.input, &subset);
     let mut best = (f64::INFINITY, 0.25f32);
@@ -607,8 +841,8 @@ fn best_step(
         let h = (0.5f32).powi(k);
         let mut params = setting.params;
         params.step = h;
-        let bound = harness.bind(&buffers, params);
-        let results = harness.results(kernel, &bound, &buffers)?;
+        let bound = harness.bind(kernel, &buffers, params);
+        let results = harness.results(&bound, &buffers)?;
         let error = Errors::of(spec.unit, &results, &exact).max;
         if error < best.0 {
             best = (error, h);
@@ -643,13 +877,13 @@ mod tests {
         let gpu = Gpu::shared().expect("a GPU adapter");
         let mut harness = Harness::new(gpu).unwrap();
         let kernel = harness
-            .kernel("floor.wgsl", groups::FLOOR, &[], false)
+            .kernel("floor.wgsl", groups::FLOOR, &[], false, Bindings::Plain)
             .unwrap();
         // 8 points in (16 floats, 4 vec4s), 8 colours out (24 floats, 6 vec4s).
         let inputs: Vec<f32> = (0..16).map(|i| i as f32 + 0.5).collect();
-        let buffers = harness.buffers(&inputs, 2, 3).unwrap();
-        let bound = harness.bind_floor(&buffers, Params::default());
-        let out = harness.results(&kernel, &bound, &buffers).unwrap();
+        let buffers = harness.buffers(&inputs, 2, 3, None).unwrap();
+        let bound = harness.bind_floor(&kernel, &buffers, Params::default());
+        let out = harness.results(&bound, &buffers).unwrap();
         assert_eq!(&out[..16], &inputs[..]);
         // Past the inputs, each vec4 holds its own index.
         assert_eq!(&out[16..24], &[4.0, 4.0, 4.0, 4.0, 5.0, 5.0, 5.0, 5.0]);

@@ -1,5 +1,6 @@
 //! The time-against-error plot: one log-log panel per group, the front joined by a line,
-//! candela's defaults filled and ringed, the bandwidth floor dashed; the adapter in the title.
+//! candela's defaults filled and ringed, the bandwidth and arithmetic floors as dashed lines; the
+//! adapter in the title.
 
 use std::path::Path;
 use std::sync::OnceLock;
@@ -12,7 +13,7 @@ use super::{Group, Report, Role};
 use crate::Error;
 
 const WIDTH: u32 = 1500;
-const HEIGHT: u32 = 1000;
+const HEIGHT: u32 = 1400;
 
 fn plot_error(path: &Path) -> impl Fn(String) -> Error + '_ {
     move |message| Error::Write {
@@ -78,7 +79,7 @@ fn draw<DB: DrawingBackend>(report: &Report, root: &DrawingArea<DB, Shift>) -> R
     root.fill(&WHITE).map_err(text)?;
     let title = format!("candela: time against error on {}", report.adapter);
     let root = root.titled(&title, ("sans-serif", 22)).map_err(text)?;
-    let panels = root.split_evenly((2, 3));
+    let panels = root.split_evenly((3, 3));
     for (group, area) in report.groups.iter().zip(panels.iter()) {
         panel(group, area).map_err(text)?;
     }
@@ -103,10 +104,9 @@ fn panel<DB: DrawingBackend>(
         .filter(|r| r.role != Role::Floor && r.time.median > 0.0)
         .filter_map(|r| r.errors.map(|e| (r, e.max)))
         .collect();
-    let floor = group
-        .rows
-        .iter()
-        .find(|r| r.role == Role::Floor)
+    let floor = group.role(Role::Floor).map(|r| r.time.median * 1e9);
+    let arithmetic = group
+        .role(Role::ArithmeticFloor)
         .map(|r| r.time.median * 1e9);
     let finite: Vec<f64> = measured
         .iter()
@@ -126,6 +126,7 @@ fn panel<DB: DrawingBackend>(
         .iter()
         .map(|(r, _)| r.time.median * 1e9)
         .chain(floor)
+        .chain(arithmetic)
         .collect();
     let (t0, t1) = times
         .iter()
@@ -154,17 +155,22 @@ fn panel<DB: DrawingBackend>(
         .label_style(("sans-serif", 12))
         .light_line_style(RGBColor(235, 235, 235))
         .draw()?;
-    if let Some(f) = floor {
+    let lines = [
+        (floor, "bandwidth floor", RGBColor(120, 120, 120), 6),
+        (arithmetic, "arithmetic floor", RGBColor(150, 60, 150), 2),
+    ];
+    for (at, label, color, dash) in lines {
+        let Some(f) = at else { continue };
         chart.draw_series(DashedLineSeries::new(
             [(x0, f), (x1, f)],
-            6,
+            dash,
             4,
-            RGBColor(120, 120, 120).stroke_width(1),
+            color.stroke_width(1),
         ))?;
         chart.draw_series(std::iter::once(Text::new(
-            "bandwidth floor",
+            label,
             (x0 * 1.3, f * 1.08),
-            ("sans-serif", 12).into_font().color(&RGBColor(90, 90, 90)),
+            ("sans-serif", 12).into_font().color(&color),
         )))?;
     }
     let blue = RGBColor(31, 97, 170);
@@ -268,14 +274,25 @@ fn legend<DB: DrawingBackend>(
         "filled and ringed: candela's default".to_string(),
         "blue: on the front (nothing beats it on both)".to_string(),
         "orange: dominated".to_string(),
-        "blue line: the front; dashed: the bandwidth floor".to_string(),
-        "specialisation: each variant against its own model".to_string(),
+        "blue line: the front".to_string(),
+        "grey dashes: the bandwidth floor".to_string(),
+        "purple dashes: the arithmetic floor (lecture, no guards)".to_string(),
+        "specialisation, vertex, materials: each variant".to_string(),
+        "    against its own model".to_string(),
         String::new(),
         format!(
             "{} elements a dispatch, {} rounds",
-            report.config.elements, report.config.rounds
+            report.elements, report.config.rounds
         ),
-        format!("device type {}", report.device_type),
+        format!(
+            "device type {}{}",
+            report.device_type,
+            if report.predicated {
+                ", branches predicated"
+            } else {
+                ""
+            }
+        ),
     ];
     for (i, line) in lines.iter().enumerate() {
         area.draw(&Text::new(

@@ -54,6 +54,9 @@ pub enum Unit {
     Angle,
     /// The absolute difference of a height, in the surface's units.
     Height,
+    /// A vertex stage's outputs, a position and a unit normal (six floats): the larger of the
+    /// position's largest absolute difference and the normal's [`Unit::Angle`].
+    Varyings,
 }
 
 impl Unit {
@@ -62,6 +65,7 @@ impl Unit {
         match self {
             Unit::Color | Unit::Angle => 3,
             Unit::Height => 1,
+            Unit::Varyings => 6,
         }
     }
 
@@ -71,6 +75,9 @@ impl Unit {
             Unit::Color => "linear colour, max over channels",
             Unit::Angle => "angle, radians",
             Unit::Height => "height, surface units",
+            Unit::Varyings => {
+                "the larger of the position's (surface units) and the normal's angle (radians)"
+            }
         }
     }
 
@@ -88,6 +95,9 @@ impl Unit {
                 .map(|(&r, &e)| (f64::from(r) - e).abs())
                 .fold(0.0, f64::max),
             Unit::Height => (f64::from(result[0]) - exact[0]).abs(),
+            Unit::Varyings => Unit::Color
+                .error(&result[..3], &exact[..3])
+                .max(Unit::Angle.error(&result[3..], &exact[3..])),
             Unit::Angle => {
                 let a = DVec3::new(result[0].into(), result[1].into(), result[2].into());
                 let b = DVec3::from_slice(exact);
@@ -195,5 +205,14 @@ mod tests {
         assert_eq!(e.median, 1.0);
         let c = Errors::of(Unit::Color, &[0.1, 0.2, 0.3], &[0.1, 0.25, 0.3]);
         assert!((c.max - 0.05).abs() < 1e-7);
+        // A vertex's position off by 0.01 and its normal by 0.5 rad: the larger counts.
+        let v = [1.0, 2.0, 0.51, 0.0, 0.5f32.sin(), 0.5f32.cos()];
+        let e = Unit::Varyings.error(&v, &[1.0, 2.0, 0.5, 0.0, 0.0, 1.0]);
+        assert!((e - 0.5).abs() < 1e-6, "{e}");
+        let e = Unit::Varyings.error(
+            &[1.0, 2.0, 0.8, 0.0, 0.0, 1.0],
+            &[1.0, 2.0, 0.5, 0.0, 0.0, 1.0],
+        );
+        assert!((e - 0.3).abs() < 1e-6, "{e}");
     }
 }

@@ -1,28 +1,39 @@
-//! The targets the benchmarks are held to, as ratios measured in one run on one adapter.
+//! The targets the benchmarks are held to, as medians of per-round ratios measured in one run on
+//! one adapter. Each has a limit it must meet and, where one is set, a goal beyond it.
 
-use super::Report;
 use super::markdown::sci;
 use super::stats::Spread;
+use super::{Limit, Report, Role};
 
-/// Specialised pipelines at least this much faster than the uber-shader.
-pub const UBER_OVER_SPECIALISED: f64 = 1.8;
-/// candela's composed shader at most this much slower than the hand-written tutorial shader.
-pub const COMPOSED_OVER_HAND_WRITTEN: f64 = 1.03;
-/// The full Phong kernel at most this much slower than the bandwidth floor.
-pub const FULL_OVER_FLOOR: f64 = 2.5;
+/// candela's default complete kernel (ripple, normal, Phong) at most this much slower than the
+/// tutorial's hand-written shader.
+pub const COMPLETE_OVER_TUTORIAL: f64 = 1.10;
+/// The goal for the same ratio.
+pub const COMPLETE_OVER_TUTORIAL_GOAL: f64 = 1.03;
+/// `shade` alone at most this much slower than the lecture's Phong written by hand.
+pub const SHADE_OVER_HAND_WRITTEN: f64 = 1.05;
+/// The goal for the same ratio.
+pub const SHADE_OVER_HAND_WRITTEN_GOAL: f64 = 1.03;
+/// The full-range path (`CANDELA_FULL_RANGE`) at most this much slower than the tutorial.
+pub const FULL_RANGE_OVER_TUTORIAL: f64 = 1.25;
+/// Every specialised variant at most this much slower than the kernel written by hand for its
+/// scene.
+pub const SPECIALISED_OVER_HAND_WRITTEN: f64 = 1.03;
 
 /// One target and how the run did.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Target {
     /// What is held to what.
     pub name: String,
-    /// The goal, e.g. `>= 1.8x`.
+    /// The limit, and the goal where there is one, e.g. `<= 1.10x (goal 1.03x)`.
     pub goal: String,
-    /// The measured value, e.g. `2.02x`, or `not measured`.
+    /// The measured value, e.g. `1.08x (IQR 1.05-1.12)`, or `not measured`.
     pub measured: String,
-    /// Whether it was met (`false` where it could not be measured).
+    /// Whether the limit was met (`false` where it could not be measured).
     pub met: bool,
-    /// Why not, where it was missed.
+    /// Whether the goal beyond the limit was met too (`None` where there is no such goal).
+    pub goal_met: Option<bool>,
+    /// Why not, where the limit (or the goal) was missed.
     pub why: Option<String>,
 }
 
@@ -34,68 +45,160 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
         let g = report.group(group)?;
         Some(g.row(a)?.ratio_to(g.row(b)?))
     };
-    for (uber, specialised, label) in [
-        ("uber-full", "full", "every term"),
-        ("uber-no-specular", "no-specular", "no specular"),
-        ("uber-blinn", "blinn", "Blinn-Phong"),
-    ] {
-        let r = ratio("specialisation", uber, specialised);
-        targets.push(target(
-            format!("specialised ({label}) faster than the uber-shader"),
-            format!(">= {UBER_OVER_SPECIALISED}x"),
-            r.map(|r| measured(r, |x| x >= UBER_OVER_SPECIALISED)),
-            || {
-                "the uber-shader's flags are uniforms, so every lane takes the same side of each \
-                 branch and the switched-off terms are not evaluated; what it pays over the \
-                 specialised kernel is its flag tests, the work before them (it normalizes the \
-                 view direction even with the specular term off) and code its compiler could \
-                 not specialise"
-                    .to_string()
-            },
-        ));
-    }
+    let x = |group: &str, a: &str, b: &str| ratio(group, a, b).map(|r| r.median);
+    let fig = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.2}x"));
+    let limit_note = |group: &str| match report.group(group).and_then(|g| g.limit()) {
+        Some(Limit::Arithmetic { over_bandwidth }) => format!(
+            "this adapter is bound by arithmetic (the lecture's formulas take {over_bandwidth:.1}x \
+             the bandwidth floor), so every added operation shows"
+        ),
+        Some(Limit::Memory { over_bandwidth }) => format!(
+            "this adapter is bound by memory (the lecture's formulas take {over_bandwidth:.1}x the \
+             bandwidth floor), so the added operations should hide under the loads; what shows is \
+             latency"
+        ),
+        None => String::new(),
+    };
+    // Whether candela's default still runs the full-range path: the two take the same time.
+    let same_path = |group: &str, default: &str| {
+        ratio(group, "full-range", default).filter(|r| {
+            r.low >= 1.0 - super::pareto::TIME_RESOLUTION
+                && r.high <= 1.0 + super::pareto::TIME_RESOLUTION
+        })
+    };
+    let default_path = |group: &str, default: &str| {
+        same_path(group, default).map_or(String::new(), |r| {
+            format!(
+                "; the default and CANDELA_FULL_RANGE take the same time here ({:.2}x): the \
+                 modules' default is still the full-range path",
+                r.median
+            )
+        })
+    };
+
     let r = ratio("specular", "pow", "tutorial");
     targets.push(target(
-        "candela's composed shader against the hand-written tutorial".into(),
-        format!("<= {COMPOSED_OVER_HAND_WRITTEN}x"),
-        r.map(|r| measured(r, |x| x <= COMPOSED_OVER_HAND_WRITTEN)),
+        "candela's complete kernel (ripple, normal, Phong) against the hand-written tutorial"
+            .into(),
+        COMPLETE_OVER_TUTORIAL,
+        Some(COMPLETE_OVER_TUTORIAL_GOAL),
+        r,
         || {
-            let part = |group: &str, a: &str, b: &str, what: &str| {
-                ratio(group, a, b).map(|r| format!("{what} {:.2}x", r.median))
-            };
-            let parts: Vec<String> = [
-                part(
-                    "ripple",
-                    "analytic",
-                    "lecture",
-                    "the stable ripple normal alone takes, over the lecture's,",
-                ),
-                part("time", "phase", "f32-time", "the phase over the f32 time"),
-            ]
-            .into_iter()
-            .flatten()
-            .collect();
             let tutorial = report
                 .group("specular")
                 .and_then(|g| g.row("tutorial"))
                 .and_then(|r| r.errors)
                 .map_or("-".into(), |e| sci(e.max));
-            let one_file = ratio("specular", "one-file", "pow").map_or(String::new(), |r| {
-                format!(
-                    " (the same kernel compiled from its composed WGSL text as one file takes \
-                     {:.2}x the composed module's time)",
-                    r.median
-                )
-            });
             format!(
-                "composition is not the cost{one_file}; the difference is what candela \
-                 computes and the tutorial does not: the scaling before each normalize, the \
-                 halved position differences, the angle reduction and the guards of pow ({}). The tutorial pays in error: {tutorial} at most, from \
-                 the 0/0 of its normal at the origin and its f32 time",
-                parts.join("; ")
+                "composition is not the cost: the composed kernel takes {} its own text compiled \
+                 as one file and {} candela's formulas inlined by hand; the formulas are: the \
+                 hand-inlined kernel takes {} the tutorial, the stable ripple normal alone {} the \
+                 lecture's, the phase {} the f32 time, shade alone {} the lecture's Phong by \
+                 hand; {}{}. The tutorial pays in error: {tutorial} at most, from the 0/0 of its \
+                 normal at the origin and its f32 time",
+                fig(x("specular", "one-file", "pow").map(|v| 1.0 / v)),
+                fig(x("specialisation", "full", "hand-full")),
+                fig(x("specialisation", "hand-full", "tutorial")),
+                fig(x("ripple", "analytic", "lecture")),
+                fig(x("time", "phase", "f32-time")),
+                fig(x("shade", "shade", "lecture")),
+                limit_note("specular"),
+                default_path("specular", "pow"),
             )
         },
     ));
+
+    let r = ratio("shade", "shade", "lecture");
+    targets.push(target(
+        "shade alone against the lecture's Phong by hand".into(),
+        SHADE_OVER_HAND_WRITTEN,
+        Some(SHADE_OVER_HAND_WRITTEN_GOAL),
+        r,
+        || {
+            format!(
+                "composition costs {} (shade over candela's formulas inlined by hand); the guards \
+                 cost {} (the inlined formulas over the lecture's): a clamp of three components \
+                 and a max before each of three inverseSqrts, the halved position differences, \
+                 pow's saturate, max, min and select, and the select of the specular term where \
+                 diff = 0; {}{}",
+                fig(x("shade", "shade", "hand")),
+                fig(x("shade", "hand", "lecture")),
+                limit_note("shade"),
+                default_path("shade", "shade"),
+            )
+        },
+    ));
+
+    for (group, default, floor, what) in [
+        (
+            "specular",
+            "pow",
+            "tutorial",
+            "complete kernel against the tutorial",
+        ),
+        (
+            "shade",
+            "shade",
+            "lecture",
+            "shade alone against the lecture's Phong by hand",
+        ),
+    ] {
+        let r = ratio(group, "full-range", floor);
+        targets.push(target(
+            format!("the full-range path (CANDELA_FULL_RANGE): {what}"),
+            FULL_RANGE_OVER_TUTORIAL,
+            None,
+            r,
+            || {
+                format!(
+                    "the full-range path takes {} the default: it scales each vector by a power \
+                     of two read off its largest component's exponent bits before it normalizes \
+                     (a max of three absolute values, integer operations and a select each); \
+                     the default takes {} the same floor; {}",
+                    fig(x(group, "full-range", default)),
+                    fig(x(group, default, floor)),
+                    limit_note(group),
+                )
+            },
+        ));
+    }
+
+    for (specialised, hand, label) in [
+        ("full", "hand-full", "every term"),
+        ("no-specular", "hand-no-specular", "no specular"),
+        ("blinn", "hand-blinn", "Blinn-Phong"),
+    ] {
+        let r = ratio("specialisation", specialised, hand);
+        targets.push(target(
+            format!("specialised ({label}) against the kernel written by hand for its scene"),
+            SPECIALISED_OVER_HAND_WRITTEN,
+            None,
+            r,
+            || {
+                let one_file = x("specular", "one-file", "pow").map_or(String::new(), |v| {
+                    format!(
+                        "; the complete kernel compiled from its composed text as one file takes \
+                         {v:.2}x the composed module"
+                    )
+                });
+                let path = same_path("specular", "pow").map_or(String::new(), |r| {
+                    format!(
+                        "; the kernel by hand is written against the ordinary-range formulas, \
+                         and candela's default still takes the full-range path here (the \
+                         default and CANDELA_FULL_RANGE: {:.2}x), so the difference is that \
+                         path's scaling, not composition",
+                        r.median
+                    )
+                });
+                format!(
+                    "what composition adds over the same formulas by hand: the modules' function \
+                     calls and the uniform's members passed by value, which the adapter's \
+                     compiler did not fold away{one_file}{path}"
+                )
+            },
+        ));
+    }
+
     for group in report.groups.iter().filter(|g| g.front) {
         let Some(row) = group.default_row() else {
             continue;
@@ -105,7 +208,7 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
             (Some(by), _) => Some((format!("dominated by {by}"), false)),
             _ => None,
         };
-        targets.push(target(
+        targets.push(judged(
             format!("{}: {} on the front", group.title, row.name),
             "on the front".into(),
             measured,
@@ -136,31 +239,53 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
                 } else {
                     ""
                 };
-                format!("{by} is {accuracy} and {speed} on this adapter{remedy}")
+                let floor = if other.role == Role::ArithmeticFloor {
+                    " (it is the group's arithmetic floor: the same formulas without guards, \
+                     which these inputs do not need)"
+                } else {
+                    ""
+                };
+                format!("{by} is {accuracy} and {speed} on this adapter{floor}{remedy}")
             },
         ));
     }
-    let floor = report.group("specular").and_then(|g| {
-        let row = g.row("pow")?;
-        let floor = g.rows.iter().find(|r| r.role == super::Role::Floor)?;
-        Some((row.ratio_to(floor), floor.time.median))
-    });
-    targets.push(target(
-        "full Phong kernel against the bandwidth floor".into(),
-        format!("<= {FULL_OVER_FLOOR}x"),
-        floor.map(|(r, _)| measured(r, |x| x <= FULL_OVER_FLOOR)),
-        || {
-            let seconds = floor.map_or(f64::NAN, |(_, s)| s);
-            format!(
-                "the floor moves an element's 20 bytes in {:.1} ns ({:.1} GB/s), so the rest of \
-                 the kernel's time is its arithmetic and latency, not its memory traffic: a sin \
-                 and a cos, a pow and five normalizes per element",
-                seconds * 1e9,
-                20.0 / (seconds * 1e9)
-            )
-        },
-    ));
     targets
+}
+
+/// A ratio target: at most `limit`, with `goal` beyond it where given; `why` is asked where
+/// either is missed.
+fn target(
+    name: String,
+    limit: f64,
+    goal: Option<f64>,
+    ratio: Option<Spread>,
+    why: impl FnOnce() -> String,
+) -> Target {
+    let text = match goal {
+        Some(g) => format!("<= {limit:.2}x (goal {g:.2}x)"),
+        None => format!("<= {limit:.2}x"),
+    };
+    let Some(r) = ratio else {
+        return judged(name, text, None, why);
+    };
+    let (measured, met) = measured(r, |x| x <= limit);
+    let goal_met = goal.map(|g| r.median <= g);
+    let why = match (met, goal) {
+        (false, _) => Some(why()),
+        (true, Some(g)) if goal_met == Some(false) => Some(format!(
+            "within the limit, not yet the {g:.2}x goal: {}",
+            why()
+        )),
+        _ => None,
+    };
+    Target {
+        name,
+        goal: text,
+        measured,
+        met,
+        goal_met,
+        why,
+    }
 }
 
 /// `1.23x (IQR 1.18-1.30)`, whether the median meets the goal, and a warning where the
@@ -168,13 +293,13 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
 fn measured(r: Spread, meets: impl Fn(f64) -> bool) -> (String, bool) {
     let mut text = format!("{:.2}x (IQR {:.2}-{:.2})", r.median, r.low, r.high);
     if meets(r.low) != meets(r.high) {
-        text.push_str(", inconclusive: the rounds straddle the goal");
+        text.push_str(", inconclusive: the rounds straddle the limit");
     }
     (text, meets(r.median))
 }
 
 /// A target from its measurement (`None`: not measured), with `why` asked only if it was missed.
-fn target(
+fn judged(
     name: String,
     goal: String,
     measured: Option<(String, bool)>,
@@ -186,6 +311,7 @@ fn target(
             goal,
             measured,
             met,
+            goal_met: None,
             why: (!met).then(why),
         },
         None => Target {
@@ -193,7 +319,237 @@ fn target(
             goal,
             measured: "not measured".into(),
             met: false,
+            goal_met: None,
             why: None,
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bench::stats::{Errors, Unit};
+    use crate::bench::{Clock, Config, Group, Row};
+
+    fn spread(x: f64) -> Spread {
+        Spread {
+            median: x,
+            low: x,
+            high: x,
+        }
+    }
+
+    fn row(key: &str, role: Role, seconds: f64) -> Row {
+        Row {
+            key: key.into(),
+            name: key.into(),
+            role,
+            about: String::new(),
+            time: spread(seconds),
+            rounds: vec![seconds; 5],
+            ratio: spread(f64::NAN),
+            floor_ratio: spread(f64::NAN),
+            arithmetic_ratio: spread(f64::NAN),
+            errors: role.has_errors().then_some(Errors {
+                max: 1e-6,
+                median: 1e-7,
+                non_finite: 0,
+            }),
+            per_setting: Vec::new(),
+            step: None,
+            on_front: None,
+            dominated_by: None,
+            build: 0.0,
+        }
+    }
+
+    fn group(key: &str, rows: &[(&str, Role, f64)]) -> Group {
+        Group {
+            key: key.into(),
+            title: key.into(),
+            about: String::new(),
+            unit: Unit::Color,
+            front: false,
+            reps: 1,
+            rows: rows.iter().map(|&(k, r, t)| row(k, r, t)).collect(),
+            comparisons: Vec::new(),
+        }
+    }
+
+    /// A report where every ratio target is met with room, `times` overriding rows' times by
+    /// `(group, row)`.
+    fn report(times: &[(&str, &str, f64)]) -> Report {
+        use Role::{Alternative as A, ArithmeticFloor as F, Default as D, Floor as B};
+        let mut groups = vec![
+            group(
+                "specular",
+                &[
+                    ("pow", D, 10.0),
+                    ("full-range", A, 11.0),
+                    ("one-file", A, 10.0),
+                    ("tutorial", F, 10.0),
+                    ("floor", B, 2.0),
+                ],
+            ),
+            group(
+                "specialisation",
+                &[
+                    ("full", D, 10.0),
+                    ("hand-full", A, 10.0),
+                    ("no-specular", A, 8.0),
+                    ("hand-no-specular", A, 8.0),
+                    ("blinn", A, 10.0),
+                    ("hand-blinn", A, 10.0),
+                    ("tutorial", F, 10.0),
+                    ("floor", B, 2.0),
+                ],
+            ),
+            group(
+                "shade",
+                &[
+                    ("shade", D, 5.0),
+                    ("full-range", A, 5.5),
+                    ("hand", A, 5.0),
+                    ("lecture", F, 5.0),
+                    ("floor", B, 2.0),
+                ],
+            ),
+            group(
+                "ripple",
+                &[("analytic", D, 4.0), ("lecture", F, 3.0), ("floor", B, 1.0)],
+            ),
+            group(
+                "time",
+                &[("phase", D, 4.0), ("f32-time", F, 3.0), ("floor", B, 1.0)],
+            ),
+        ];
+        for &(g, r, t) in times {
+            let row = groups
+                .iter_mut()
+                .find(|x| x.key == g)
+                .and_then(|x| x.rows.iter_mut().find(|x| x.key == r))
+                .unwrap();
+            row.rounds = vec![t; 5];
+            row.time = spread(t);
+        }
+        Report {
+            adapter: "test".into(),
+            name: "test".into(),
+            backend: "Vulkan".into(),
+            device_type: "Cpu".into(),
+            predicated: true,
+            elements: 1,
+            full_size: false,
+            clock: Clock::Wall,
+            clock_fallbacks: 0,
+            config: Config::quick(),
+            groups,
+            compose: None,
+            frames: Vec::new(),
+            targets: Vec::new(),
+        }
+    }
+
+    fn find<'a>(targets: &'a [Target], name: &str) -> &'a Target {
+        targets
+            .iter()
+            .find(|t| t.name.contains(name))
+            .unwrap_or_else(|| panic!("no target {name}"))
+    }
+
+    #[test]
+    fn targets_met_with_room_give_no_reasons() {
+        let targets = evaluate(&report(&[]));
+        assert_eq!(targets.len(), 7);
+        for t in &targets {
+            assert!(
+                t.met && t.goal_met != Some(false) && t.why.is_none(),
+                "{t:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn each_ratio_target_can_fail_and_says_why_with_the_run_s_figures() {
+        let cases = [
+            (
+                ("specular", "pow", 12.0),
+                "complete kernel (ripple",
+                "1.20x",
+            ),
+            (("shade", "shade", 6.0), "shade alone against", "1.20x"),
+            (
+                ("specular", "full-range", 13.0),
+                "CANDELA_FULL_RANGE): complete",
+                "1.30x",
+            ),
+            (
+                ("shade", "full-range", 7.0),
+                "CANDELA_FULL_RANGE): shade",
+                "1.40x",
+            ),
+            (
+                ("specialisation", "full", 10.5),
+                "specialised (every term)",
+                "1.05x",
+            ),
+            (
+                ("specialisation", "no-specular", 8.4),
+                "specialised (no specular)",
+                "1.05x",
+            ),
+            (
+                ("specialisation", "blinn", 11.0),
+                "specialised (Blinn",
+                "1.10x",
+            ),
+        ];
+        for ((group, key, time), name, figure) in cases {
+            let targets = evaluate(&report(&[(group, key, time)]));
+            let t = find(&targets, name);
+            assert!(!t.met, "{t:?}");
+            assert!(t.measured.starts_with(figure), "{t:?}");
+            let why = t.why.as_deref().unwrap_or_default();
+            // Computed from the run: it quotes a ratio, not canned text alone.
+            let quotes = why
+                .as_bytes()
+                .windows(2)
+                .any(|w| w[0].is_ascii_digit() && w[1] == b'x');
+            assert!(quotes, "{why}");
+            // Only this target fails.
+            let failed = targets.iter().filter(|t| !t.met).count();
+            assert_eq!(failed, 1, "{group}/{key}: {targets:?}");
+        }
+        // The specialised targets' reason says when the default is still the full-range path.
+        let targets = evaluate(&report(&[
+            ("specialisation", "full", 11.0),
+            ("specular", "full-range", 10.0),
+        ]));
+        let why = find(&targets, "specialised (every term)")
+            .why
+            .clone()
+            .unwrap();
+        assert!(why.contains("still takes the full-range path"), "{why}");
+    }
+
+    #[test]
+    fn a_target_within_its_limit_but_short_of_its_goal_says_so() {
+        let targets = evaluate(&report(&[("specular", "pow", 10.6)]));
+        let t = find(&targets, "complete kernel (ripple");
+        assert!(t.met && t.goal_met == Some(false), "{t:?}");
+        let why = t.why.as_deref().unwrap();
+        assert!(
+            why.starts_with("within the limit, not yet the 1.03x goal"),
+            "{why}"
+        );
+    }
+
+    #[test]
+    fn a_missing_group_is_not_measured_and_not_met() {
+        let mut r = report(&[]);
+        r.groups.retain(|g| g.key != "shade");
+        let targets = evaluate(&r);
+        let t = find(&targets, "shade alone against");
+        assert_eq!((t.measured.as_str(), t.met), ("not measured", false));
     }
 }

@@ -4,6 +4,8 @@
 // Defs:
 //   BENCH_INVERSE_TRANSPOSE  the lecture's transpose(inverse(model)), in the shader
 //                            (baselines::naive)
+//   BENCH_NORMALS_LECTURE    the lecture's efficient form, unguarded: normalize(N n) with the
+//                            normal matrix N computed on the CPU (the arithmetic floor)
 //   CANDELA_NORMALS_NONE, CANDELA_NORMALS_RIGID, CANDELA_NORMALS_CPU_MATRIX
 //                            candela::normal::world_normal's other transforms
 // Otherwise world_normal's default: the cofactor normal matrix, in the shader.
@@ -16,6 +18,8 @@
 fn transformed(n: vec3<f32>) -> vec3<f32> {
 #ifdef BENCH_INVERSE_TRANSPOSE
     return normalize_or_zero(naive::inverse_transpose(params.model) * n);
+#else ifdef BENCH_NORMALS_LECTURE
+    return normalize(params.normal_matrix * n);
 #else
     return normalize_or_zero(world_normal(params.model, params.normal_matrix, n));
 #endif // BENCH_*

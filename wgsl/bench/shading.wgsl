@@ -6,7 +6,9 @@
 //   BENCH_UBER            candela::uber::shade_uber, the terms chosen by params.flags at run time
 //   BENCH_POWER           baselines::specular::shade, with the specular power that
 //                         BENCH_POWER_EXP2, BENCH_POWER_SQUARING or BENCH_POWER_SCHLICK picks
-//   CANDELA_NO_SPECULAR, CANDELA_BLINN_PHONG
+//   BENCH_SHARED          no lighting: the ripple's position plus its normal, the work every
+//                         lighting variant of the kernel shares (the Amdahl ceilings' part)
+//   CANDELA_NO_SPECULAR, CANDELA_BLINN_PHONG, CANDELA_FULL_RANGE
 //                         candela::phong::shade's own specialisations
 
 #import bench::layout::{params, element, read2, write3}
@@ -18,13 +20,15 @@
 fn color(p: vec2<f32>) -> vec3<f32> {
     let position = ripple(p, params.phase);
     let normal = ripple_normal(p, params.phase);
-#ifdef BENCH_UBER
+#ifdef BENCH_SHARED
+    return position + normal;
+#else ifdef BENCH_UBER
     return shade_uber(params.material, params.light, normal, position, params.view_pos, params.flags);
 #else ifdef BENCH_POWER
     return alternative::shade(params.material, params.light, normal, position, params.view_pos);
 #else
     return shade(params.material, params.light, normal, position, params.view_pos);
-#endif // BENCH_UBER, BENCH_POWER
+#endif // BENCH_SHARED, BENCH_UBER, BENCH_POWER
 }
 
 @compute @workgroup_size(64)
