@@ -418,14 +418,19 @@ fn scene_setting() -> Vec<Setting> {
     )]
 }
 
+/// Whether candela's modules have an ordinary-range path besides the full-range one: whether any
+/// tests for `CANDELA_FULL_RANGE`.
+pub(crate) fn has_ordinary_range() -> bool {
+    crate::modules::MODULES
+        .iter()
+        .any(|m| m.source.contains(defs::FULL_RANGE))
+}
+
 /// The defs of the full-range path and what the table says about them: `CANDELA_FULL_RANGE`
 /// where candela's modules test for it; where none does yet, the full-range path is the modules'
 /// only one, composed without defs.
 fn full_range() -> (&'static [&'static str], &'static str) {
-    let tested = crate::modules::MODULES
-        .iter()
-        .any(|m| m.source.contains(defs::FULL_RANGE));
-    if tested {
+    if has_ordinary_range() {
         (
             &[defs::FULL_RANGE],
             "CANDELA_FULL_RANGE: exact power-of-two scaling before each normalize",

@@ -340,7 +340,7 @@ fn comparisons(group: &Group, predicated: bool) -> String {
         let mut notes = Vec::new();
         if let (Some(x), Some(part)) = (c.ceiling, c.part.as_deref().and_then(|p| group.row(p))) {
             notes.push(format!(
-                "{} takes {:.0}% of {}'s time",
+                "{} alone: {:.0}% of the time of {}",
                 part.name,
                 100.0 / x.median,
                 group.row(&c.a).map_or(c.a.as_str(), |r| r.name.as_str()),

@@ -59,21 +59,17 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
         ),
         None => String::new(),
     };
-    // Whether candela's default still runs the full-range path: the two take the same time.
-    let same_path = |group: &str, default: &str| {
-        ratio(group, "full-range", default).filter(|r| {
-            r.low >= 1.0 - super::pareto::TIME_RESOLUTION
-                && r.high <= 1.0 + super::pareto::TIME_RESOLUTION
-        })
-    };
+    // Before the modules have an ordinary-range path, their default is the full-range one.
+    let ordinary = super::groups::has_ordinary_range();
     let default_path = |group: &str, default: &str| {
-        same_path(group, default).map_or(String::new(), |r| {
-            format!(
-                "; the default and CANDELA_FULL_RANGE take the same time here ({:.2}x): the \
-                 modules' default is still the full-range path",
-                r.median
-            )
-        })
+        if ordinary {
+            return String::new();
+        }
+        format!(
+            "; no module tests CANDELA_FULL_RANGE yet, so the default is still the full-range \
+             path (the two take {} each other's time here)",
+            fig(x(group, "full-range", default))
+        )
     };
 
     let r = ratio("specular", "pow", "tutorial");
@@ -181,15 +177,17 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
                          {v:.2}x the composed module"
                     )
                 });
-                let path = same_path("specular", "pow").map_or(String::new(), |r| {
+                let path = if ordinary {
+                    String::new()
+                } else {
                     format!(
                         "; the kernel by hand is written against the ordinary-range formulas, \
-                         and candela's default still takes the full-range path here (the \
-                         default and CANDELA_FULL_RANGE: {:.2}x), so the difference is that \
-                         path's scaling, not composition",
-                        r.median
+                         and no module tests CANDELA_FULL_RANGE yet, so the specialised kernel \
+                         still takes the full-range path (the full range takes {} the default \
+                         here): part of the difference is that path's scaling, not composition",
+                        fig(x("specular", "full-range", "pow"))
                     )
-                });
+                };
                 format!(
                     "what composition adds over the same formulas by hand: the modules' function \
                      calls and the uniform's members passed by value, which the adapter's \
