@@ -173,8 +173,15 @@ fn the_material_pass_shades_every_element_with_its_own_material_either_way() {
     // lost would read as black, far from its twin.
     as_accurate("materials", "specialised", "uber");
     assert!(max_error("materials", "uber") < 1e-4);
-    // The lecture's shader has the 0/0 of its normal at the origin, as in the tutorial.
-    assert!(max_error("materials", "lecture") > 1e-2);
+    // The lecture's shader computes the same lighting, but for the 0/0 of its normal at the
+    // origin (as in the tutorial): how far off it is there depends on the material drawn there.
+    let g = report().group("materials").unwrap();
+    let lecture = g.row("lecture").unwrap().errors.unwrap();
+    assert!(lecture.median < 1e-4, "{lecture:?}");
+    assert!(
+        lecture.max > 10.0 * max_error("materials", "uber"),
+        "{lecture:?}"
+    );
     let g = report().group("materials").unwrap();
     assert!(g.row("classify").unwrap().errors.is_none());
     assert!(g.comparison("classify", "specialised").is_some());

@@ -102,9 +102,9 @@ pub(crate) fn document(report: &Report) -> String {
          another in time when it is more than 3% faster in three rounds of four, and in error \
          when its error is less than half (errors below 2^-21 count as equal); the front is the \
          variants that no other one beats in one without losing in the other. Results that are \
-         not finite are off the front. A group moves 12 to 48 bytes an element: at 4 Mi \
-         elements 50 to 200 MB a dispatch, which a CPU's caches do not hold; other adapters \
-         run {} Mi elements by default, 400 MB and more, so that no GPU's cache holds them and \
+         not finite are off the front. A group moves 12 to 36 bytes an element: at 4 Mi \
+         elements 48 to 144 MiB a dispatch, which a CPU's caches do not hold; other adapters \
+         run {} Mi elements by default, 384 MiB and more, so that no GPU's cache holds them and \
          the bandwidth floor is its memory's.",
         super::ARITHMETIC_BOUND,
         super::Config::full().gpu_elements >> 20,

@@ -66,7 +66,7 @@ pub struct Config {
     /// reporting).
     pub elements: usize,
     /// Elements per dispatch on every other adapter (at least 16 Mi for figures worth
-    /// reporting): 16 Mi elements of the narrowest group move 192 MB a dispatch, more than any
+    /// reporting): 16 Mi elements of the narrowest group move 192 MiB a dispatch, more than any
     /// GPU's cache holds, so its bandwidth floor is its memory's.
     pub gpu_elements: usize,
     /// Interleaved rounds (at least 9 for figures worth reporting).

@@ -59,17 +59,21 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
         ),
         None => String::new(),
     };
-    // Before the modules have an ordinary-range path, their default is the full-range one.
+    // Before the modules have an ordinary-range path, their default is the full-range one, while
+    // the kernels by hand are written against the ordinary range.
     let ordinary = super::groups::has_ordinary_range();
-    let default_path = |group: &str, default: &str| {
+    let by_hand = || {
         if ordinary {
-            return String::new();
+            " (the same formulas: what composition costs)".to_string()
+        } else {
+            format!(
+                " (the ordinary-range formulas; no module tests CANDELA_FULL_RANGE yet, so the \
+                 modules' default is the full-range path, and the difference is that path's \
+                 scaling together with composition; the variant with the def takes {} the \
+                 default here)",
+                fig(x("specular", "full-range", "pow"))
+            )
         }
-        format!(
-            "; no module tests CANDELA_FULL_RANGE yet, so the default is still the full-range \
-             path (the two take {} each other's time here)",
-            fig(x(group, "full-range", default))
-        )
     };
 
     let r = ratio("specular", "pow", "tutorial");
@@ -86,20 +90,21 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
                 .and_then(|r| r.errors)
                 .map_or("-".into(), |e| sci(e.max));
             format!(
-                "composition is not the cost: the composed kernel takes {} its own text compiled \
-                 as one file and {} candela's formulas inlined by hand; the formulas are: the \
-                 hand-inlined kernel takes {} the tutorial, the stable ripple normal alone {} the \
-                 lecture's, the phase {} the f32 time, shade alone {} the lecture's Phong by \
-                 hand; {}{}. The tutorial pays in error: {tutorial} at most, from the 0/0 of its \
-                 normal at the origin and its f32 time",
+                "the composed kernel takes {} its own composed text compiled as one file, so \
+                 naga_oil's module is not the cost; it takes {} candela's formulas for the scene \
+                 inlined by hand{}. The formulas themselves: inlined by hand they take {} the \
+                 tutorial; the stable ripple normal alone takes {} the lecture's, the phase {} \
+                 the f32 time, shade alone {} the lecture's Phong by hand; {}. The tutorial pays \
+                 in error: {tutorial} at most, from the 0/0 of its normal at the origin and its \
+                 f32 time",
                 fig(x("specular", "one-file", "pow").map(|v| 1.0 / v)),
                 fig(x("specialisation", "full", "hand-full")),
+                by_hand(),
                 fig(x("specialisation", "hand-full", "tutorial")),
                 fig(x("ripple", "analytic", "lecture")),
                 fig(x("time", "phase", "f32-time")),
                 fig(x("shade", "shade", "lecture")),
                 limit_note("specular"),
-                default_path("specular", "pow"),
             )
         },
     ));
@@ -112,15 +117,14 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
         r,
         || {
             format!(
-                "composition costs {} (shade over candela's formulas inlined by hand); the guards \
-                 cost {} (the inlined formulas over the lecture's): a clamp of three components \
-                 and a max before each of three inverseSqrts, the halved position differences, \
-                 pow's saturate, max, min and select, and the select of the specular term where \
-                 diff = 0; {}{}",
+                "shade takes {} candela's formulas inlined by hand{}; those take {} the lecture's \
+                 Phong by hand, for their guards: a clamp of three components and a max before \
+                 each of three inverseSqrts, the halved position differences, pow's saturate, \
+                 max, min and select, and the select of the specular term where diff = 0; {}",
                 fig(x("shade", "shade", "hand")),
+                by_hand(),
                 fig(x("shade", "hand", "lecture")),
                 limit_note("shade"),
-                default_path("shade", "shade"),
             )
         },
     ));
@@ -146,11 +150,16 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
             None,
             r,
             || {
+                let same = if ordinary {
+                    ""
+                } else {
+                    " (the same path: no module tests CANDELA_FULL_RANGE yet)"
+                };
                 format!(
-                    "the full-range path takes {} the default: it scales each vector by a power \
-                     of two read off its largest component's exponent bits before it normalizes \
-                     (a max of three absolute values, integer operations and a select each); \
-                     the default takes {} the same floor; {}",
+                    "the full-range path takes {} the default{same}: it scales each vector by a \
+                     power of two read off its largest component's exponent bits before it \
+                     normalizes (a max of three absolute values, integer operations and a select \
+                     each); the default takes {} the same floor; {}",
                     fig(x(group, "full-range", default)),
                     fig(x(group, default, floor)),
                     limit_note(group),
@@ -171,27 +180,13 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
             None,
             r,
             || {
-                let one_file = x("specular", "one-file", "pow").map_or(String::new(), |v| {
-                    format!(
-                        "; the complete kernel compiled from its composed text as one file takes \
-                         {v:.2}x the composed module"
-                    )
-                });
-                let path = if ordinary {
-                    String::new()
-                } else {
-                    format!(
-                        "; the kernel by hand is written against the ordinary-range formulas, \
-                         and no module tests CANDELA_FULL_RANGE yet, so the specialised kernel \
-                         still takes the full-range path (the full range takes {} the default \
-                         here): part of the difference is that path's scaling, not composition",
-                        fig(x("specular", "full-range", "pow"))
-                    )
-                };
                 format!(
-                    "what composition adds over the same formulas by hand: the modules' function \
-                     calls and the uniform's members passed by value, which the adapter's \
-                     compiler did not fold away{one_file}{path}"
+                    "the specialised kernel takes {} the kernel by hand for its scene{}; the \
+                     complete kernel compiled from its composed text as one file takes {} the \
+                     composed module",
+                    fig(x("specialisation", specialised, hand)),
+                    by_hand(),
+                    fig(x("specular", "one-file", "pow")),
                 )
             },
         ));
@@ -519,15 +514,17 @@ mod tests {
             assert_eq!(failed, 1, "{group}/{key}: {targets:?}");
         }
         // The specialised targets' reason says when the default is still the full-range path.
-        let targets = evaluate(&report(&[
-            ("specialisation", "full", 11.0),
-            ("specular", "full-range", 10.0),
-        ]));
+        let targets = evaluate(&report(&[("specialisation", "full", 11.0)]));
         let why = find(&targets, "specialised (every term)")
             .why
             .clone()
             .unwrap();
-        assert!(why.contains("still takes the full-range path"), "{why}");
+        assert_eq!(
+            why.contains("the modules' default is the full-range path")
+                && why.contains("takes 1.10x the default here"),
+            !crate::bench::groups::has_ordinary_range(),
+            "{why}"
+        );
     }
 
     #[test]
