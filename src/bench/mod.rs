@@ -8,9 +8,10 @@
 //! Two limits beside every group: the bandwidth floor (a kernel that moves the same bytes in
 //! 16-byte accesses and computes nothing) and the arithmetic floor (the group's result by the
 //! lecture's formulas without guards, with the same loads and stores, one invocation an
-//! element). On a CPU adapter the arithmetic binds: its loads and stores are loops over lanes and
-//! its branches predicated. On a GPU the bandwidth floor binds for these kernels once the data
-//! does not fit in a cache, so adapters that are not CPUs run [`Config::gpu_elements`] elements.
+//! element). Each group reports which one binds on the adapter ([`Group::limit`]): on lavapipe
+//! the arithmetic does (its loads and stores are loops over lanes, its branches predicated). So
+//! that a GPU's bandwidth floor is its memory's and not a cache's, adapters that are not CPUs run
+//! [`Config::gpu_elements`] elements.
 //!
 //! Method:
 //! - every kernel reads its inputs from a buffer and writes every result, so nothing is dead
@@ -226,8 +227,8 @@ pub enum Limit {
 }
 
 /// The arithmetic floor's time over the bandwidth floor's at and above which a group counts as
-/// bound by arithmetic: below it, the scalar loads and stores of one invocation an element alone
-/// can account for the difference.
+/// bound by arithmetic: below it, the difference could be the arithmetic floor's scalar loads and
+/// stores, one invocation an element, against the bandwidth floor's 16-byte accesses.
 pub const ARITHMETIC_BOUND: f64 = 1.5;
 
 impl Row {
