@@ -26,7 +26,6 @@ pub const VIEW_SPACE: &str = "CANDELA_VIEW_SPACE";
 pub const SURFACE: &str = "CANDELA_SURFACE";
 /// The surface does not move: no phase uniform.
 pub const STATIC_SURFACE: &str = "CANDELA_STATIC_SURFACE";
-
 /// The full-range numeric path (`candela::vector`, `candela::normal`, `candela::surface`): a
 /// power-of-two scaling before each normalize, exact over the whole f32 range, instead of the
 /// ordinary path's clamp.
