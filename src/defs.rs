@@ -27,8 +27,15 @@ pub const SURFACE: &str = "CANDELA_SURFACE";
 /// The surface does not move: no phase uniform.
 pub const STATIC_SURFACE: &str = "CANDELA_STATIC_SURFACE";
 
+/// `candela::surface`'s ripple and its normal take sine and cosine from `candela::trig` (within
+/// 2.6e-7 absolute on [-pi, pi]) instead of WGSL's built-ins (2^-11 by WGSL's rules): for drivers
+/// that use all of that, accuracy bought with a few operations. No [`crate::variant::Variant`]
+/// sets it: it is a choice about the driver, not something a scene's data implies; pass it to
+/// `Shaders::compose` yourself.
+pub const ACCURATE_TRIG: &str = "CANDELA_ACCURATE_TRIG";
+
 /// Every def, in the order of this page.
-pub const ALL: [&str; 11] = [
+pub const ALL: [&str; 12] = [
     NO_AMBIENT,
     NO_DIFFUSE,
     NO_SPECULAR,
@@ -40,4 +47,5 @@ pub const ALL: [&str; 11] = [
     VIEW_SPACE,
     SURFACE,
     STATIC_SURFACE,
+    ACCURATE_TRIG,
 ];

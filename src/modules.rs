@@ -35,6 +35,7 @@ pub const MODULES: &[Module] = &[
     module!("normal"),
     module!("material"),
     module!("phong"),
+    module!("trig"),
     module!("surface"),
     module!("scene"),
     module!("uber"),

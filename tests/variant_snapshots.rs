@@ -1,14 +1,17 @@
 //! The composed, compacted WGSL of a representative set of pipeline variants under insta, in its
 //! readable form: what the scenes run is checked in, and a change to a shared module rewrites a
 //! dozen reviewable files rather than every variant. The set is each pipeline's complete model,
-//! each shader def on its own against the complete model, and the smallest variant. Every variant
-//! is still composed, validated and checked in its IR by `tests/variant.rs`. (Its own test
-//! binary: insta's failure bookkeeping is process-wide.)
+//! each shader def on its own against the complete model, and the smallest variant; a def that no
+//! variant sets (an accuracy option such as `CANDELA_ACCURATE_TRIG`) is added by hand to the
+//! complete model of the first pipeline it changes. Every variant is still composed, validated and
+//! checked in its IR by `tests/variant.rs`. (Its own test binary: insta's failure bookkeeping is
+//! process-wide.)
 
 use std::collections::BTreeSet;
 
 use candela::pipelines::PipelineShaders;
 use candela::variant::{Pipeline, Variant};
+use candela::{Composed, ShaderDefValue, Shaders};
 
 const SNAPSHOTS: &str = "snapshots/variants";
 
@@ -39,11 +42,14 @@ fn representative() -> Vec<(Pipeline, Variant)> {
         v.defs(p).into_iter().map(|(name, _)| name).collect()
     };
     for def in candela::defs::ALL {
-        let (p, v) = all
+        let Some((p, v)) = all
             .iter()
             .filter(|(p, v)| names(*p, *v).iter().any(|d| d == def))
             .min_by_key(|(p, v)| names(*p, *v).len())
-            .unwrap_or_else(|| panic!("no variant sets {def}"));
+        else {
+            // An option no variant sets: see `options`.
+            continue;
+        };
         // Besides the def, only what the pipeline's complete model sets (`CANDELA_SURFACE` under
         // `CANDELA_STATIC_SURFACE`).
         let complete = names(*p, Variant::COMPLETE);
@@ -64,6 +70,50 @@ fn representative() -> Vec<(Pipeline, Variant)> {
     };
     add(Pipeline::Lit, unlit);
     set
+}
+
+/// The shader of `pipeline`'s complete model with `extra` defs on top, composed and compacted as
+/// `PipelineShaders` does.
+fn complete_with(pipeline: Pipeline, extra: &[&str]) -> Composed {
+    let (file, source) = candela::pipelines::source(pipeline);
+    let mut defs = Variant::COMPLETE.defs(pipeline);
+    defs.extend(
+        extra
+            .iter()
+            .map(|d| (d.to_string(), ShaderDefValue::Bool(true))),
+    );
+    let composed = Shaders::new()
+        .unwrap()
+        .compose(file, source, &defs)
+        .unwrap();
+    candela::compact(file, composed).unwrap()
+}
+
+/// Each def that no variant sets, on the complete model of the first pipeline (in
+/// `Pipeline::ALL` order) whose shader it changes; a def that changes none is a mistake.
+fn options() -> Vec<(Pipeline, &'static str)> {
+    let set_by_variants: BTreeSet<String> = Pipeline::ALL
+        .iter()
+        .flat_map(|&p| Variant::all(p).into_iter().flat_map(move |v| v.defs(p)))
+        .map(|(d, _)| d)
+        .collect();
+    candela::defs::ALL
+        .iter()
+        .filter(|d| !set_by_variants.contains(**d))
+        .map(|&def| {
+            let pipeline = Pipeline::ALL
+                .into_iter()
+                .find(|&p| complete_with(p, &[def]).wgsl != complete_with(p, &[]).wgsl)
+                .unwrap_or_else(|| panic!("{def} changes no pipeline's shader"));
+            (pipeline, def)
+        })
+        .collect()
+}
+
+/// `surface.ambient+...animated.accurate_trig` for `CANDELA_ACCURATE_TRIG` on the surface.
+fn option_name(pipeline: Pipeline, def: &str) -> String {
+    let short = def.trim_start_matches("CANDELA_").to_lowercase();
+    format!("{}.{short}", Variant::COMPLETE.name(pipeline))
 }
 
 #[test]
@@ -91,6 +141,14 @@ fn representative_variants() {
         );
     }
 
+    // One option today: accurate sine and cosine, which only the surface computes.
+    let options = options();
+    assert_eq!(
+        options,
+        [(Pipeline::Surface, candela::defs::ACCURATE_TRIG)],
+        "{options:?}"
+    );
+
     let mut shaders = PipelineShaders::new().unwrap();
     let mut settings = insta::Settings::clone_current();
     settings.set_snapshot_path(SNAPSHOTS);
@@ -113,6 +171,21 @@ fn representative_variants() {
             let text = format!("// defs: {}\n{}", defs.join(" "), composed.wgsl);
             insta::assert_snapshot!(name, text);
         }
+        for &(pipeline, def) in &options {
+            let composed = complete_with(pipeline, &[def]);
+            let name = option_name(pipeline, def);
+            let module = naga::front::wgsl::parse_str(&composed.wgsl)
+                .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&composed.wgsl)));
+            candela::validate(&name, module).unwrap_or_else(|e| panic!("{name}: {e}"));
+            let mut defs: Vec<String> = Variant::COMPLETE
+                .defs(pipeline)
+                .into_iter()
+                .map(|(d, _)| d)
+                .collect();
+            defs.push(def.to_string());
+            let text = format!("// defs: {}\n{}", defs.join(" "), composed.wgsl);
+            insta::assert_snapshot!(name, text);
+        }
     });
 
     // No file is left from a variant that is no longer in the set.
@@ -123,7 +196,12 @@ fn representative_variants() {
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
-    let expected: BTreeSet<String> = names.iter().map(|n| format!("{n}.snap")).collect();
+    let expected: BTreeSet<String> = names
+        .iter()
+        .cloned()
+        .chain(options.iter().map(|&(p, d)| option_name(p, d)))
+        .map(|n| format!("{n}.snap"))
+        .collect();
     assert_eq!(
         on_disk,
         expected,

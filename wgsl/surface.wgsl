@@ -1,6 +1,13 @@
 #define_import_path candela::surface
 
 #import candela::vector::{frexp_scale, normalize_or, normalize_or_zero}
+#ifdef CANDELA_ACCURATE_TRIG
+#import candela::trig::{sine, cosine}
+#endif // CANDELA_ACCURATE_TRIG
+
+// Defs:
+//   CANDELA_ACCURATE_TRIG  ripple and ripple_normal take sin and cos from candela::trig (within
+//                          2.6e-7 absolute) instead of the built-ins (2^-11 by WGSL's rules)
 
 // f32 constants of the angle reduction. 2 pi = TWO_PI_HI + TWO_PI_LO, where TWO_PI_HI has 8
 // significant bits so that k * TWO_PI_HI is exact for |k| < 2^16 (Cody and Waite).
@@ -33,7 +40,11 @@ fn ripple(p: vec2<f32>, phase: vec2<f32>) -> vec3<f32> {
     let q = clamp(p, vec2<f32>(-RADIUS_CLAMP), vec2<f32>(RADIUS_CLAMP));
     let r = dot(q, normalize_or_zero(vec3<f32>(q, 0.0)).xy);
     let a = wrap_angle(2.0 * r);
+#ifdef CANDELA_ACCURATE_TRIG
+    return vec3<f32>(p, cosine(a) * phase.x - sine(a) * phase.y);
+#else
     return vec3<f32>(p, cos(a) * phase.x - sin(a) * phase.y);
+#endif // CANDELA_ACCURATE_TRIG
 }
 
 // The unit normal of ripple(p, phase), oriented +z: normalize(-dz/dx, -dz/dy, 1) of its gradient
@@ -49,7 +60,11 @@ fn ripple_normal(p: vec2<f32>, phase: vec2<f32>) -> vec3<f32> {
     let q = clamp(p, vec2<f32>(-RADIUS_CLAMP), vec2<f32>(RADIUS_CLAMP));
     let dir = normalize_or_zero(vec3<f32>(q, 0.0)).xy;
     let a = wrap_angle(2.0 * dot(q, dir));
+#ifdef CANDELA_ACCURATE_TRIG
+    let slope = sine(a) * phase.x + cosine(a) * phase.y;
+#else
     let slope = sin(a) * phase.x + cos(a) * phase.y;
+#endif // CANDELA_ACCURATE_TRIG
     let m = vec3<f32>(2.0 * slope * dir, 1.0);
     return m * inverseSqrt(dot(m, m));
 }

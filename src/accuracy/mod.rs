@@ -11,7 +11,7 @@
 //! | sums of n terms | `γ(n-1) Σ|t|`, γ(k) = k u / (1 - k u): holds whatever order the implementation adds in (WGSL may reassociate) and whether or not it fuses `a * b + c` |
 //! | `x / y` | 2.5 ULP for `|y|` in [2^-126, 2^126] |
 //! | `inverseSqrt` | 2 ULP |
-//! | `sin`, `cos` | 2^-11 absolute on [-pi, pi] (nothing is promised outside, so candela wraps first) |
+//! | `sin`, `cos` | 2^-11 absolute on [-pi, pi] (nothing is promised outside, so candela wraps first); `candela::trig`'s own, from `+ - *` alone, are within [`SIN_COS_ERROR`] |
 //! | `pow(x, y)` | inherited from `exp2(y * log2(x))`: log2 2^-21 absolute on [0.5, 2] and 3 ULP elsewhere, exp2 `3 + 2|x|` ULP |
 //! | `frexp`, `ldexp`, `bitcast` and integer operations, a product with a power of two, `abs`, `max`, `min`, `clamp`, `select`, `saturate` | exact (a power-of-two product that falls below 2^-126 is the subnormal case below) |
 //! | subnormals | may be flushed: every result carries an extra 2^-126 |
@@ -31,6 +31,7 @@ mod phong;
 mod scene;
 mod specular;
 mod surface;
+mod trig;
 mod uber;
 mod vector;
 
@@ -42,6 +43,10 @@ pub use normal::{normal_matrix, transform_normal, world_normal};
 pub use phong::{direct_light, shade, shade_blinn_phong};
 pub use scene::{lit, lit_view_space};
 pub use specular::{blinn_phong, phong, specular, specular_power};
-pub use surface::{height_field_normal, parametric_normal, ripple, ripple_normal, wrap_angle};
+pub use surface::{
+    height_field_normal, parametric_normal, ripple, ripple_normal, ripple_normal_with, ripple_with,
+    wrap_angle,
+};
+pub use trig::{SIN_COS_ERROR, Trig, cosine, sine};
 pub use uber::shade_uber;
 pub use vector::{frexp_scale, normalize_or, normalize_or_zero};

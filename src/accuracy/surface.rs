@@ -3,7 +3,7 @@ use std::f64::consts::PI;
 use glam::{Vec2, Vec3};
 
 use super::vector::{normalize_bounded, normalize_zero_bounded, scaled_bounded};
-use super::{BVec3, Bounded, U};
+use super::{BVec3, Bounded, Trig, U};
 use crate::reference;
 
 /// The f32 just below pi, the clamp of `wrap_angle`.
@@ -13,8 +13,6 @@ const PI_BELOW: f64 = 3.141_592_502_593_994;
 const TWO_PI_ERROR: f64 = 1.75e-7;
 /// `RADIUS_CLAMP` of `candela::surface`.
 const RADIUS_CLAMP: f64 = 1_099_511_627_776.0;
-/// WGSL's bound for `sin` and `cos` on [-pi, pi].
-const SIN_COS_ERROR: f64 = 1.0 / 2048.0;
 
 /// `wrap_angle(x)` of a computed angle, as an angle: `value` is `x` wrapped exactly, and the bound
 /// holds modulo 2 pi. The products `k * TWO_PI_*` and the two subtractions are each within
@@ -34,10 +32,10 @@ pub(crate) fn wrap_bounded(x: Bounded) -> Bounded {
 }
 
 /// `sin` and `cos` of a wrapped angle: the angle's error (each is 1-Lipschitz; no two values are
-/// further apart than 2) and WGSL's 2^-11 absolute.
-fn sin_cos(angle: Bounded) -> (Bounded, Bounded) {
+/// further apart than 2) and the absolute error of `trig`'s sine and cosine on [-pi, pi].
+fn sin_cos(angle: Bounded, trig: Trig) -> (Bounded, Bounded) {
     let propagated = angle.error.min(2.0);
-    let at = |v: f64| Bounded::exact(v).with_error(propagated + SIN_COS_ERROR);
+    let at = |v: f64| Bounded::exact(v).with_error(propagated + trig.error());
     (at(angle.value.sin()), at(angle.value.cos()))
 }
 
@@ -55,8 +53,14 @@ fn radius(p: Vec2) -> (BVec3, BVec3, Bounded) {
 
 /// `ripple(p, phase)`: x and y are exact; `z = cos(a) c - sin(a) s` with `a = wrap_angle(2 r)`.
 pub fn ripple(p: Vec2, phase: Vec2) -> BVec3 {
+    ripple_with(p, phase, Trig::Builtin)
+}
+
+/// [`ripple`] with sine and cosine from `trig` ([`Trig::Accurate`] under
+/// `CANDELA_ACCURATE_TRIG`).
+pub fn ripple_with(p: Vec2, phase: Vec2, trig: Trig) -> BVec3 {
     let (_, _, r) = radius(p);
-    let (sin, cos) = sin_cos(wrap_bounded(r * 2.0));
+    let (sin, cos) = sin_cos(wrap_bounded(r * 2.0), trig);
     let z = cos * Bounded::input(phase.x) - sin * Bounded::input(phase.y);
     BVec3([Bounded::input(p.x), Bounded::input(p.y), z])
 }
@@ -66,8 +70,14 @@ pub fn ripple(p: Vec2, phase: Vec2) -> BVec3 {
 /// normalize's rule) and `m * inverseSqrt(dot(m, m))`: normalize's rule without its scaling,
 /// which would be exact here (`|m| >= 1`), so the bound is the same.
 pub fn ripple_normal(p: Vec2, phase: Vec2) -> BVec3 {
+    ripple_normal_with(p, phase, Trig::Builtin)
+}
+
+/// [`ripple_normal`] with sine and cosine from `trig` ([`Trig::Accurate`] under
+/// `CANDELA_ACCURATE_TRIG`).
+pub fn ripple_normal_with(p: Vec2, phase: Vec2, trig: Trig) -> BVec3 {
     let (_, dir, r) = radius(p);
-    let (sin, cos) = sin_cos(wrap_bounded(r * 2.0));
+    let (sin, cos) = sin_cos(wrap_bounded(r * 2.0), trig);
     let slope = sin * Bounded::input(phase.x) + cos * Bounded::input(phase.y);
     let [dx, dy, _] = dir.0;
     let twice = slope * 2.0;

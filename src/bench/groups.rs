@@ -383,7 +383,9 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
             about: "The animated ripple's unit normal at a surface point: analytic against \
                     finite differences of the height at the step that is best on this adapter \
                     (the smallest max error away from the origin), and the lecture's own \
-                    formula. At the origin the moving ripple has a cone tip that no difference \
+                    formula; and the analytic normal with candela::trig's sine and cosine, for \
+                    drivers that use all of the 2^-11 WGSL allows its own. At the origin the \
+                    moving ripple has a cone tip that no difference \
                     quotient resolves, whatever its step: their max errors come from there. \
                     Time and error are each variant's worst over t = 1 and 1e5 s.",
             file: "ripple.wgsl",
@@ -400,6 +402,16 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
                     role: Role::Default,
                     about: "candela::surface::ripple_normal: the slope along the unit direction of p",
                     ..variant("analytic", "analytic (candela)", Truth::RippleNormal)
+                },
+                VariantSpec {
+                    defs: &[defs::ACCURATE_TRIG],
+                    about: "the same with candela::trig's sine and cosine (CANDELA_ACCURATE_TRIG): \
+                            within 2.6e-7 where WGSL allows sin and cos 2^-11",
+                    ..variant(
+                        "accurate-trig",
+                        "analytic, accurate sin/cos",
+                        Truth::RippleNormal,
+                    )
                 },
                 VariantSpec {
                     defs: &["BENCH_NORMAL_FORWARD"],
@@ -440,6 +452,15 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
                     role: Role::Default,
                     about: "candela::surface::ripple with the phase uniform",
                     ..variant("phase", "phase from the CPU (candela)", Truth::Height)
+                },
+                VariantSpec {
+                    defs: &[defs::ACCURATE_TRIG],
+                    about: "the same with candela::trig's sine and cosine (CANDELA_ACCURATE_TRIG)",
+                    ..variant(
+                        "phase-accurate-trig",
+                        "phase from the CPU, accurate sin/cos",
+                        Truth::Height,
+                    )
                 },
                 VariantSpec {
                     defs: &["BENCH_TIME_F32"],

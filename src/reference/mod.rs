@@ -14,6 +14,7 @@ mod phong;
 mod scene;
 mod specular;
 mod surface;
+mod trig;
 mod uber;
 mod vector;
 
@@ -26,6 +27,7 @@ pub use phong::{direct_light, shade, shade_blinn_phong, shade_for};
 pub use scene::{Camera, lit};
 pub use specular::{blinn_phong, phong, specular, specular_power};
 pub use surface::{height_field_normal, parametric_normal, ripple, ripple_normal, wrap_angle};
+pub use trig::{SIN_COEFFICIENTS, cosine, sin_polynomial, sine};
 pub use uber::{
     UBER_AMBIENT, UBER_BLINN_PHONG, UBER_DIFFUSE, UBER_SPECULAR, shade_uber, uber_material,
 };

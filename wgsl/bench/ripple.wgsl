@@ -5,7 +5,8 @@
 //   BENCH_NORMAL_FORWARD   forward differences of the height, step params.step
 //   BENCH_NORMAL_CENTRAL   central differences of the height, step params.step
 //   BENCH_NORMAL_LECTURE   the lecture's formula with the time as an f32 (baselines::naive)
-// Otherwise candela::surface::ripple_normal, analytic and stable.
+// Otherwise candela::surface::ripple_normal, analytic and stable (with candela's own
+// CANDELA_ACCURATE_TRIG, its sine and cosine from candela::trig).
 
 #import bench::layout::{params, element, read2, write3}
 #import candela::surface::ripple_normal

@@ -3,7 +3,8 @@
 //
 // Defs:
 //   BENCH_TIME_F32   the lecture's cos(2 r + 2 t), t an f32 uniform (baselines::naive)
-// Otherwise candela::surface::ripple with the phase (cos 2t, sin 2t) computed in f64 on the CPU.
+// Otherwise candela::surface::ripple with the phase (cos 2t, sin 2t) computed in f64 on the CPU
+// (with candela's own CANDELA_ACCURATE_TRIG, its sine and cosine from candela::trig).
 
 #import bench::layout::{params, output, element, read2}
 #import candela::surface::ripple

@@ -14,6 +14,7 @@ mod phong;
 mod scene;
 mod specular;
 mod surface;
+mod trig;
 mod uber;
 mod vector;
 
@@ -30,7 +31,8 @@ use crate::gpu::{ArgType, Call};
 pub fn cases() -> Vec<Case> {
     // `candela::MODULES` lists surface before scene (neither imports the other); the sweep seeds
     // each case by its index, so scene keeps its place before surface and the figures recorded in
-    // docs/accuracy.md stay comparable.
+    // docs/accuracy.md stay comparable; trig, which surface imports, comes last for the same
+    // reason.
     [
         vector::cases,
         color::cases,
@@ -42,6 +44,7 @@ pub fn cases() -> Vec<Case> {
         scene::cases,
         surface::cases,
         uber::cases,
+        trig::cases,
     ]
     .into_iter()
     .flat_map(|module| module())
