@@ -31,8 +31,15 @@ pub const STATIC_SURFACE: &str = "CANDELA_STATIC_SURFACE";
 /// ordinary path's clamp.
 pub const FULL_RANGE: &str = "CANDELA_FULL_RANGE";
 
+/// `candela::surface`'s ripple and its normal take sine and cosine from `candela::trig` (within
+/// 2.6e-7 absolute on [-pi, pi]) instead of WGSL's built-ins (2^-11 by WGSL's rules): for drivers
+/// that use all of that, accuracy bought with a few operations. No [`crate::variant::Variant`]
+/// sets it: it is a choice about the driver, not something a scene's data implies; pass it to
+/// `Shaders::compose` yourself.
+pub const ACCURATE_TRIG: &str = "CANDELA_ACCURATE_TRIG";
+
 /// Every def, in the order of this page.
-pub const ALL: [&str; 12] = [
+pub const ALL: [&str; 13] = [
     NO_AMBIENT,
     NO_DIFFUSE,
     NO_SPECULAR,
@@ -45,4 +52,5 @@ pub const ALL: [&str; 12] = [
     SURFACE,
     STATIC_SURFACE,
     FULL_RANGE,
+    ACCURATE_TRIG,
 ];

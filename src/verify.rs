@@ -170,7 +170,7 @@ impl Report {
 pub fn run_case(gpu: &Gpu, case: &Case, samples: usize, seed: u64) -> Result<Vec<Report>, Error> {
     let calls: Vec<Call> = NumericRange::ALL
         .iter()
-        .map(|range| case.call.clone().with_defs(range.defs()))
+        .map(|&range| on_path(&case.call, range))
         .collect();
     let [ordinary, full] = [&calls[0], &calls[1]].map(|call| gpu.composed_wgsl(call));
     if ordinary? == full? {
@@ -182,6 +182,13 @@ pub fn run_case(gpu: &Gpu, case: &Case, samples: usize, seed: u64) -> Result<Vec
         .iter()
         .map(|&range| run_on(gpu, case, range, samples, seed))
         .collect()
+}
+
+/// `call` with the defs of the numeric path `range` added to its own.
+fn on_path(call: &Call, range: NumericRange) -> Call {
+    let mut call = call.clone();
+    call.defs.extend(range.defs());
+    call
 }
 
 /// Runs `case` composed for `range`, its samples drawn from that path's domain.
@@ -222,8 +229,7 @@ pub fn run_on(
         }
         inputs.extend(sample);
     }
-    let call = case.call.clone().with_defs(range.defs());
-    let kernel = gpu.kernel(&call)?;
+    let kernel = gpu.kernel(&on_path(&case.call, range))?;
     let outputs = kernel.run(gpu, &inputs)?;
     Ok(judge(case, range, &inputs, &outputs, edges.len()))
 }

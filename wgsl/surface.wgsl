@@ -1,6 +1,14 @@
 #define_import_path candela::surface
 
 #import candela::vector::{MIN_NORMAL, frexp_scale, normalize_or, normalize_or_zero}
+#ifdef CANDELA_ACCURATE_TRIG
+#import candela::trig::{sine, cosine}
+#endif // CANDELA_ACCURATE_TRIG
+
+// Defs:
+//   CANDELA_ACCURATE_TRIG  the ripple and its normals take sin and cos from candela::trig
+//                          (within 2.6e-7 absolute) instead of the built-ins (2^-11 by WGSL)
+//   CANDELA_FULL_RANGE     the full-range path of polar and parametric_normal (candela::vector)
 
 // f32 constants of the angle reduction. 2 pi = TWO_PI_HI + TWO_PI_LO, where TWO_PI_HI has 8
 // significant bits so that k * TWO_PI_HI is exact for |k| < 2^16 (Cody and Waite).
@@ -52,7 +60,12 @@ fn polar(p: vec2<f32>) -> vec3<f32> {
 //          inside the shader loses the phase by itself (8e-3 at t = 1e5 s)
 // cos(2r + 2t) = cos(wrap_angle(2r + phase)): 2r is exact, the sum rounds once.
 fn ripple(p: vec2<f32>, phase: f32) -> vec3<f32> {
-    return vec3<f32>(p, cos(wrap_angle(2.0 * polar(p).z + phase)));
+    let a = wrap_angle(2.0 * polar(p).z + phase);
+#ifdef CANDELA_ACCURATE_TRIG
+    return vec3<f32>(p, cosine(a));
+#else
+    return vec3<f32>(p, cos(a));
+#endif // CANDELA_ACCURATE_TRIG
 }
 
 // The ripple's normal before normalization, oriented +z: (-dz/dx, -dz/dy, 1) of its gradient
@@ -66,7 +79,12 @@ fn ripple(p: vec2<f32>, phase: f32) -> vec3<f32> {
 // (dir = 0) m is the symmetric choice (0, 0, 1).
 fn ripple_normal_unnormalized(p: vec2<f32>, phase: f32) -> vec3<f32> {
     let polar = polar(p);
-    let slope = sin(wrap_angle(2.0 * polar.z + phase));
+    let a = wrap_angle(2.0 * polar.z + phase);
+#ifdef CANDELA_ACCURATE_TRIG
+    let slope = sine(a);
+#else
+    let slope = sin(a);
+#endif // CANDELA_ACCURATE_TRIG
     return vec3<f32>(2.0 * slope * polar.xy, 1.0);
 }
 

@@ -3,7 +3,7 @@ use std::f64::consts::PI;
 use glam::{Vec2, Vec3};
 
 use super::vector::{normalize_bounded, normalize_zero_bounded, scaled_bounded};
-use super::{BVec3, Bounded, U};
+use super::{BVec3, Bounded, Trig, U};
 use crate::reference::{self, MIN_NORMAL};
 use crate::variant::NumericRange;
 
@@ -18,8 +18,6 @@ const RADIUS_CLAMP: f64 = 1_099_511_627_776.0;
 const TANGENT_CLAMP: f64 = 4_611_686_018_427_387_904.0;
 /// 2^-63: below it, on the ordinary path, `dot(q, q)` is no normal f32.
 const TINY_RADIUS: f64 = 1.0 / 9_223_372_036_854_775_808.0;
-/// WGSL's bound for `sin` and `cos` on [-pi, pi].
-const SIN_COS_ERROR: f64 = 1.0 / 2048.0;
 
 /// `wrap_angle(x)` of a computed angle, as an angle: `value` is `x` wrapped exactly, and the bound
 /// holds modulo 2 pi. The products `k * TWO_PI_*` and the two subtractions are each within
@@ -39,10 +37,10 @@ pub(crate) fn wrap_bounded(x: Bounded) -> Bounded {
 }
 
 /// `sin` and `cos` of a wrapped angle: the angle's error (each is 1-Lipschitz; no two values are
-/// further apart than 2) and WGSL's 2^-11 absolute.
-fn sin_cos(angle: Bounded) -> (Bounded, Bounded) {
+/// further apart than 2) and the absolute error of `trig`'s sine and cosine on [-pi, pi].
+fn sin_cos(angle: Bounded, trig: Trig) -> (Bounded, Bounded) {
     let propagated = angle.error.min(2.0);
-    let at = |v: f64| Bounded::exact(v).with_error(propagated + SIN_COS_ERROR);
+    let at = |v: f64| Bounded::exact(v).with_error(propagated + trig.error());
     (at(angle.value.sin()), at(angle.value.cos()))
 }
 
@@ -94,16 +92,32 @@ fn angle(r: Bounded, phase: f32) -> Bounded {
 
 /// `ripple(p, phase)`: x and y are exact; `z = cos(wrap_angle(2 r + phase))`.
 pub fn ripple(p: Vec2, phase: f32, range: NumericRange) -> BVec3 {
+    ripple_with(p, phase, range, Trig::Builtin)
+}
+
+/// [`ripple`] with sine and cosine from `trig` ([`Trig::Accurate`] under
+/// `CANDELA_ACCURATE_TRIG`).
+pub fn ripple_with(p: Vec2, phase: f32, range: NumericRange, trig: Trig) -> BVec3 {
     let (_, r) = radius(p, range);
-    let (_, cos) = sin_cos(angle(r, phase));
+    let (_, cos) = sin_cos(angle(r, phase), trig);
     BVec3([Bounded::input(p.x), Bounded::input(p.y), cos])
 }
 
 /// `ripple_normal_unnormalized(p, phase) = (2 s dir, 1)`: the slope `s = sin(wrap_angle(2r +
-/// phase))` (sin's 2^-11 and the angle's error), each product rounded, dir as [`radius`] has it.
+/// phase))` (sin's own error and the angle's), each product rounded, dir as [`radius`] has it.
 pub fn ripple_normal_unnormalized(p: Vec2, phase: f32, range: NumericRange) -> BVec3 {
+    ripple_normal_unnormalized_with(p, phase, range, Trig::Builtin)
+}
+
+/// [`ripple_normal_unnormalized`] with sine and cosine from `trig`.
+pub fn ripple_normal_unnormalized_with(
+    p: Vec2,
+    phase: f32,
+    range: NumericRange,
+    trig: Trig,
+) -> BVec3 {
     let (dir, r) = radius(p, range);
-    let (sin, _) = sin_cos(angle(r, phase));
+    let (sin, _) = sin_cos(angle(r, phase), trig);
     let twice = sin * 2.0;
     // At the origin dir = 0: m = (0, 0, 1) exactly.
     BVec3([twice * dir.0[0], twice * dir.0[1], Bounded::exact(1.0)])
@@ -113,8 +127,13 @@ pub fn ripple_normal_unnormalized(p: Vec2, phase: f32, range: NumericRange) -> B
 /// [`ripple_normal_unnormalized`]: normalize's ordinary rule, whose clamp and floor cannot act
 /// here (`1 <= |m| <= 2.3`).
 pub fn ripple_normal(p: Vec2, phase: f32, range: NumericRange) -> BVec3 {
+    ripple_normal_with(p, phase, range, Trig::Builtin)
+}
+
+/// [`ripple_normal`] with sine and cosine from `trig`.
+pub fn ripple_normal_with(p: Vec2, phase: f32, range: NumericRange, trig: Trig) -> BVec3 {
     normalize_bounded(
-        ripple_normal_unnormalized(p, phase, range),
+        ripple_normal_unnormalized_with(p, phase, range, trig),
         glam::DVec3::Z,
         NumericRange::Ordinary,
     )

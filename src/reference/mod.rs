@@ -14,6 +14,7 @@ mod phong;
 mod scene;
 mod specular;
 mod surface;
+mod trig;
 mod uber;
 mod vector;
 
@@ -29,6 +30,7 @@ pub use surface::{
     height_field_normal, parametric_normal, polar, ripple, ripple_normal,
     ripple_normal_unnormalized, wrap_angle,
 };
+pub use trig::{SIN_COEFFICIENTS, cosine, sin_polynomial, sine};
 pub use uber::{
     UBER_AMBIENT, UBER_BLINN_PHONG, UBER_DIFFUSE, UBER_SPECULAR, shade_uber, uber_material,
 };

@@ -14,6 +14,7 @@ mod phong;
 mod scene;
 mod specular;
 mod surface;
+mod trig;
 mod uber;
 mod vector;
 
@@ -31,7 +32,8 @@ use crate::variant::NumericRange;
 pub fn cases() -> Vec<Case> {
     // `candela::MODULES` lists surface before scene (neither imports the other); the sweep seeds
     // each case by its index, so scene keeps its place before surface and the figures recorded in
-    // docs/accuracy.md stay comparable.
+    // docs/accuracy.md stay comparable; trig, which surface imports, comes last for the same
+    // reason.
     [
         vector::cases,
         color::cases,
@@ -43,6 +45,7 @@ pub fn cases() -> Vec<Case> {
         scene::cases,
         surface::cases,
         uber::cases,
+        trig::cases,
     ]
     .into_iter()
     .flat_map(|module| module())
