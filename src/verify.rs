@@ -164,11 +164,17 @@ impl Report {
 pub fn run_case(gpu: &Gpu, case: &Case, samples: usize, seed: u64) -> Result<Report, Error> {
     let mut rng = StdRng::seed_from_u64(seed);
     let floats = case.call.input_floats();
-    // The contract is about finite inputs: stress sets built by arithmetic may overflow.
+    // The contract is about finite inputs: stress sets built by arithmetic may overflow. (A
+    // `u32` argument travels as an f32's bits, which may read as anything.)
+    let floats_of = float_positions(&case.call.args);
     let edges: Vec<Vec<f32>> = (case.edges)()
         .into_iter()
         .chain((case.stress)())
-        .filter(|e| e.iter().all(|x| x.is_finite()))
+        .filter(|e| {
+            e.iter()
+                .zip(floats_of.iter().chain(std::iter::repeat(&true)))
+                .all(|(x, &float)| !float || x.is_finite())
+        })
         .collect();
     let mut inputs = Vec::with_capacity((samples + edges.len()) * floats);
     for edge in &edges {
@@ -195,6 +201,22 @@ pub fn run_case(gpu: &Gpu, case: &Case, samples: usize, seed: u64) -> Result<Rep
     let kernel = gpu.kernel(&case.call)?;
     let outputs = kernel.run(gpu, &inputs)?;
     Ok(judge(case, &inputs, &outputs, edges.len()))
+}
+
+/// For each packed float of an element, whether it is an f32 (not the bits of a `u32`).
+fn float_positions(args: &[crate::gpu::ArgType]) -> Vec<bool> {
+    use crate::gpu::ArgType;
+    fn walk(ty: &ArgType, out: &mut Vec<bool>) {
+        match ty {
+            ArgType::U32 => out.push(false),
+            ArgType::Struct { fields, .. } => fields.iter().for_each(|f| walk(f, out)),
+            ArgType::Array { element, len } => (0..*len).for_each(|_| walk(element, out)),
+            other => out.extend(std::iter::repeat_n(true, other.floats())),
+        }
+    }
+    let mut out = Vec::new();
+    args.iter().for_each(|a| walk(a, &mut out));
+    out
 }
 
 /// Compares every element's GPU result with the twin; the first `edge_cases` elements are the

@@ -42,7 +42,7 @@ fn every_listed_function_composes_and_validates() {
                 case.unwrap_or_else(|| panic!("{path} has no verify case (twin, bound, GPU test)"));
             let source = case.call.kernel_source().unwrap();
             shaders
-                .compose("kernel.wgsl", &source, &[])
+                .compose("kernel.wgsl", &source, &case.call.defs)
                 .unwrap_or_else(|e| panic!("{path}: {e}"));
         }
     }

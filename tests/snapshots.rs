@@ -11,7 +11,9 @@ fn composed_kernels() {
     settings.bind(|| {
         for case in candela::verify::cases() {
             let source = case.call.kernel_source().unwrap();
-            let composed = shaders.compose("kernel.wgsl", &source, &[]).unwrap();
+            let composed = shaders
+                .compose("kernel.wgsl", &source, &case.call.defs)
+                .unwrap();
             let name = case.name().replace("::", "__");
             let module = naga::front::wgsl::parse_str(&composed.wgsl)
                 .unwrap_or_else(|e| panic!("{name}: {}", e.emit_to_string(&composed.wgsl)));

@@ -143,8 +143,12 @@ impl Neg for Bounded {
 impl Mul for Bounded {
     type Output = Bounded;
     fn mul(self, b: Bounded) -> Bounded {
-        let propagated =
-            self.value.abs() * b.error + b.value.abs() * self.error + self.error * b.error;
+        // A factor that is exactly zero contributes nothing, even against an unbounded error
+        // (where `0 * inf` would make the bound NaN).
+        let times = |x: f64, y: f64| if x == 0.0 || y == 0.0 { 0.0 } else { x * y };
+        let propagated = times(self.value.abs(), b.error)
+            + times(b.value.abs(), self.error)
+            + times(self.error, b.error);
         Bounded::rounded(self.value * b.value, propagated, 0.5)
     }
 }

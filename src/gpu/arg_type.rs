@@ -34,6 +34,14 @@ pub enum ArgType {
         /// The members' types, in declaration order.
         fields: Vec<ArgType>,
     },
+    /// A fixed-size array, `array<element, len>`, such as a member of
+    /// `candela::lights::Lights`. Arguments only.
+    Array {
+        /// The element type.
+        element: Box<ArgType>,
+        /// The number of elements.
+        len: usize,
+    },
 }
 
 impl ArgType {
@@ -48,6 +56,7 @@ impl ArgType {
             ArgType::Mat4x4 => 16,
             ArgType::U32 => 1,
             ArgType::Struct { fields, .. } => fields.iter().map(ArgType::floats).sum(),
+            ArgType::Array { element, len } => element.floats() * len,
         }
     }
 
@@ -76,19 +85,31 @@ impl ArgType {
     /// A struct whose members are not all [`ArgType`]s (arrays, atomics, other scalars) is an
     /// [`Error::Input`] naming the member.
     pub fn candela_struct(path: &str) -> Result<Self, Error> {
-        static DERIVED: OnceLock<Mutex<HashMap<String, Result<ArgType, String>>>> = OnceLock::new();
+        Self::candela_struct_with_defs(path, &[])
+    }
+
+    /// [`ArgType::candela_struct`] as the module composes with `defs`: a struct whose members
+    /// depend on shader defs (`candela::lights::Lights`, whose arrays have the lengths of
+    /// `CANDELA_POINT_LIGHTS` and the like). Derived once per path and defs, and cached.
+    pub fn candela_struct_with_defs(
+        path: &str,
+        defs: &[(String, naga_oil::compose::ShaderDefValue)],
+    ) -> Result<Self, Error> {
+        type Cache = HashMap<String, Result<ArgType, String>>;
+        static DERIVED: OnceLock<Mutex<Cache>> = OnceLock::new();
         let cache = DERIVED.get_or_init(Default::default);
         let poisoned = || Error::Input("the struct cache was poisoned by a panic".into());
-        if let Some(known) = cache.lock().map_err(|_| poisoned())?.get(path) {
+        let key = format!("{path} {defs:?}");
+        if let Some(known) = cache.lock().map_err(|_| poisoned())?.get(&key) {
             return known.clone().map_err(Error::Input);
         }
         // Composed outside the lock: composition takes milliseconds, and a second thread
         // deriving the same struct only repeats the work.
-        let derived = derive_struct(path);
+        let derived = derive_struct(path, defs);
         cache
             .lock()
             .map_err(|_| poisoned())?
-            .entry(path.to_string())
+            .entry(key)
             .or_insert(derived)
             .clone()
             .map_err(Error::Input)
@@ -110,7 +131,14 @@ impl ArgType {
             ArgType::Vec2 => 8,
             ArgType::Vec3 | ArgType::Vec4 | ArgType::Mat3x3 | ArgType::Mat4x4 => 16,
             ArgType::Struct { fields, .. } => fields.iter().map(ArgType::align).max().unwrap_or(4),
+            ArgType::Array { element, .. } => element.align(),
         }
+    }
+
+    /// The distance between an array's elements, WGSL's stride: the element's size rounded up
+    /// to its alignment.
+    fn stride(element: &ArgType) -> usize {
+        element.size().next_multiple_of(element.align())
     }
 
     /// The type's size in bytes in a buffer, WGSL's `SizeOf`: a `mat3x3<f32>` is three columns of 16 bytes, a struct ends on its alignment.
@@ -127,6 +155,7 @@ impl ArgType {
                     + fields.last().map_or(0, ArgType::size);
                 end.next_multiple_of(self.align())
             }
+            ArgType::Array { element, len } => Self::stride(element) * len,
         }
     }
 
@@ -195,6 +224,12 @@ impl ArgType {
                     field.each_float(base + at, f);
                 }
             }
+            ArgType::Array { element, len } => {
+                let stride = Self::stride(element);
+                for i in 0..*len {
+                    element.each_float(base + i * stride, f);
+                }
+            }
             _ => (0..self.floats()).for_each(|i| f(base + 4 * i)),
         }
     }
@@ -219,6 +254,27 @@ impl ArgType {
                 let members: Vec<String> = fields.iter().map(|f| f.expr(aliases, at)).collect();
                 format!("{}({})", aliases.item(path), members.join(", "))
             }
+            ArgType::Array { element, len } => {
+                let elements: Vec<String> = (0..*len).map(|_| element.expr(aliases, at)).collect();
+                format!("{}({})", self.wgsl_type(aliases), elements.join(", "))
+            }
+        }
+    }
+
+    /// The type as WGSL names it in the kernel (structs by their import alias).
+    fn wgsl_type(&self, aliases: &Aliases) -> String {
+        match self {
+            ArgType::F32 => "f32".into(),
+            ArgType::Vec2 => "vec2<f32>".into(),
+            ArgType::Vec3 => "vec3<f32>".into(),
+            ArgType::Vec4 => "vec4<f32>".into(),
+            ArgType::Mat3x3 => "mat3x3<f32>".into(),
+            ArgType::Mat4x4 => "mat4x4<f32>".into(),
+            ArgType::U32 => "u32".into(),
+            ArgType::Struct { path, .. } => aliases.item(path),
+            ArgType::Array { element, len } => {
+                format!("array<{}, {len}>", element.wgsl_type(aliases))
+            }
         }
     }
 
@@ -236,7 +292,7 @@ impl ArgType {
                     "a kernel cannot return a struct ({path})"
                 )));
             }
-            ArgType::Mat4x4 | ArgType::U32 => {
+            ArgType::Mat4x4 | ArgType::U32 | ArgType::Array { .. } => {
                 return Err(Error::Input(format!("a kernel cannot return {self:?}")));
             }
         })
@@ -257,13 +313,19 @@ impl ArgType {
                 field.paths(out)?;
             }
         }
+        if let ArgType::Array { element, .. } = self {
+            element.paths(out)?;
+        }
         Ok(())
     }
 }
 
 /// Composes a probe that declares a variable of the struct `path`, and reads the struct's members
 /// from the naga module: naga_oil keeps only the imported items a shader uses.
-fn derive_struct(path: &str) -> Result<ArgType, String> {
+fn derive_struct(
+    path: &str,
+    defs: &[(String, naga_oil::compose::ShaderDefValue)],
+) -> Result<ArgType, String> {
     let (module, name) = path
         .rsplit_once("::")
         .ok_or_else(|| format!("`{path}` is not a struct path such as candela::material::Light"))?;
@@ -273,7 +335,7 @@ fn derive_struct(path: &str) -> Result<ArgType, String> {
     let probe =
         format!("#import {module} as probed\nvar<private> candela_probe: probed::{name};\n");
     let composed = crate::Shaders::new()
-        .and_then(|mut shaders| shaders.compose("candela_probe.wgsl", &probe, &[]))
+        .and_then(|mut shaders| shaders.compose("candela_probe.wgsl", &probe, defs))
         .map_err(|e| format!("composing a probe of {path}: {e}"))?;
     let types = &composed.module.types;
     let decorated = Composer::decorated_name(Some(module), name);
@@ -313,6 +375,14 @@ fn from_naga(
             rows: S::Quad,
             scalar: Scalar::F32,
         } => ArgType::Mat4x4,
+        TypeInner::Array {
+            base,
+            size: naga::ArraySize::Constant(len),
+            ..
+        } => ArgType::Array {
+            element: Box::new(from_naga(types, *base, &format!("{what}[]"))?),
+            len: len.get() as usize,
+        },
         TypeInner::Struct { members, .. } => {
             let path = ty
                 .name

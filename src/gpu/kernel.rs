@@ -20,6 +20,23 @@ pub struct Call {
     pub ret: ArgType,
     /// Shader defs for composing the kernel.
     pub defs: Vec<(String, ShaderDefValue)>,
+    /// Buffers that the function reads as module-scope variables (`candela::light_list`'s
+    /// list), the same for every element.
+    pub bindings: Vec<Binding>,
+}
+
+/// A buffer bound for a whole run, read by the called function as a module-scope variable: its
+/// group (not 0, which is the kernel's own), its binding, its address space and its bytes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Binding {
+    /// The bind group, 1 to 3.
+    pub group: u32,
+    /// The binding in the group.
+    pub binding: u32,
+    /// A uniform buffer rather than a read-only storage buffer.
+    pub uniform: bool,
+    /// The buffer's contents.
+    pub bytes: Vec<u8>,
 }
 
 impl Call {
@@ -30,7 +47,14 @@ impl Call {
             args: args.into_iter().collect(),
             ret,
             defs: Vec::new(),
+            bindings: Vec::new(),
         }
+    }
+
+    /// The same call with `binding` bound for the run (see [`Binding`]).
+    pub fn with_binding(mut self, binding: Binding) -> Self {
+        self.bindings.push(binding);
+        self
     }
 
     /// The same call composed with these shader defs.
@@ -131,6 +155,9 @@ impl Aliases {
 pub struct Kernel {
     pipeline: wgpu::ComputePipeline,
     layout: wgpu::BindGroupLayout,
+    /// The bind groups of the call's [`Binding`]s, by group index from 1 (empty groups where
+    /// none is bound).
+    extra: Vec<wgpu::BindGroup>,
     input_floats: usize,
     output_floats: usize,
     source: String,
@@ -179,9 +206,12 @@ impl Gpu {
                 },
             ],
         });
+        let (extra_layouts, extra) = self.bindings(call)?;
+        let mut layouts = vec![Some(&layout)];
+        layouts.extend(extra_layouts.iter().map(Some));
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("candela kernel"),
-            bind_group_layouts: &[Some(&layout)],
+            bind_group_layouts: &layouts,
             immediate_size: 0,
         });
         let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
@@ -199,11 +229,92 @@ impl Gpu {
         Ok(Kernel {
             pipeline,
             layout,
+            extra,
             input_floats: call.input_floats(),
             output_floats: call.ret.floats(),
             source,
             chunk_elements: None,
         })
+    }
+}
+
+impl Gpu {
+    /// The layouts and bind groups of groups 1 and up for `call`'s bindings, each buffer filled
+    /// with its bytes.
+    fn bindings(
+        &self,
+        call: &Call,
+    ) -> Result<(Vec<wgpu::BindGroupLayout>, Vec<wgpu::BindGroup>), Error> {
+        let groups = call.bindings.iter().map(|b| b.group).max().unwrap_or(0);
+        if call.bindings.iter().any(|b| b.group == 0) {
+            return Err(Error::Input(format!(
+                "{}: group 0 is the kernel's own; bind buffers from group 1 on",
+                call.function
+            )));
+        }
+        let mut layouts = Vec::new();
+        let mut groups_out = Vec::new();
+        for group in 1..=groups {
+            let mine: Vec<&Binding> = call.bindings.iter().filter(|b| b.group == group).collect();
+            let entries: Vec<wgpu::BindGroupLayoutEntry> = mine
+                .iter()
+                .map(|b| wgpu::BindGroupLayoutEntry {
+                    binding: b.binding,
+                    visibility: wgpu::ShaderStages::COMPUTE,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: if b.uniform {
+                            wgpu::BufferBindingType::Uniform
+                        } else {
+                            wgpu::BufferBindingType::Storage { read_only: true }
+                        },
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                })
+                .collect();
+            let layout = self
+                .device
+                .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                    label: Some("candela kernel bindings"),
+                    entries: &entries,
+                });
+            let buffers: Vec<wgpu::Buffer> = mine
+                .iter()
+                .map(|b| {
+                    let usage = if b.uniform {
+                        wgpu::BufferUsages::UNIFORM
+                    } else {
+                        wgpu::BufferUsages::STORAGE
+                    };
+                    let buffer = self.device.create_buffer(&wgpu::BufferDescriptor {
+                        label: Some("candela kernel binding"),
+                        size: (b.bytes.len() as u64).next_multiple_of(16).max(16),
+                        usage: usage | wgpu::BufferUsages::COPY_DST,
+                        mapped_at_creation: false,
+                    });
+                    let mut bytes = b.bytes.clone();
+                    bytes.resize(buffer.size() as usize, 0);
+                    self.queue.write_buffer(&buffer, 0, &bytes);
+                    buffer
+                })
+                .collect();
+            let entries: Vec<wgpu::BindGroupEntry> = mine
+                .iter()
+                .zip(&buffers)
+                .map(|(b, buffer)| wgpu::BindGroupEntry {
+                    binding: b.binding,
+                    resource: buffer.as_entire_binding(),
+                })
+                .collect();
+            groups_out.push(self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("candela kernel bindings"),
+                layout: &layout,
+                entries: &entries,
+            }));
+            layouts.push(layout);
+        }
+        Ok((layouts, groups_out))
     }
 }
 
@@ -293,6 +404,9 @@ impl Kernel {
             let mut pass = encoder.begin_compute_pass(&Default::default());
             pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(0, bind_group, &[]);
+            for (group, extra) in (1..).zip(&self.extra) {
+                pass.set_bind_group(group, extra, &[]);
+            }
             pass.dispatch_workgroups(x, y, 1);
         }
         let bytes = u64::from(n) * 4 * self.output_floats as u64;

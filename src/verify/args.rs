@@ -152,6 +152,23 @@ impl<'a> Args<'a> {
         }
     }
 
+    /// The next argument, a struct of any size, as its buffer bytes (see [`ArgType::unpack`]):
+    /// for structs whose layout depends on shader defs, such as `candela::lights::Lights`.
+    pub fn struct_bytes(&mut self) -> Vec<u8> {
+        let ty = self.types.get(self.next).cloned();
+        let Some(ty @ ArgType::Struct { .. }) = ty else {
+            self.take(|_| false, "struct");
+            return Vec::new();
+        };
+        let Some(floats) = self.exact(ty.clone(), "struct") else {
+            return Vec::new();
+        };
+        ty.unpack(floats).unwrap_or_else(|e| {
+            self.fail(e.to_string());
+            Vec::new()
+        })
+    }
+
     fn uniform_of<T: bytemuck::Pod>(&mut self, ty: &ArgType) -> T {
         let ArgType::Struct { path, .. } = ty else {
             self.fail(format!("{ty:?} is not a struct"));
