@@ -41,3 +41,44 @@ pub const ALL: [&str; 11] = [
     SURFACE,
     STATIC_SURFACE,
 ];
+
+/// Directional lights in the specialised list (`candela::lights`): `ShaderDefValue::UInt(n)`,
+/// n >= 1. Without it (and without [`NO_DIRECTIONAL_LIGHTS`]) there is one.
+pub const DIRECTIONAL_LIGHTS: &str = "CANDELA_DIRECTIONAL_LIGHTS";
+/// Point lights in the specialised list, as [`DIRECTIONAL_LIGHTS`].
+pub const POINT_LIGHTS: &str = "CANDELA_POINT_LIGHTS";
+/// Spotlights in the specialised list, as [`DIRECTIONAL_LIGHTS`].
+pub const SPOT_LIGHTS: &str = "CANDELA_SPOT_LIGHTS";
+/// No directional lights in the specialised list: their array and loop are left out.
+pub const NO_DIRECTIONAL_LIGHTS: &str = "CANDELA_NO_DIRECTIONAL_LIGHTS";
+/// No point lights in the specialised list.
+pub const NO_POINT_LIGHTS: &str = "CANDELA_NO_POINT_LIGHTS";
+/// No spotlights in the specialised list.
+pub const NO_SPOT_LIGHTS: &str = "CANDELA_NO_SPOT_LIGHTS";
+/// The dynamic list (`candela::light_list`) in a uniform buffer instead of a storage buffer.
+pub const LIGHT_LIST_UNIFORM: &str = "CANDELA_LIGHT_LIST_UNIFORM";
+/// The uniform list's capacity in lights (`ShaderDefValue::UInt(n)`, n >= 1); 512 without it.
+pub const LIGHT_LIST_CAPACITY: &str = "CANDELA_LIGHT_LIST_CAPACITY";
+/// The dynamic list's bind group (`ShaderDefValue::UInt(g)`); 2 without it.
+pub const LIGHT_LIST_GROUP: &str = "CANDELA_LIGHT_LIST_GROUP";
+/// The dynamic list's binding in its group (`ShaderDefValue::UInt(b)`); 0 without it.
+pub const LIGHT_LIST_BINDING: &str = "CANDELA_LIGHT_LIST_BINDING";
+/// The light pipeline (`wgsl/pipelines/lights.wgsl`) reads the dynamic list instead of the
+/// specialised one.
+pub const LIGHT_LIST: &str = "CANDELA_LIGHT_LIST";
+
+/// Every def of the light modules and the light pipeline, in the order of this page. (They set
+/// up scenes lit by [`crate::lights`]; [`ALL`] are the defs of the lecture's pipelines.)
+pub const LIGHTS: [&str; 11] = [
+    DIRECTIONAL_LIGHTS,
+    POINT_LIGHTS,
+    SPOT_LIGHTS,
+    NO_DIRECTIONAL_LIGHTS,
+    NO_POINT_LIGHTS,
+    NO_SPOT_LIGHTS,
+    LIGHT_LIST_UNIFORM,
+    LIGHT_LIST_CAPACITY,
+    LIGHT_LIST_GROUP,
+    LIGHT_LIST_BINDING,
+    LIGHT_LIST,
+];

@@ -61,6 +61,18 @@ pub enum Error {
         /// Every name in the table.
         known: Vec<String>,
     },
+    /// A light whose parameter cannot be used: which light (`spot light`, or `light 3 (spot)` in
+    /// a scene's list), which field, and why. Lights are checked where they are made, never
+    /// clamped in silence.
+    #[error("{light}: `{field}` {problem}")]
+    InvalidLight {
+        /// The light: its kind, and its place in the scene's list where it has one.
+        light: String,
+        /// The field, as the Rust type names it (`outer`, `falloff.range`, `direction`).
+        field: &'static str,
+        /// What is wrong with its value.
+        problem: String,
+    },
     /// No GPU adapter could be opened (or none matched `WGPU_ADAPTER_NAME`).
     #[error("{0}")]
     NoAdapter(String),

@@ -2,13 +2,18 @@
 //!
 //! Composable WGSL lighting modules for wgpu, after the lecture *Computer Graphics: Lighting I*:
 //! colours, ambient, Lambert diffuse, Phong and Blinn-Phong specular, the normal matrix, materials
-//! and light properties, and parametric surfaces with analytic normals.
+//! and light properties, and parametric surfaces with analytic normals; and light casters
+//! (directional, point and spot lights, the lecture family's and the physically based falloff)
+//! summed over a scene's lights, specialised per scene (`candela::lights`) or read from a buffer
+//! (`candela::light_list`).
 //!
 //! - The WGSL modules are the product ([`MODULES`]): register them with naga_oil
 //!   ([`register`]) and `#import candela::phong::shade` in your own shaders, or compose a shader
 //!   with [`Shaders`] and take its validated `naga::Module` or WGSL text.
 //! - [`reference`](mod@reference) is the f64 twin of every public WGSL function, the truth they are measured
 //!   against; [`accuracy`] gives each function's error bound from WGSL's accuracy rules.
+//! - [`lights`] describes a scene's light sources, checks them, and gives the buffers of both
+//!   light lists.
 //! - [`Material`] and [`Light`] (and the rest of [`layout`]) are the uniform-buffer layouts;
 //!   [`material_table`] is the lecture's table; [`variant`] and [`pipelines`] compile for each
 //!   scene only what it uses, with the shader defs of [`defs`]; [`stages`] rebuilds the
@@ -56,6 +61,7 @@ mod error;
 #[cfg(feature = "gpu")]
 pub mod gpu;
 pub mod layout;
+pub mod lights;
 pub mod material_table;
 mod modules;
 pub mod pipelines;

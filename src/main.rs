@@ -36,9 +36,10 @@ enum Command {
         #[arg(long)]
         decorated: bool,
     },
-    /// List every pipeline variant with its cost in naga IR, as a markdown table.
+    /// List every pipeline variant with its cost in naga IR, as a markdown table, and then the
+    /// light pipeline's representative light layouts.
     Variants {
-        /// Only this pipeline: lit, lit_view, surface or lamp.
+        /// Only this pipeline: lit, lit_view, surface, lamp or lights.
         #[arg(long)]
         pipeline: Option<String>,
     },
@@ -249,12 +250,15 @@ fn modules() {
 
 fn variants(only: Option<&str>) -> Result<bool, candela::Error> {
     use candela::variant::{Pipeline, Variant};
+    const LIGHTS: &str = "lights";
     let pipelines: Vec<Pipeline> = match only {
         None => Pipeline::ALL.to_vec(),
+        Some(LIGHTS) => Vec::new(),
         Some(name) => match Pipeline::ALL.iter().find(|p| p.name() == name) {
             Some(p) => vec![*p],
             None => {
-                let known: Vec<&str> = Pipeline::ALL.iter().map(|p| p.name()).collect();
+                let mut known: Vec<&str> = Pipeline::ALL.iter().map(|p| p.name()).collect();
+                known.push(LIGHTS);
                 return Err(candela::Error::Input(format!(
                     "unknown pipeline `{name}`; the pipelines are {}",
                     known.join(", ")
@@ -268,6 +272,15 @@ fn variants(only: Option<&str>) -> Result<bool, candela::Error> {
         for variant in Variant::all(pipeline) {
             let composed = shaders.get(pipeline, variant)?;
             emit(candela::cost::table_row(&variant.name(pipeline), &composed));
+        }
+    }
+    if only.is_none() || only == Some(LIGHTS) {
+        for variant in Variant::light_variants() {
+            let composed = shaders.lights(variant)?;
+            emit(candela::cost::table_row(
+                &variant.canonical_lights().light_name(),
+                &composed,
+            ));
         }
     }
     Ok(true)

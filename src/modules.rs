@@ -38,6 +38,13 @@ pub const MODULES: &[Module] = &[
     module!("surface"),
     module!("scene"),
     module!("uber"),
+    module!("attenuation"),
+    module!("light"),
+    module!("directional"),
+    module!("point"),
+    module!("spot"),
+    module!("lights"),
+    module!("light_list"),
 ];
 
 /// The module with this import path (`candela::diffuse`) or short name (`diffuse`).
@@ -104,10 +111,21 @@ pub fn items(module: &Module) -> Vec<Item> {
             });
         } else if let Some(rest) = line.strip_prefix("struct ") {
             let name = rest.trim_end_matches('{').trim().to_string();
+            // Members under a shader def are listed as the struct composes without defs: the
+            // directives dropped, an `#else` branch left out.
+            let mut alternative = false;
             let members: Vec<&str> = lines
                 .by_ref()
                 .take_while(|l| !l.starts_with('}'))
                 .map(|l| l.trim().trim_end_matches(','))
+                .filter(|l| {
+                    if l.starts_with("#else") {
+                        alternative = true;
+                    } else if l.starts_with("#endif") {
+                        alternative = false;
+                    }
+                    !l.starts_with('#') && !alternative
+                })
                 .collect();
             items.push(Item {
                 kind: "struct",

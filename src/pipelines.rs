@@ -10,6 +10,9 @@ use crate::{Composed, Error, Shaders};
 pub const LIT: &str = include_str!("../wgsl/pipelines/lit.wgsl");
 /// `wgsl/pipelines/lamp.wgsl`: the lamp.
 pub const LAMP: &str = include_str!("../wgsl/pipelines/lamp.wgsl");
+/// `wgsl/pipelines/lights.wgsl`: a mesh lit by a scene's lights of any kinds, specialised or
+/// dynamic ([`Variant::lights`]).
+pub const LIGHTS: &str = include_str!("../wgsl/pipelines/lights.wgsl");
 
 /// The file name and source of a pipeline's shader.
 pub fn source(pipeline: Pipeline) -> (&'static str, &'static str) {
@@ -24,6 +27,7 @@ pub fn source(pipeline: Pipeline) -> (&'static str, &'static str) {
 pub struct PipelineShaders {
     shaders: Shaders,
     cache: HashMap<(Pipeline, Variant), Arc<Composed>>,
+    lights: HashMap<Variant, Arc<Composed>>,
 }
 
 impl PipelineShaders {
@@ -32,6 +36,7 @@ impl PipelineShaders {
         Ok(Self {
             shaders: Shaders::new()?,
             cache: HashMap::new(),
+            lights: HashMap::new(),
         })
     }
 
@@ -49,8 +54,25 @@ impl PipelineShaders {
         Ok(composed)
     }
 
-    /// How many variants have been composed.
+    /// The light pipeline (`wgsl/pipelines/lights.wgsl`) for `variant` (taken in its canonical
+    /// form, [`Variant::canonical_lights`]) with [`Variant::light_pipeline_defs`], composed on
+    /// first use and compacted.
+    pub fn lights(&mut self, variant: Variant) -> Result<Arc<Composed>, Error> {
+        let key = variant.canonical_lights();
+        if let Some(composed) = self.lights.get(&key) {
+            return Ok(composed.clone());
+        }
+        let file = "lights.wgsl";
+        let composed = self
+            .shaders
+            .compose(file, LIGHTS, &key.light_pipeline_defs())?;
+        let composed = Arc::new(crate::compact(file, composed)?);
+        self.lights.insert(key, composed.clone());
+        Ok(composed)
+    }
+
+    /// How many variants have been composed (light pipelines included).
     pub fn composed(&self) -> usize {
-        self.cache.len()
+        self.cache.len() + self.lights.len()
     }
 }

@@ -6,12 +6,18 @@
 //! ([`Variant::for_scene`]): materials and lights with no specular colour need no specular code,
 //! rotations with uniform scale need no normal matrix, a static surface needs no phase uniform.
 //! Without defs, every module is the complete model.
+//!
+//! The same holds for a scene's lights ([`crate::lights::SceneLights`]): [`Variant::lights`]
+//! says how they reach the shader, specialised (the counts of each kind fixed at composition,
+//! so a kind the scene lacks compiles to nothing) or dynamic (one shader for any list), and
+//! [`Variant::light_defs`] gives the defs of `candela::lights` and `candela::light_list`.
 
 use std::fmt;
 
 use glam::{DMat3, DVec3, Mat4};
 use naga_oil::compose::ShaderDefValue;
 
+use crate::lights::{LightCounts, LightKind, SceneLights};
 use crate::{Light, Material, defs};
 
 /// The pipeline shaders of `wgsl/pipelines/`.
@@ -83,6 +89,31 @@ pub enum NormalTransform {
     Cofactor,
 }
 
+/// How a scene's lights reach the shader: what a shader importing `candela::lights` or
+/// `candela::light_list` is composed for. The lecture's pipelines (one
+/// `candela::material::Light`) do not read it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum LightLayout {
+    /// Specialised (`candela::lights`): the count of each kind fixed when the shader is
+    /// composed; a kind with none compiles to nothing.
+    Specialised(LightCounts),
+    /// Dynamic (`candela::light_list`): one shader for any number of lights of any kinds.
+    Dynamic(ListBuffer),
+}
+
+/// Where the dynamic light list lives.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum ListBuffer {
+    /// A read-only storage buffer of any length (the default).
+    Storage,
+    /// A uniform buffer of `capacity` lights, for adapters without storage buffers in fragment
+    /// shaders (`CANDELA_LIGHT_LIST_UNIFORM`); 96 bytes a light.
+    Uniform {
+        /// Lights the buffer holds (512 fit WebGPU's default 64 KiB).
+        capacity: u32,
+    },
+}
+
 /// What a scene's pipeline computes. The complete model is [`Variant::COMPLETE`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Variant {
@@ -98,6 +129,9 @@ pub struct Variant {
     pub normals: NormalTransform,
     /// Whether the surface moves (a phase uniform); only the surface pipeline reads it.
     pub animated: bool,
+    /// How the scene's lights reach the shader; only shaders lit by `candela::lights` or
+    /// `candela::light_list` read it (see [`Variant::light_defs`]).
+    pub lights: LightLayout,
 }
 
 /// The scene data a variant can be derived from.
@@ -111,11 +145,15 @@ pub struct SceneData<'a> {
     pub models: &'a [Mat4],
     /// Whether the surface moves.
     pub animated: bool,
+    /// The scene's light sources (directional, point and spot lights), for shaders lit by
+    /// `candela::lights` or `candela::light_list`.
+    pub scene_lights: Option<&'a SceneLights>,
 }
 
 impl Variant {
     /// Everything: ambient, diffuse and Phong specular, per fragment, normals by the in-shader
-    /// cofactor, animated. The same as composing without defs.
+    /// cofactor, animated, one light of each kind (specialised). The same as composing without
+    /// defs.
     pub const COMPLETE: Variant = Variant {
         ambient: true,
         diffuse: true,
@@ -123,6 +161,7 @@ impl Variant {
         shading: Shading::PerFragment,
         normals: NormalTransform::Cofactor,
         animated: true,
+        lights: LightLayout::Specialised(LightCounts::ONE_EACH),
     };
 
     /// Whether any term needs the light's direction (diffuse or specular).
@@ -132,7 +171,8 @@ impl Variant {
 
     /// The same variant with the choices that cannot matter to `pipeline` made the cheapest way,
     /// so that equal pipelines have equal descriptions: without direct light, normals and shading
-    /// rate do not matter; only the surface moves; the lamp computes nothing.
+    /// rate do not matter; only the surface moves; the lamp computes nothing; the lecture's
+    /// pipelines light with one `candela::material::Light`, whatever [`Variant::lights`] says.
     pub fn canonical(mut self, pipeline: Pipeline) -> Variant {
         if pipeline == Pipeline::Lamp {
             return Variant {
@@ -142,14 +182,28 @@ impl Variant {
                 shading: Shading::PerVertex,
                 normals: NormalTransform::None,
                 animated: false,
+                lights: Variant::COMPLETE.lights,
             };
         }
+        self.lights = Variant::COMPLETE.lights;
         if !self.has_direct_light() {
             self.shading = Shading::PerVertex;
             self.normals = NormalTransform::None;
         }
         if pipeline != Pipeline::Surface {
             self.animated = false;
+        }
+        self
+    }
+
+    /// The same variant with what cannot matter to the light pipeline
+    /// (`wgsl/pipelines/lights.wgsl`) made the cheapest way: it shades per fragment and nothing
+    /// moves; without direct light the normals do not matter.
+    pub fn canonical_lights(mut self) -> Variant {
+        self.shading = Shading::PerFragment;
+        self.animated = false;
+        if !self.has_direct_light() {
+            self.normals = NormalTransform::None;
         }
         self
     }
@@ -227,6 +281,7 @@ impl Variant {
                                     shading,
                                     normals,
                                     animated,
+                                    lights: Variant::COMPLETE.lights,
                                 }
                                 .canonical(pipeline);
                                 if !all.contains(&v) {
@@ -242,24 +297,41 @@ impl Variant {
     }
 
     /// The variant a scene needs, from its data: a term whose colour is zero for every
-    /// material and light pair is dropped; normals need no transform under translations, `M n`
+    /// material and light pair is dropped (the lights being the single lights, the scene's light
+    /// sources and, for the ambient term, the scene's ambient light); normals need no transform
+    /// under translations, `M n`
     /// under rotations with uniform scale, and otherwise the in-shader cofactor where `base` asks
     /// for it (as [`Variant::COMPLETE`] does) or the CPU-computed matrix (any other `base`). The
     /// CPU matrix is as accurate and cheaper per vertex (`docs/bench/`) where the CPU has each
     /// object's model matrix; the cofactor needs nothing from the CPU. The surface moves only if
     /// the scene says so. Shading rate and specular lobe come from `base`, and so does
-    /// every term the data keeps.
+    /// every term the data keeps. With light sources, a specialised `base` takes the scene's
+    /// count of each kind (two point lights and no spotlight: no spot code at all); a dynamic one
+    /// stays dynamic.
     pub fn for_scene(base: Variant, data: &SceneData<'_>) -> Variant {
-        let used = |pick: fn(&Material, &Light) -> bool| {
-            data.materials
-                .iter()
-                .any(|m| data.lights.iter().any(|l| pick(m, l)))
+        let sources = data.scene_lights.map_or(&[][..], SceneLights::lights);
+        let used = |pick: fn(&Material, [f32; 3], [f32; 3], [f32; 3]) -> bool| {
+            data.materials.iter().any(|m| {
+                data.lights
+                    .iter()
+                    .any(|l| pick(m, l.ambient, l.diffuse, l.specular))
+                    || sources.iter().any(|s| {
+                        let i = s.intensities();
+                        pick(m, i.ambient.into(), i.diffuse.into(), i.specular.into())
+                    })
+            })
         };
-        let ambient = base.ambient && used(|m, l| nonzero(m.ambient, l.ambient));
-        let diffuse = base.diffuse && used(|m, l| nonzero(m.diffuse, l.diffuse));
+        let scene_ambient = data.scene_lights.map_or([0.0; 3], |s| s.ambient().into());
+        let ambient = base.ambient
+            && (used(|m, a, _, _| nonzero(m.ambient, a))
+                || data
+                    .materials
+                    .iter()
+                    .any(|m| nonzero(m.ambient, scene_ambient)));
+        let diffuse = base.diffuse && used(|m, _, d, _| nonzero(m.diffuse, d));
         let specular = base
             .specular
-            .filter(|_| used(|m, l| nonzero(m.specular, l.specular)));
+            .filter(|_| used(|m, _, _, s| nonzero(m.specular, s)));
         let normals = if data.models.iter().all(is_translation) {
             NormalTransform::None
         } else if data.models.iter().all(is_rigid) {
@@ -269,6 +341,10 @@ impl Variant {
         } else {
             NormalTransform::CpuMatrix
         };
+        let lights = match (base.lights, data.scene_lights) {
+            (LightLayout::Specialised(_), Some(scene)) => LightLayout::Specialised(scene.counts()),
+            (layout, _) => layout,
+        };
         Variant {
             ambient,
             diffuse,
@@ -276,7 +352,185 @@ impl Variant {
             shading: base.shading,
             normals,
             animated: data.animated,
+            lights,
         }
+    }
+
+    /// The shader defs of `candela::lights` and `candela::light_list` for this variant, for a
+    /// shader of your own lit by them: the terms (`CANDELA_NO_AMBIENT`, `CANDELA_NO_DIFFUSE`,
+    /// `CANDELA_NO_SPECULAR`, `CANDELA_BLINN_PHONG`), then for a specialised layout each kind's
+    /// count (`CANDELA_POINT_LIGHTS = 2`, or `CANDELA_NO_SPOT_LIGHTS` for none), for a dynamic
+    /// one the buffer (`CANDELA_LIGHT_LIST_UNIFORM` and its capacity where it is not 512).
+    ///
+    /// ```
+    /// use candela::lights::LightCounts;
+    /// use candela::variant::{LightLayout, Variant};
+    /// let two_points = Variant {
+    ///     lights: LightLayout::Specialised(LightCounts { directional: 0, point: 2, spot: 0 }),
+    ///     ..Variant::COMPLETE
+    /// };
+    /// let defs: Vec<String> = two_points.light_defs().into_iter().map(|(name, _)| name).collect();
+    /// assert_eq!(defs, ["CANDELA_NO_DIRECTIONAL_LIGHTS", "CANDELA_POINT_LIGHTS", "CANDELA_NO_SPOT_LIGHTS"]);
+    /// ```
+    pub fn light_defs(&self) -> Vec<(String, ShaderDefValue)> {
+        let flag = |name: &str| (name.to_string(), ShaderDefValue::Bool(true));
+        let value = |name: &str, n: u32| (name.to_string(), ShaderDefValue::UInt(n));
+        let mut out: Vec<(String, ShaderDefValue)> =
+            self.term_defs().into_iter().map(flag).collect();
+        match self.lights {
+            LightLayout::Specialised(counts) => {
+                let kinds = [
+                    (
+                        LightKind::Directional,
+                        defs::DIRECTIONAL_LIGHTS,
+                        defs::NO_DIRECTIONAL_LIGHTS,
+                    ),
+                    (LightKind::Point, defs::POINT_LIGHTS, defs::NO_POINT_LIGHTS),
+                    (LightKind::Spot, defs::SPOT_LIGHTS, defs::NO_SPOT_LIGHTS),
+                ];
+                for (kind, count, none) in kinds {
+                    match counts.of(kind) {
+                        0 => out.push(flag(none)),
+                        n => out.push(value(count, n)),
+                    }
+                }
+            }
+            LightLayout::Dynamic(ListBuffer::Storage) => {}
+            LightLayout::Dynamic(ListBuffer::Uniform { capacity }) => {
+                out.push(flag(defs::LIGHT_LIST_UNIFORM));
+                if capacity != crate::layout::DEFAULT_LIGHT_LIST_CAPACITY {
+                    out.push(value(defs::LIGHT_LIST_CAPACITY, capacity));
+                }
+            }
+        }
+        out
+    }
+
+    /// The defs of the light pipeline (`wgsl/pipelines/lights.wgsl`): [`Variant::light_defs`],
+    /// `CANDELA_LIGHT_LIST` for a dynamic layout, and the normal transform's def.
+    pub fn light_pipeline_defs(&self) -> Vec<(String, ShaderDefValue)> {
+        let mut out = self.light_defs();
+        if matches!(self.lights, LightLayout::Dynamic(_)) {
+            out.push((defs::LIGHT_LIST.to_string(), ShaderDefValue::Bool(true)));
+        }
+        let normals = match self.normals {
+            NormalTransform::None => Some(defs::NORMALS_NONE),
+            NormalTransform::Rigid => Some(defs::NORMALS_RIGID),
+            NormalTransform::CpuMatrix => Some(defs::NORMALS_CPU_MATRIX),
+            NormalTransform::Cofactor => None,
+        };
+        out.extend(normals.map(|d| (d.to_string(), ShaderDefValue::Bool(true))));
+        out
+    }
+
+    /// The defs that leave out a term or pick the lobe.
+    fn term_defs(&self) -> Vec<&'static str> {
+        let mut names = Vec::new();
+        if !self.ambient {
+            names.push(defs::NO_AMBIENT);
+        }
+        if !self.diffuse {
+            names.push(defs::NO_DIFFUSE);
+        }
+        match self.specular {
+            None => names.push(defs::NO_SPECULAR),
+            Some(SpecularModel::BlinnPhong) => names.push(defs::BLINN_PHONG),
+            Some(SpecularModel::Phong) => {}
+        }
+        names
+    }
+
+    /// A name for a lit-by-lights variant, such as
+    /// `lights.2_point.ambient+diffuse+phong.cofactor` or
+    /// `light_list.storage.ambient+diffuse+phong.cofactor`.
+    pub fn light_name(&self) -> String {
+        let layout = match self.lights {
+            LightLayout::Specialised(c) => {
+                let kinds: Vec<String> = [
+                    (c.directional, "directional"),
+                    (c.point, "point"),
+                    (c.spot, "spot"),
+                ]
+                .iter()
+                .filter(|(n, _)| *n > 0)
+                .map(|(n, kind)| format!("{n}_{kind}"))
+                .collect();
+                let kinds = if kinds.is_empty() {
+                    "none".to_string()
+                } else {
+                    kinds.join("+")
+                };
+                format!("lights.{kinds}")
+            }
+            LightLayout::Dynamic(ListBuffer::Storage) => "light_list.storage".to_string(),
+            LightLayout::Dynamic(ListBuffer::Uniform { capacity }) => {
+                format!("light_list.uniform_{capacity}")
+            }
+        };
+        let mut terms = Vec::new();
+        if self.ambient {
+            terms.push("ambient");
+        }
+        if self.diffuse {
+            terms.push("diffuse");
+        }
+        match self.specular {
+            Some(SpecularModel::Phong) => terms.push("phong"),
+            Some(SpecularModel::BlinnPhong) => terms.push("blinn"),
+            None => {}
+        }
+        if terms.is_empty() {
+            terms.push("unlit");
+        }
+        let normals = match self.normals {
+            NormalTransform::None => "no_normal_transform",
+            NormalTransform::Rigid => "rigid",
+            NormalTransform::CpuMatrix => "cpu_matrix",
+            NormalTransform::Cofactor => "cofactor",
+        };
+        format!("{layout}.{}.{normals}", terms.join("+"))
+    }
+
+    /// The light variants `candela variants` lists (every term with Phong's lobe, normals by
+    /// the cofactor): the specialised layout with no lights, one directional light, two point
+    /// lights (and no specular, as a matte scene derives), one spotlight, one of each, four point
+    /// lights and two spotlights; the dynamic list in a storage buffer and in a uniform buffer.
+    pub fn light_variants() -> Vec<Variant> {
+        let counts = |directional, point, spot| {
+            LightLayout::Specialised(LightCounts {
+                directional,
+                point,
+                spot,
+            })
+        };
+        let layouts = [
+            counts(0, 0, 0),
+            counts(1, 0, 0),
+            counts(0, 2, 0),
+            counts(0, 0, 1),
+            counts(1, 1, 1),
+            counts(0, 4, 2),
+            LightLayout::Dynamic(ListBuffer::Storage),
+            LightLayout::Dynamic(ListBuffer::Uniform {
+                capacity: crate::layout::DEFAULT_LIGHT_LIST_CAPACITY,
+            }),
+        ];
+        let mut out: Vec<Variant> = layouts
+            .into_iter()
+            .map(|lights| Variant {
+                lights,
+                ..Variant::COMPLETE
+            })
+            .collect();
+        out.insert(
+            3,
+            Variant {
+                specular: None,
+                lights: counts(0, 2, 0),
+                ..Variant::COMPLETE
+            },
+        );
+        out
     }
 
     /// The flags of `candela::uber::shade_uber` that switch on this variant's terms.

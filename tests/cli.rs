@@ -148,7 +148,8 @@ fn variants_lists_every_variant_with_its_cost() {
     let expected: usize = candela::variant::Pipeline::ALL
         .iter()
         .map(|&p| candela::variant::Variant::all(p).len())
-        .sum();
+        .sum::<usize>()
+        + candela::variant::Variant::light_variants().len();
     assert_eq!(rows.len(), expected);
     let complete = rows
         .iter()

@@ -78,10 +78,27 @@ fn the_variant_costs_are_todays_and_the_readme_quotes_them() {
             );
         }
     }
+    for variant in Variant::light_variants() {
+        let composed = shaders.lights(variant).unwrap();
+        let name = variant.canonical_lights().light_name();
+        let row = candela::cost::table_row(&name, &composed);
+        assert!(
+            doc.lines().any(|l| l == row),
+            "docs/variants.md is stale (regenerate it with `candela variants`): {row}"
+        );
+    }
     let quoted: Vec<&str> = README
         .lines()
         .filter(|l| {
-            l.starts_with("| `lit") || l.starts_with("| `surface") || l.starts_with("| `lamp")
+            [
+                "| `lit",
+                "| `surface",
+                "| `lamp",
+                "| `lights.",
+                "| `light_list.",
+            ]
+            .iter()
+            .any(|p| l.starts_with(p))
         })
         .collect();
     assert!(quoted.len() >= 10, "{quoted:?}");

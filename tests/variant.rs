@@ -269,6 +269,7 @@ fn the_variant_follows_the_scene_data() {
         lights: Box::leak(Box::new(white)),
         models,
         animated,
+        scene_lights: None,
     };
     let shiny: &'static [Material] = Box::leak(Box::new(shiny));
     let matte: &'static [Material] = Box::leak(Box::new(matte));
@@ -309,6 +310,7 @@ fn the_variant_follows_the_scene_data() {
         lights: Box::leak(Box::new([light([0.0; 3])])),
         models: &[],
         animated: false,
+        scene_lights: None,
     };
     let v = Variant::for_scene(Variant::COMPLETE, &dark);
     assert_eq!((v.ambient, v.diffuse, v.specular), (true, true, None));

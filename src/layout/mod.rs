@@ -1,9 +1,29 @@
 //! The uniform-buffer layouts of candela's WGSL structs, byte for byte as naga lays them out:
 //! one file per WGSL module that declares them (`material.rs` for `candela::material`,
-//! `scene.rs` for `candela::scene`). Upload with `bytemuck::bytes_of`.
+//! `scene.rs` for `candela::scene`, `point.rs` for `candela::point`, ...). Upload with
+//! `bytemuck::bytes_of`, or for the light lists with their `to_bytes`, `storage_bytes` and
+//! `uniform_bytes`.
 
+mod directional;
+mod light_list;
+mod lights;
 mod material;
+mod point;
 mod scene;
+mod spot;
 
+pub use directional::DirectionalLight;
+pub use light_list::{DEFAULT_LIGHT_LIST_CAPACITY, LightList, LightListHeader, PackedLight};
+pub use lights::{LIGHTS_HEADER, Lights};
 pub use material::{Light, Material};
+pub use point::PointLight;
 pub use scene::{Camera, Model, Wave, phase};
+pub use spot::SpotLight;
+
+fn to_f64(v: [f32; 3]) -> glam::DVec3 {
+    glam::Vec3::from(v).as_dvec3()
+}
+
+fn to_f32(v: glam::DVec3) -> [f32; 3] {
+    v.as_vec3().into()
+}

@@ -95,6 +95,7 @@ fn needs(base: Variant, material: &Material, light: &Light, model: &Mat4) -> Var
             lights: std::slice::from_ref(light),
             models: std::slice::from_ref(model),
             animated: false,
+            scene_lights: None,
         },
     )
 }

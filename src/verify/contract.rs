@@ -69,7 +69,8 @@ on the GPU, against the f64 twin (`src/reference/`); a NaN or an infinity fails 
 bound. *Unresolved* counts random inputs whose bound is 1 or more: WGSL's rules leave those\n\
 results undetermined (a determinant whose sign f32 cannot resolve, a half vector that does not\n\
 exist), so they pass on being finite. Errors of `normal_matrix` and `world_normal` are relative\n\
-to the result's size.\n\n\
+to the result's size, and so are those of the light functions where their result exceeds 1 (a\n\
+falloff reaches 2^40, and the colours it scales with it).\n\n\
 This file is written by `cargo run --release --features cli -- verify --write docs/accuracy.md`: the table\n\
 below from the code, and one section per adapter it has been run on.\n\n\
 ## The contract\n\n\

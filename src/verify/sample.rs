@@ -203,3 +203,165 @@ pub fn stress_ripple_points() -> Vec<glam::Vec2> {
 
 /// Times for the ripple's phase, out to 1e7 s.
 pub const STRESS_TIMES: [f64; 7] = [0.0, 0.3, 1.0, 1e3, 1e5, 1e6, 1e7];
+
+/// LearnOpenGL's attenuation table: (distance covered, Kc, Kl, Kq).
+pub const LEARNOPENGL_FALLOFF: [(f32, f32, f32, f32); 12] = [
+    (7.0, 1.0, 0.7, 1.8),
+    (13.0, 1.0, 0.35, 0.44),
+    (20.0, 1.0, 0.22, 0.20),
+    (32.0, 1.0, 0.14, 0.07),
+    (50.0, 1.0, 0.09, 0.032),
+    (65.0, 1.0, 0.07, 0.017),
+    (100.0, 1.0, 0.045, 0.0075),
+    (160.0, 1.0, 0.027, 0.0028),
+    (200.0, 1.0, 0.022, 0.0019),
+    (325.0, 1.0, 0.014, 0.0007),
+    (600.0, 1.0, 0.007, 0.0002),
+    (3250.0, 1.0, 0.0014, 0.000_007),
+];
+
+/// A falloff `((Kc, Kl, Kq), range)`: a row of LearnOpenGL's table, the inverse square with a
+/// range of 1 to 50, or coefficients log-uniform in [1e-6, 1e2] (some 0) with or without a range.
+pub fn falloff(rng: &mut StdRng) -> ([f32; 3], f32) {
+    match rng.random_range(0..3) {
+        0 => {
+            let (_, kc, kl, kq) = LEARNOPENGL_FALLOFF[rng.random_range(0..12)];
+            ([kc, kl, kq], 0.0)
+        }
+        1 => ([0.0, 0.0, 1.0], uniform(rng, 1.0, 50.0)),
+        _ => {
+            let mut k = || {
+                if rng.random_bool(0.2) {
+                    0.0
+                } else {
+                    log_uniform(rng, 1e-6, 1e2) as f32
+                }
+            };
+            let mut k = [k(), k(), k()];
+            if k == [0.0; 3] {
+                k[0] = 1.0;
+            }
+            let range = if rng.random_bool(0.5) {
+                uniform(rng, 0.5, 30.0)
+            } else {
+                0.0
+            };
+            (k, range)
+        }
+    }
+}
+
+/// Falloffs of the stress inputs: the table's ends, the inverse square with and without a range,
+/// all coefficients 0, negative ones, a negative and a subnormal range, coefficients beyond
+/// 2^40, a constant term alone, and tiny ones.
+pub fn stress_falloffs() -> Vec<([f32; 3], f32)> {
+    vec![
+        ([1.0, 0.7, 1.8], 0.0),
+        ([1.0, 0.0014, 0.000_007], 0.0),
+        ([0.0, 0.0, 1.0], 0.0),
+        ([0.0, 0.0, 1.0], 10.0),
+        ([0.0, 0.0, 0.0], 0.0),
+        ([0.0, 0.0, 0.0], 5.0),
+        ([-1.0, -0.5, -2.0], 0.0),
+        ([1.0, -0.5, 0.1], -3.0),
+        ([1.0, 0.1, 0.01], 1e-40),
+        ([3e38, 1e20, 1e30], 0.0),
+        ([2.0, 0.0, 0.0], 1e20),
+        ([1e-30, 0.0, 0.0], 0.0),
+        ([0.0, 1e-20, 0.0], 1.0),
+    ]
+}
+
+/// Cone cosines `(cos_inner, cos_outer)` of the stress inputs: the lecture's 12.5 and 17.5
+/// degrees, equal cones, an inner cone wider than the outer, angles 0 and pi and pi / 2, cones
+/// a rounding apart.
+pub fn stress_cones() -> Vec<(f32, f32)> {
+    let c = |deg: f64| deg.to_radians().cos() as f32;
+    vec![
+        (c(12.5), c(17.5)),
+        (c(10.0), c(10.0)),
+        (c(30.0), c(10.0)),
+        (1.0, 1.0),
+        (1.0, -1.0),
+        (-1.0, -1.0),
+        (c(90.0), c(90.0)),
+        (c(0.0), c(90.0)),
+        (0.9, f32::from_bits(0.9f32.to_bits() + 1)),
+        (f32::from_bits(0.9f32.to_bits() + 1), 0.9),
+    ]
+}
+
+/// The intensities (ambient, diffuse, specular) of a random light: ambient in [-0.2, 0.2),
+/// diffuse in [-1, 1) (the lecture's colours may be negative), specular in [0, 1).
+pub fn intensities(rng: &mut StdRng) -> [Vec3; 3] {
+    [
+        color(rng, -0.2, 0.2),
+        color(rng, -1.0, 1.0),
+        color(rng, 0.0, 1.0),
+    ]
+}
+
+/// A random material: colours in [0, 1), the lecture's shininess range and its extremes.
+pub fn material(rng: &mut StdRng) -> crate::Material {
+    crate::Material::new(
+        color(rng, 0.0, 1.0),
+        color(rng, 0.0, 1.0),
+        color(rng, 0.0, 1.0),
+        shininess(rng),
+    )
+}
+
+/// A directional light shining in a random direction of length 0.1 to 10.
+pub fn directional_light(rng: &mut StdRng) -> crate::layout::DirectionalLight {
+    let direction = unit(rng) * uniform(rng, 0.1, 10.0);
+    let [ambient, diffuse, specular] = intensities(rng);
+    crate::layout::DirectionalLight {
+        direction: direction.into(),
+        ambient: ambient.into(),
+        diffuse: diffuse.into(),
+        specular: specular.into(),
+        ..Default::default()
+    }
+}
+
+/// A point light in [-10, 10)^3 with a random [`falloff`].
+pub fn point_light(rng: &mut StdRng) -> crate::layout::PointLight {
+    let position = point(rng, 10.0);
+    let (attenuation, range) = falloff(rng);
+    let [ambient, diffuse, specular] = intensities(rng);
+    crate::layout::PointLight {
+        position: position.into(),
+        range,
+        attenuation,
+        ambient: ambient.into(),
+        diffuse: diffuse.into(),
+        specular: specular.into(),
+        ..Default::default()
+    }
+}
+
+/// A spotlight in [-10, 10)^3 aimed near `target`, with an inner half-angle of 0 to 35 degrees
+/// and an outer one up to 25 degrees wider (sometimes equal), and a random [`falloff`].
+pub fn spot_light(rng: &mut StdRng, target: Vec3) -> crate::layout::SpotLight {
+    let point = point_light(rng);
+    let aim = target - Vec3::from(point.position) + unit(rng) * uniform(rng, 0.0, 3.0);
+    let direction = if aim.length() > 1e-3 { aim } else { unit(rng) };
+    let inner = uniform(rng, 0.0, 0.6);
+    let outer = if rng.random_bool(0.1) {
+        inner
+    } else {
+        inner + uniform(rng, 0.0, 0.45)
+    };
+    crate::layout::SpotLight {
+        position: point.position,
+        range: point.range,
+        direction: direction.into(),
+        cos_inner: f64::from(inner).cos() as f32,
+        attenuation: point.attenuation,
+        cos_outer: f64::from(outer).cos() as f32,
+        ambient: point.ambient,
+        diffuse: point.diffuse,
+        specular: point.specular,
+        ..Default::default()
+    }
+}

@@ -7,12 +7,19 @@
 //! to 1e19, the ripple at r = 0 and times to 1e7 s.
 
 mod ambient;
+mod attenuation;
 mod color;
 mod diffuse;
+mod directional;
+mod light;
+mod light_list;
+mod lights;
 mod normal;
 mod phong;
+mod point;
 mod scene;
 mod specular;
+mod spot;
 mod surface;
 mod uber;
 mod vector;
@@ -42,6 +49,14 @@ pub fn cases() -> Vec<Case> {
         scene::cases,
         surface::cases,
         uber::cases,
+        // The light modules come after every earlier case, so those keep their seeds.
+        attenuation::cases,
+        light::cases,
+        directional::cases,
+        point::cases,
+        spot::cases,
+        lights::cases,
+        light_list::cases,
     ]
     .into_iter()
     .flat_map(|module| module())
@@ -53,6 +68,58 @@ const NORMALIZE: &str = "dot γ(3), inverseSqrt 2 ULP, * u; direction 2|e|/|v|";
 
 fn one(gpu: &[f32], twin: f64, bound: Bounded) -> Measure {
     Measure::compare(gpu, &[twin], &[bound.error], &[bound.value])
+}
+
+/// One of candela's structs as an argument type, its members read from the composed WGSL (a
+/// struct without members where that fails, which the kernel then reports).
+fn strukt(path: &str) -> ArgType {
+    ArgType::candela_struct(path).unwrap_or_else(|_| ArgType::Struct {
+        path: path.to_string(),
+        fields: Vec::new(),
+    })
+}
+
+/// The scale of a result that may be large (a falloff of up to 2^40, and the colours it
+/// multiplies): its largest component where that is beyond 1, else 1. Errors and bounds are
+/// compared relative to it.
+fn scale_of(twin: &[f64]) -> f64 {
+    twin.iter().fold(1.0f64, |m, x| m.max(x.abs()))
+}
+
+/// [`one`] relative to the result's scale ([`scale_of`]).
+fn one_scaled(gpu: &[f32], twin: f64, bound: Bounded) -> Measure {
+    Measure::compare_scaled(
+        gpu,
+        &[twin],
+        &[bound.error],
+        &[bound.value],
+        scale_of(&[twin]),
+    )
+}
+
+/// [`three`] relative to the result's scale ([`scale_of`]).
+fn three_scaled(gpu: &[f32], twin: DVec3, bound: BVec3) -> Measure {
+    let twin = twin.to_array();
+    Measure::compare_scaled(
+        gpu,
+        &twin,
+        &bound.error().to_array(),
+        &bound.value().to_array(),
+        scale_of(&twin),
+    )
+}
+
+/// A four-component result (an incidence: direction and strength) relative to its scale
+/// ([`scale_of`]).
+fn four_scaled(gpu: &[f32], twin: glam::DVec4, bound: [Bounded; 4]) -> Measure {
+    let twin = twin.to_array();
+    Measure::compare_scaled(
+        gpu,
+        &twin,
+        &bound.map(|b| b.error),
+        &bound.map(|b| b.value),
+        scale_of(&twin),
+    )
 }
 
 fn three(gpu: &[f32], twin: DVec3, bound: BVec3) -> Measure {

@@ -1,0 +1,101 @@
+use glam::Vec3;
+
+use super::directional::directional_light_bounded;
+use super::point::halved;
+use super::point::point_light_bounded;
+use super::spot::spot_light_bounded;
+use super::vector::normalize_zero_bounded;
+use super::{BVec3, sum};
+use crate::Material;
+use crate::layout::Lights;
+use crate::variant::{SpecularModel, Variant};
+
+/// `shade_lights(material, lights, n, frag, view)` composed for `lights`' counts: the normal and
+/// the halved view difference by normalize's rule, once; each light's bound
+/// ([`super::directional_light`], [`super::point_light`], [`super::spot_light`]); and per channel
+/// the sum of the ambient term and every light's, `1 + n` terms in any order (γ(n)).
+pub fn shade_lights(
+    material: &Material,
+    lights: &Lights,
+    normal: Vec3,
+    frag_pos: Vec3,
+    view_pos: Vec3,
+) -> BVec3 {
+    shade_lights_with(false, material, lights, normal, frag_pos, view_pos)
+}
+
+/// [`shade_lights`] with Blinn-Phong's lobe where `blinn` (terms a variant leaves out are
+/// passed as a material with that colour zero).
+pub(crate) fn shade_lights_with(
+    blinn: bool,
+    material: &Material,
+    lights: &Lights,
+    normal: Vec3,
+    frag_pos: Vec3,
+    view_pos: Vec3,
+) -> BVec3 {
+    let half = |v: Vec3| halved(BVec3::input(v));
+    let norm = normalize_zero_bounded(BVec3::input(normal));
+    let view_dir = normalize_zero_bounded(half(view_pos) - half(frag_pos));
+    let frag = BVec3::input(frag_pos);
+    let colour = |v: [f32; 3]| BVec3::input(Vec3::from(v));
+    let mut terms = vec![colour(lights.ambient).zip(colour(material.ambient), |a, b| a * b)];
+    for light in &lights.directional {
+        terms.push(directional_light_bounded(
+            blinn, material, light, norm, view_dir,
+        ));
+    }
+    for light in &lights.point {
+        terms.push(point_light_bounded(
+            blinn, material, light, norm, frag, view_dir,
+        ));
+    }
+    for light in &lights.spot {
+        terms.push(spot_light_bounded(
+            blinn, material, light, norm, frag, view_dir,
+        ));
+    }
+    sum_terms(&terms)
+}
+
+/// Per channel, the sum of every term in any order.
+pub(crate) fn sum_terms(terms: &[BVec3]) -> BVec3 {
+    BVec3(std::array::from_fn(|i| {
+        let channel: Vec<_> = terms.iter().map(|t| t.0[i]).collect();
+        sum(&channel)
+    }))
+}
+
+/// [`shade_lights`] as composed with `variant`'s term defs ([`Variant::light_defs`]): the terms
+/// it leaves out as zero colours (their products are then exactly zero, as the code that is not
+/// compiled), its lobe.
+pub fn shade_lights_for(
+    variant: &Variant,
+    material: &Material,
+    lights: &Lights,
+    normal: Vec3,
+    frag_pos: Vec3,
+    view_pos: Vec3,
+) -> BVec3 {
+    let (blinn, material) = for_variant(variant, material);
+    shade_lights_with(blinn, &material, lights, normal, frag_pos, view_pos)
+}
+
+/// Whether `variant` takes Blinn-Phong's lobe, and the material with the colours of the terms it
+/// leaves out zero.
+pub(crate) fn for_variant(variant: &Variant, material: &Material) -> (bool, Material) {
+    let mut material = *material;
+    if !variant.ambient {
+        material.ambient = [0.0; 3];
+    }
+    if !variant.diffuse {
+        material.diffuse = [0.0; 3];
+    }
+    if variant.specular.is_none() {
+        material.specular = [0.0; 3];
+    }
+    (
+        variant.specular == Some(SpecularModel::BlinnPhong),
+        material,
+    )
+}

@@ -1,0 +1,214 @@
+//! `candela::light_list`'s `PackedLight` and `LightList` as buffer bytes.
+
+use super::{DirectionalLight, PointLight, SpotLight, to_f32, to_f64};
+use crate::{Error, reference};
+
+/// The WGSL `candela::light_list::PackedLight`, a light of any kind in one layout: `position` at
+/// byte 0, `range` at 12, `direction` at 16, `cos_inner` at 28, `attenuation` at 32, `cos_outer`
+/// at 44, `ambient` at 48, `kind` at 60, `diffuse` at 64, `specular` at 80; 96 bytes.
+///
+/// `kind` is [`reference::LIGHT_DIRECTIONAL`], [`reference::LIGHT_POINT`] or
+/// [`reference::LIGHT_SPOT`]; the members a kind does not read are 0 when built with `From`.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct PackedLight {
+    /// World-space position (point and spot lights).
+    pub position: [f32; 3],
+    /// Where the light ends; 0 for nowhere (point and spot lights).
+    pub range: f32,
+    /// The direction the light shines in (directional and spot lights).
+    pub direction: [f32; 3],
+    /// Cosine of the inner cone's half-angle (spotlights).
+    pub cos_inner: f32,
+    /// `(Kc, Kl, Kq)` (point and spot lights).
+    pub attenuation: [f32; 3],
+    /// Cosine of the outer cone's half-angle (spotlights).
+    pub cos_outer: f32,
+    /// Ambient intensity.
+    pub ambient: [f32; 3],
+    /// The kind: 0 directional, 1 point, 2 spot; any other value gives no light.
+    pub kind: u32,
+    /// Diffuse intensity.
+    pub diffuse: [f32; 3],
+    /// vec3's 16-byte alignment.
+    pub _pad0: f32,
+    /// Specular intensity.
+    pub specular: [f32; 3],
+    /// vec3's 16-byte alignment (the struct's size is a multiple of 16).
+    pub _pad1: f32,
+}
+
+impl From<DirectionalLight> for PackedLight {
+    fn from(l: DirectionalLight) -> Self {
+        Self {
+            direction: l.direction,
+            ambient: l.ambient,
+            kind: reference::LIGHT_DIRECTIONAL,
+            diffuse: l.diffuse,
+            specular: l.specular,
+            ..Self::default()
+        }
+    }
+}
+
+impl From<PointLight> for PackedLight {
+    fn from(l: PointLight) -> Self {
+        Self {
+            position: l.position,
+            range: l.range,
+            attenuation: l.attenuation,
+            ambient: l.ambient,
+            kind: reference::LIGHT_POINT,
+            diffuse: l.diffuse,
+            specular: l.specular,
+            ..Self::default()
+        }
+    }
+}
+
+impl From<SpotLight> for PackedLight {
+    fn from(l: SpotLight) -> Self {
+        Self {
+            position: l.position,
+            range: l.range,
+            direction: l.direction,
+            cos_inner: l.cos_inner,
+            attenuation: l.attenuation,
+            cos_outer: l.cos_outer,
+            ambient: l.ambient,
+            kind: reference::LIGHT_SPOT,
+            diffuse: l.diffuse,
+            specular: l.specular,
+            ..Self::default()
+        }
+    }
+}
+
+impl From<PackedLight> for reference::PackedLight {
+    fn from(l: PackedLight) -> Self {
+        Self {
+            position: to_f64(l.position),
+            range: f64::from(l.range),
+            direction: to_f64(l.direction),
+            cos_inner: f64::from(l.cos_inner),
+            attenuation: to_f64(l.attenuation),
+            cos_outer: f64::from(l.cos_outer),
+            ambient: to_f64(l.ambient),
+            kind: l.kind,
+            diffuse: to_f64(l.diffuse),
+            specular: to_f64(l.specular),
+        }
+    }
+}
+
+impl From<reference::PackedLight> for PackedLight {
+    /// Rounds each member to the nearest f32.
+    fn from(l: reference::PackedLight) -> Self {
+        Self {
+            position: to_f32(l.position),
+            range: l.range as f32,
+            direction: to_f32(l.direction),
+            cos_inner: l.cos_inner as f32,
+            attenuation: to_f32(l.attenuation),
+            cos_outer: l.cos_outer as f32,
+            ambient: to_f32(l.ambient),
+            kind: l.kind,
+            diffuse: to_f32(l.diffuse),
+            specular: to_f32(l.specular),
+            ..Self::default()
+        }
+    }
+}
+
+/// The header of the WGSL `candela::light_list::LightList`: `ambient` at byte 0, `count` at 12;
+/// the lights follow from byte 16.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct LightListHeader {
+    /// The scene's ambient light.
+    pub ambient: [f32; 3],
+    /// How many of the lights are in use.
+    pub count: u32,
+}
+
+/// The dynamic light list, `candela::light_list::LightList`, as buffer bytes: the header, then
+/// the lights, 96 bytes each. Build it from a checked scene with
+/// [`crate::lights::SceneLights::list`].
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LightList {
+    /// The scene's ambient light.
+    pub ambient: [f32; 3],
+    /// The lights, of any kinds.
+    pub lights: Vec<PackedLight>,
+}
+
+/// The uniform form's capacity without `CANDELA_LIGHT_LIST_CAPACITY`: 16 + 512 * 96 = 49168
+/// bytes, inside WebGPU's default 64 KiB of uniform buffer binding.
+pub const DEFAULT_LIGHT_LIST_CAPACITY: u32 = 512;
+
+impl LightList {
+    fn header(&self) -> LightListHeader {
+        LightListHeader {
+            ambient: self.ambient,
+            count: self.lights.len() as u32,
+        }
+    }
+
+    /// The storage buffer's bytes (the default form): the header and every light. An empty list
+    /// still holds one (unused) light, because a runtime-sized array binds with one element at
+    /// least: `16 + 96 max(n, 1)` bytes.
+    pub fn storage_bytes(&self) -> Vec<u8> {
+        let mut bytes = bytemuck::bytes_of(&self.header()).to_vec();
+        bytes.extend_from_slice(bytemuck::cast_slice(&self.lights));
+        if self.lights.is_empty() {
+            bytes.extend_from_slice(bytemuck::bytes_of(&PackedLight::default()));
+        }
+        bytes
+    }
+
+    /// The uniform buffer's bytes (`CANDELA_LIGHT_LIST_UNIFORM` with `capacity`, the value of
+    /// `CANDELA_LIGHT_LIST_CAPACITY` or [`DEFAULT_LIGHT_LIST_CAPACITY`]): `16 + 96 capacity`
+    /// bytes, the unused lights zero. More lights than the capacity is an [`Error::Input`]
+    /// that says how many, not a list cut short.
+    pub fn uniform_bytes(&self, capacity: u32) -> Result<Vec<u8>, Error> {
+        if self.lights.len() > capacity as usize {
+            return Err(Error::Input(format!(
+                "{} lights do not fit a uniform light list of {capacity}: use the storage form or \
+                 compose with CANDELA_LIGHT_LIST_CAPACITY = {} (at 96 bytes a light, within the \
+                 adapter's max_uniform_buffer_binding_size)",
+                self.lights.len(),
+                self.lights.len()
+            )));
+        }
+        let mut bytes = bytemuck::bytes_of(&self.header()).to_vec();
+        bytes.extend_from_slice(bytemuck::cast_slice(&self.lights));
+        bytes.resize(16 + 96 * capacity as usize, 0);
+        Ok(bytes)
+    }
+
+    /// The lights and header from a buffer's bytes: `count` lights after the header (the rest of
+    /// the buffer is ignored, as by the shader). An [`Error::Input`] if the bytes are no list.
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self, Error> {
+        let header: LightListHeader = bytes
+            .get(..16)
+            .map(bytemuck::pod_read_unaligned)
+            .ok_or_else(|| {
+                Error::Input(format!("{} bytes hold no light list header", bytes.len()))
+            })?;
+        let available = (bytes.len() - 16) / 96;
+        let n = (header.count as usize).min(available);
+        Ok(Self {
+            ambient: header.ambient,
+            lights: bytemuck::pod_collect_to_vec(&bytes[16..16 + 96 * n]),
+        })
+    }
+}
+
+impl From<&LightList> for reference::LightList {
+    fn from(l: &LightList) -> Self {
+        Self {
+            ambient: glam::Vec3::from(l.ambient).as_dvec3(),
+            lights: l.lights.iter().map(|&x| x.into()).collect(),
+        }
+    }
+}

@@ -1,0 +1,65 @@
+// A mesh lit by a scene's lights of any kinds: the specialised list (candela::lights, the count
+// of each kind fixed by defs) or, under CANDELA_LIGHT_LIST, the dynamic one (candela::light_list).
+//
+// Defs (candela::variant::Variant::light_pipeline_defs derives them from the scene):
+//   CANDELA_LIGHT_LIST      the dynamic list, in its own bind group (candela::light_list's defs:
+//                           CANDELA_LIGHT_LIST_UNIFORM, CANDELA_LIGHT_LIST_CAPACITY, ...)
+//   CANDELA_DIRECTIONAL_LIGHTS, CANDELA_POINT_LIGHTS, CANDELA_SPOT_LIGHTS and their
+//   CANDELA_NO_*_LIGHTS     the specialised counts (candela::lights)
+//   CANDELA_NORMALS_*       how normals reach world space (candela::normal::world_normal)
+//   CANDELA_NO_AMBIENT, CANDELA_NO_DIFFUSE, CANDELA_NO_SPECULAR, CANDELA_BLINN_PHONG
+//                           the lighting terms (candela::light::shade_from)
+// Lighting is per fragment.
+//
+// Bindings: group 0 is the frame (camera, and the specialised lights at binding 1), group 1 the
+// object (material, model), group 2 the dynamic list (binding 0).
+// Vertex input: position @location(0) and normal @location(1) (vec3<f32> each).
+
+#import candela::material::Material
+#import candela::scene::{Camera, Model}
+#import candela::normal::world_normal
+#ifdef CANDELA_LIGHT_LIST
+#import candela::light_list::shade_light_list
+#else
+#import candela::lights::{Lights, shade_lights}
+#endif // CANDELA_LIGHT_LIST
+
+@group(0) @binding(0) var<uniform> camera: Camera;
+#ifndef CANDELA_LIGHT_LIST
+@group(0) @binding(1) var<uniform> lights: Lights;
+#endif // CANDELA_LIGHT_LIST
+@group(1) @binding(0) var<uniform> material: Material;
+@group(1) @binding(1) var<uniform> model: Model;
+
+struct VertexOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) world_pos: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+}
+
+@vertex
+fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> VertexOut {
+    let world_pos = (model.model * vec4<f32>(position, 1.0)).xyz;
+    let m = mat3x3<f32>(model.model[0].xyz, model.model[1].xyz, model.model[2].xyz);
+#ifdef CANDELA_NORMALS_CPU_MATRIX
+    let cpu_normal = model.normal_matrix;
+#else
+    // Not read by world_normal; left out so the uniform's matrix is not even loaded.
+    let cpu_normal = mat3x3<f32>();
+#endif // CANDELA_NORMALS_CPU_MATRIX
+    var out: VertexOut;
+    out.clip = camera.view_proj * vec4<f32>(world_pos, 1.0);
+    out.world_pos = world_pos;
+    out.normal = world_normal(m, cpu_normal, normal);
+    return out;
+}
+
+@fragment
+fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
+#ifdef CANDELA_LIGHT_LIST
+    let color = shade_light_list(material, in.normal, in.world_pos, camera.position);
+#else
+    let color = shade_lights(material, lights, in.normal, in.world_pos, camera.position);
+#endif // CANDELA_LIGHT_LIST
+    return vec4<f32>(color, 1.0);
+}

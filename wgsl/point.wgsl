@@ -1,0 +1,58 @@
+#define_import_path candela::point
+
+#import candela::material::Material
+#import candela::vector::normalize_or_zero
+// Imported as a module: a struct member named like an imported item would be renamed with it.
+#import candela::attenuation as falloff
+#import candela::light::shade_from
+
+// A point light: a position, light in every direction, fading with distance (LearnOpenGL's
+// light casters). Both attenuation forms of candela::attenuation in one light:
+//   falloff = attenuation((Kc, Kl, Kq), d) * range_window(d, range)
+// the lecture family's with range <= 0 (no window), the physically based inverse square with
+// (Kc, Kl, Kq) = (0, 0, 1) and a range (glTF's KHR_lights_punctual, three.js).
+//   position:    world-space position (light.position)
+//   range:       where the light ends; <= 0 for nowhere
+//   attenuation: (Kc, Kl, Kq), the constant, linear and quadratic terms
+//   ambient, diffuse, specular: its intensities
+// Uniform layout: position @0, range @12, attenuation @16, ambient @32, diffuse @48,
+// specular @64; 80 bytes.
+struct PointLight {
+    position: vec3<f32>,
+    range: f32,
+    attenuation: vec3<f32>,
+    ambient: vec3<f32>,
+    diffuse: vec3<f32>,
+    specular: vec3<f32>,
+}
+
+// Where a point light arrives from, and how much of it:
+//   lightDir  = normalize(light.position - FragPos),   d = |light.position - FragPos|
+//   incidence = (lightDir, attenuation(light.attenuation, d) * range_window(d, light.range))
+//   frag_pos: the fragment's world-space position (FragPos)
+// The positions are halved before they are subtracted (exact), so no difference overflows, and
+// d = 2 dot(h, normalize(h)) for the half difference h: no sqrt (WGSL's is undefined at 0), 0
+// where the light is at the fragment. Past 2^42 any component of h settles d at 2^42 (the
+// clamp attenuation applies anyway), so the dot product cannot overflow either.
+// The light at the fragment: lightDir = (0, 0, 0) (no diffuse or specular light) and the
+// falloff at d = 0, 1 / Kc (at most 2^40): the ambient term remains.
+fn point_incidence(light: PointLight, frag_pos: vec3<f32>) -> vec4<f32> {
+    let half = 0.5 * light.position - 0.5 * frag_pos;
+    let light_dir = normalize_or_zero(half);
+    let bounded = clamp(half, vec3<f32>(-falloff::MAX_DISTANCE), vec3<f32>(falloff::MAX_DISTANCE));
+    let d = 2.0 * dot(bounded, light_dir);
+    let strength = falloff::attenuation(light.attenuation, d) * falloff::range_window(d, light.range);
+    return vec4<f32>(light_dir, strength);
+}
+
+// A point light's contribution at a fragment, each of its terms faded:
+//   result = falloff * shade_from(material, light.ambient, light.diffuse, light.specular, norm, lightDir, viewDir)
+//   normal:   unit surface normal (norm), or zero
+//   frag_pos: the fragment's world-space position (FragPos)
+//   view_dir: unit vector from the fragment towards the viewer (viewDir), or zero
+// normal and view_dir come normalized, as candela::lights and candela::light_list pass them.
+// Degenerate values as for point_incidence and shade_from.
+fn point_light(material: Material, light: PointLight, normal: vec3<f32>, frag_pos: vec3<f32>, view_dir: vec3<f32>) -> vec3<f32> {
+    let incidence = point_incidence(light, frag_pos);
+    return incidence.w * shade_from(material, light.ambient, light.diffuse, light.specular, normal, incidence.xyz, view_dir);
+}
