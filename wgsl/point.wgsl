@@ -31,16 +31,18 @@ struct PointLight {
 //   incidence = (lightDir, attenuation(light.attenuation, d) * range_window(d, light.range))
 //   frag_pos: the fragment's world-space position (FragPos)
 // The positions are halved before they are subtracted (exact), so no difference overflows, and
-// d = 2 dot(h, normalize(h)) for the half difference h: no sqrt (WGSL's is undefined at 0), 0
-// where the light is at the fragment. Past 2^42 any component of h settles d at 2^42 (the
-// clamp attenuation applies anyway), so the dot product cannot overflow either.
+// d = 2 dot(c, normalize(c)) for the half difference clamped to c in [-2^42, 2^42]^3: no sqrt
+// (WGSL's is undefined at 0), 0 where the light is at the fragment. Where no component of h
+// reaches 2^42, c = h and d = 2 |h|; where one does, |c| >= 2^42 and the true distance is
+// beyond 2^42 too, so both count as 2^42 (attenuation's clamp). c is normalized on its own so
+// that d stays right for lights up to the f32 range whatever range normalize covers.
 // The light at the fragment: lightDir = (0, 0, 0) (no diffuse or specular light) and the
 // falloff at d = 0, 1 / Kc (at most 2^40): the ambient term remains.
 fn point_incidence(light: PointLight, frag_pos: vec3<f32>) -> vec4<f32> {
     let half = 0.5 * light.position - 0.5 * frag_pos;
     let light_dir = normalize_or_zero(half);
-    let bounded = clamp(half, vec3<f32>(-falloff::MAX_DISTANCE), vec3<f32>(falloff::MAX_DISTANCE));
-    let d = 2.0 * dot(bounded, light_dir);
+    let c = clamp(half, vec3<f32>(-falloff::MAX_DISTANCE), vec3<f32>(falloff::MAX_DISTANCE));
+    let d = 2.0 * dot(c, normalize_or_zero(c));
     let strength = falloff::attenuation(light.attenuation, d) * falloff::range_window(d, light.range);
     return vec4<f32>(light_dir, strength);
 }

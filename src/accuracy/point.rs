@@ -9,10 +9,11 @@ use crate::layout::PointLight;
 use crate::reference::MAX_DISTANCE;
 
 /// `point_incidence(light, frag)`: the halved difference (exact halving, a rounded
-/// subtraction), normalize's rule, `d = 2 dot(h, l)` (γ(3) and the direction's error), then
-/// [`super::attenuation`] and [`super::range_window`] of that d and their product. Where a
-/// component of h may reach 2^42 the clamp settles d at 2^42 exactly (the true and the
-/// computed distance are both beyond it). As `[x, y, z, w]`.
+/// subtraction), normalize's rule, `d = 2 dot(c, normalize(c))` (normalize's rule, γ(3)), then
+/// [`super::attenuation`] and [`super::range_window`] of that d and their product. Where no
+/// component of h can reach 2^42 the clamp leaves c = h; where one may, the true and the
+/// computed distance are both beyond 2^42, which attenuation's clamp settles d at exactly. As
+/// `[x, y, z, w]`.
 pub fn point_incidence(light: &PointLight, frag_pos: Vec3) -> [Bounded; 4] {
     let (dir, w) = point_incidence_bounded(light, BVec3::input(frag_pos));
     [dir.0[0], dir.0[1], dir.0[2], w]
@@ -27,6 +28,7 @@ pub(crate) fn point_incidence_bounded(light: &PointLight, frag_pos: BVec3) -> (B
     let h = halved(BVec3::input(Vec3::from(light.position))) - halved(frag_pos);
     let dir = normalize_zero_bounded(h);
     let may_clamp = h.0.iter().any(|c| c.value.abs() + c.error >= MAX_DISTANCE);
+    // Unclamped, c is h, and normalize(c) the light's direction itself.
     let distance = if may_clamp {
         Bounded::exact(MAX_DISTANCE)
     } else {

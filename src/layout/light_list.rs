@@ -169,8 +169,16 @@ impl LightList {
     /// The uniform buffer's bytes (`CANDELA_LIGHT_LIST_UNIFORM` with `capacity`, the value of
     /// `CANDELA_LIGHT_LIST_CAPACITY` or [`DEFAULT_LIGHT_LIST_CAPACITY`]): `16 + 96 capacity`
     /// bytes, the unused lights zero. More lights than the capacity is an [`Error::Input`]
-    /// that says how many, not a list cut short.
+    /// that says how many, not a list cut short; so is a capacity of 0 or one whose buffer
+    /// would pass 4 GiB.
     pub fn uniform_bytes(&self, capacity: u32) -> Result<Vec<u8>, Error> {
+        // A WGSL array holds one element at least, and a buffer binding's size is a u32.
+        if capacity == 0 || u64::from(capacity) * 96 + 16 > u64::from(u32::MAX) {
+            return Err(Error::Input(format!(
+                "a uniform light list of {capacity} lights: the capacity must be 1 to {}",
+                (u32::MAX - 16) / 96
+            )));
+        }
         if self.lights.len() > capacity as usize {
             return Err(Error::Input(format!(
                 "{} lights do not fit a uniform light list of {capacity}: use the storage form or \
