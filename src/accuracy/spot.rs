@@ -21,7 +21,12 @@ pub fn spot_cone(cos_theta: f32, cos_inner: f32, cos_outer: f32) -> Bounded {
 pub(crate) fn spot_cone_bounded(cos_theta: Bounded, cos_inner: f32, cos_outer: f32) -> Bounded {
     let (inner, outer) = (Bounded::input(cos_inner), Bounded::input(cos_outer));
     let epsilon = inner - outer;
-    let x = min((cos_theta - outer).max_const(0.0), epsilon.max_const(0.0));
+    // Interval clamps, not max_const: outside the outer cone x is exactly 0 on any conforming
+    // GPU, and the cone then multiplies a falloff of up to 2^40.
+    let x = min(
+        clamp(cos_theta - outer, 0.0, f64::INFINITY),
+        clamp(epsilon, 0.0, f64::INFINITY),
+    );
     let t = x / epsilon.max_const(MIN_NORMAL);
     let smooth = t * t * (Bounded::exact(3.0) - t * 2.0);
     // The result of smoothstep's formula on a t the shader keeps in [0, 1].
