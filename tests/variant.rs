@@ -7,6 +7,7 @@ mod common;
 
 use candela::cost::{self, Cost};
 use candela::gpu::{ArgType, Call};
+use candela::lights::{Falloff, Intensities, LightSource, SceneLights};
 use candela::pipelines::PipelineShaders;
 use candela::render::Renderer;
 use candela::variant::{
@@ -349,6 +350,7 @@ fn the_numeric_path_follows_the_scene() {
         animated: false,
         cameras,
         extent,
+        scene_lights: None,
     };
     let range = |data: &SceneData<'_>| Variant::for_scene(Variant::COMPLETE, data).range;
     let unit: &'static [Mat4] = Box::leak(Box::new([Mat4::IDENTITY]));
@@ -375,6 +377,33 @@ fn the_numeric_path_follows_the_scene() {
             Mat4::from_rotation_z(0.3) * Mat4::from_scale(Vec3::new(1.0, scale, 1.0))
         ]));
         assert_eq!(range(&scene(near, m, camera, 10.0)), expected, "{scale}");
+    }
+    // A point or spot light source of candela::lights counts like a light; a directional one
+    // has no position.
+    let far_source = |position| {
+        let light = LightSource::point(
+            position,
+            Falloff::NONE,
+            Intensities::new(Vec3::ONE, Vec3::ONE, Vec3::ONE),
+        )
+        .unwrap();
+        let sun = LightSource::directional(
+            Vec3::splat(-1e30),
+            Intensities::new(Vec3::ONE, Vec3::ONE, Vec3::ONE),
+        )
+        .unwrap();
+        SceneLights::new(Vec3::ZERO, vec![sun, light]).unwrap()
+    };
+    for (position, expected) in [
+        (Vec3::new(0.0, 3.0, 0.0), NumericRange::Ordinary),
+        (Vec3::new(0.0, 2e18, 0.0), NumericRange::Full),
+    ] {
+        let sources = far_source(position);
+        let data = SceneData {
+            scene_lights: Some(&sources),
+            ..scene(near, unit, camera, 10.0)
+        };
+        assert_eq!(range(&data), expected, "{position}");
     }
     // Asked for, it stays.
     let base = Variant {
