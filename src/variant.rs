@@ -360,10 +360,12 @@ impl Variant {
     /// material and light pair is dropped (the lights being the single lights, the scene's light
     /// sources and, for the ambient term, the scene's ambient light); normals need no transform
     /// under translations, `M n`
-    /// under rotations with uniform scale, and otherwise the in-shader cofactor where `base` asks
-    /// for it (as [`Variant::COMPLETE`] does) or the CPU-computed matrix (any other `base`). The
-    /// CPU matrix is as accurate and cheaper per vertex (`docs/bench/`) where the CPU has each
-    /// object's model matrix; the cofactor needs nothing from the CPU. The surface moves only if
+    /// under rotations with uniform scale, and otherwise the CPU-computed normal matrix: the
+    /// scene's models are on the CPU, and there it is as accurate as the in-shader cofactor at
+    /// less than half its time (the normal-transform group of `docs/bench/`, decided on
+    /// lavapipe). A shader composed without defs keeps the cofactor, which needs nothing from the
+    /// CPU; ask for it with `Variant { normals: NormalTransform::Cofactor, ..derived }`. The
+    /// surface moves only if
     /// the scene says so. The numeric path is the ordinary one unless `base` asks for the full
     /// range or the scene leaves the ordinary domain: a light (or light source), camera or the drawn extent at
     /// [`ORDINARY_COORDINATE`] or beyond, or a model whose scales leave [`ORDINARY_SCALES`].
@@ -398,8 +400,6 @@ impl Variant {
             NormalTransform::None
         } else if data.models.iter().all(is_rigid) {
             NormalTransform::Rigid
-        } else if base.normals == NormalTransform::Cofactor {
-            NormalTransform::Cofactor
         } else {
             NormalTransform::CpuMatrix
         };

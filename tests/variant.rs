@@ -297,21 +297,20 @@ fn the_variant_follows_the_scene_data() {
         (v.specular, v.normals, v.animated),
         (None, NormalTransform::Rigid, true)
     );
-    // A general matrix: the CPU-computed normal matrix, unless the base asks for the cofactor.
-    let base = Variant {
-        normals: NormalTransform::CpuMatrix,
-        ..Variant::COMPLETE
-    };
-    let v = Variant::for_scene(
-        base,
-        &data(shiny, Box::leak(Box::new([rotation, stretch])), false),
-    );
-    assert_eq!(v.normals, NormalTransform::CpuMatrix);
-    let v = Variant::for_scene(
+    // A general matrix: the CPU-computed normal matrix, whatever the base composes without data.
+    for base in [
         Variant::COMPLETE,
-        &data(shiny, Box::leak(Box::new([stretch])), false),
-    );
-    assert_eq!(v.normals, NormalTransform::Cofactor);
+        Variant {
+            normals: NormalTransform::Rigid,
+            ..Variant::COMPLETE
+        },
+    ] {
+        let v = Variant::for_scene(
+            base,
+            &data(shiny, Box::leak(Box::new([rotation, stretch])), false),
+        );
+        assert_eq!(v.normals, NormalTransform::CpuMatrix);
+    }
     // A light without specular also needs none; ambient and diffuse stay.
     let dark = SceneData {
         materials: shiny,

@@ -960,18 +960,20 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
                     ..variant("rigid", "model matrix (M n)", Truth::WorldNormal)
                 },
                 VariantSpec {
-                    defs: &[defs::NORMALS_CPU_MATRIX],
-                    about: "N from the CPU in f64, as a uniform (CANDELA_NORMALS_CPU_MATRIX)",
-                    ..variant("cpu_matrix", "CPU normal matrix", Truth::WorldNormal)
-                },
-                VariantSpec {
                     role: Role::Default,
-                    about: "candela::normal::normal_matrix: scaled, signed cofactor",
+                    defs: &[defs::NORMALS_CPU_MATRIX],
+                    about: "N from the CPU in f64, as a uniform (CANDELA_NORMALS_CPU_MATRIX): \
+                            what Variant::for_scene picks for a general model",
                     ..variant(
-                        "cofactor",
-                        "cofactor in the shader (candela)",
+                        "cpu_matrix",
+                        "CPU normal matrix (candela)",
                         Truth::WorldNormal,
                     )
+                },
+                VariantSpec {
+                    about: "candela::normal::normal_matrix, signed cofactor: composed without \
+                            defs, for shaders that have no matrix from the CPU",
+                    ..variant("cofactor", "cofactor in the shader", Truth::WorldNormal)
                 },
                 VariantSpec {
                     defs: &["BENCH_INVERSE_TRANSPOSE"],

@@ -205,10 +205,14 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
                 } else {
                     "as accurate".to_string()
                 };
-                let remedy = if group.key == "normals" {
-                    "; where the CPU has each object's model matrix (candela's renderer does), \
-                     `NormalTransform::CpuMatrix` is the better choice on this adapter, and the \
-                     cofactor remains for when it has not"
+                let trig = by.contains("accurate sin/cos");
+                let remedy = if trig && report.predicated {
+                    "; this adapter is a CPU, whose sin and cos are software routines longer than \
+                     candela::trig's polynomial, while a GPU has them as hardware instructions: \
+                     the built-ins stay the default, and CANDELA_ACCURATE_TRIG is the choice on \
+                     software adapters"
+                } else if trig {
+                    "; CANDELA_ACCURATE_TRIG is the better choice on this adapter"
                 } else {
                     ""
                 };
