@@ -1,7 +1,7 @@
 #define_import_path candela::light_list
 
 #import candela::material::Material
-#import candela::vector::normalize_or_zero
+#import candela::vector::{direction_to, normalize_or_zero}
 #import candela::directional::{DirectionalLight, directional_incidence}
 #import candela::point::{PointLight, point_incidence}
 #import candela::spot::{SpotLight, spot_incidence}
@@ -128,7 +128,7 @@ fn packed_light(material: Material, light: PackedLight, normal: vec3<f32>, frag_
 // Degenerate values as for candela::lights::shade_lights.
 fn shade_light_range(material: Material, normal: vec3<f32>, frag_pos: vec3<f32>, view_pos: vec3<f32>, first: u32, count: u32) -> vec3<f32> {
     let norm = normalize_or_zero(normal);
-    let view_dir = normalize_or_zero(0.5 * view_pos - 0.5 * frag_pos);
+    let view_dir = direction_to(view_pos, frag_pos);
 #ifdef CANDELA_LIGHT_LIST_UNIFORM
     let len = min(light_list.count, LIGHT_LIST_CAPACITY);
 #else

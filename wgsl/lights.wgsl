@@ -1,7 +1,7 @@
 #define_import_path candela::lights
 
 #import candela::material::Material
-#import candela::vector::normalize_or_zero
+#import candela::vector::{direction_to, normalize_or_zero}
 #import candela::directional::{DirectionalLight, directional_light}
 #import candela::point::{PointLight, point_light}
 #import candela::spot::{SpotLight, spot_light}
@@ -69,7 +69,7 @@ struct Lights {
 // The term defs of candela::phong apply (CANDELA_NO_AMBIENT drops lights.ambient too).
 fn shade_lights(material: Material, lights: Lights, normal: vec3<f32>, frag_pos: vec3<f32>, view_pos: vec3<f32>) -> vec3<f32> {
     let norm = normalize_or_zero(normal);
-    let view_dir = normalize_or_zero(0.5 * view_pos - 0.5 * frag_pos);
+    let view_dir = direction_to(view_pos, frag_pos);
     var color = vec3<f32>(0.0);
 #ifndef CANDELA_NO_AMBIENT
     color += lights.ambient * material.ambient;

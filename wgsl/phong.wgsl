@@ -1,7 +1,7 @@
 #define_import_path candela::phong
 
 #import candela::material::{Material, Light}
-#import candela::vector::normalize_or_zero
+#import candela::vector::{direction_to, normalize_or_zero}
 #import candela::diffuse::lambert
 #import candela::specular::specular
 
@@ -23,11 +23,11 @@
 //   - no specular where diff == 0: a light behind the surface puts no highlight on it;
 //   - a zero normal, or the light or camera exactly at the fragment, gives a zero direction,
 //     so the terms that need it vanish and the ambient term remains (never NaN);
-//   - positions are halved before they are subtracted (exact), so no difference overflows, and
-//     directions are normalized with candela::vector: finite for every finite input. On the
+//   - directions are normalized with candela::vector: finite for every finite input. On the
 //     ordinary path (the default) within its bound for coordinates below 2^62 and points at
 //     least 2^-49 apart (and a normal of length 2^-50 or more); under CANDELA_FULL_RANGE over
-//     the whole f32 range.
+//     the whole f32 range, where positions are halved before they are subtracted (exact), so
+//     that no difference overflows.
 // A scene that does not use a term leaves it out (see candela::variant):
 //   CANDELA_NO_AMBIENT, CANDELA_NO_DIFFUSE, CANDELA_NO_SPECULAR drop a term;
 //   CANDELA_BLINN_PHONG takes Blinn-Phong's specular term instead of Phong's.
@@ -52,14 +52,14 @@ fn shade(material: Material, light: Light, normal: vec3<f32>, frag_pos: vec3<f32
 // with diff, spec and the arguments as for shade (and the same defs).
 fn direct_light(material: Material, light: Light, normal: vec3<f32>, frag_pos: vec3<f32>, view_pos: vec3<f32>) -> vec3<f32> {
     let norm = normalize_or_zero(normal);
-    let light_dir = normalize_or_zero(0.5 * light.position - 0.5 * frag_pos);
+    let light_dir = direction_to(light.position, frag_pos);
     let diff = lambert(norm, light_dir);
     var color = vec3<f32>(0.0);
 #ifndef CANDELA_NO_DIFFUSE
     color += light.diffuse * (diff * material.diffuse);
 #endif // CANDELA_NO_DIFFUSE
 #ifndef CANDELA_NO_SPECULAR
-    let view_dir = normalize_or_zero(0.5 * view_pos - 0.5 * frag_pos);
+    let view_dir = direction_to(view_pos, frag_pos);
     let spec = select(0.0, specular(norm, light_dir, view_dir, material.shininess), diff > 0.0);
     color += light.specular * (spec * material.specular);
 #endif // CANDELA_NO_SPECULAR

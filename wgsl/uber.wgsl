@@ -1,7 +1,7 @@
 #define_import_path candela::uber
 
 #import candela::material::{Material, Light}
-#import candela::vector::normalize_or_zero
+#import candela::vector::{direction_to, normalize_or_zero}
 #import candela::diffuse::lambert
 #import candela::specular::{phong, blinn_phong}
 
@@ -19,8 +19,8 @@ const UBER_BLINN_PHONG: u32 = 8u;
 // Other arguments and results as for candela::phong::shade.
 fn shade_uber(material: Material, light: Light, normal: vec3<f32>, frag_pos: vec3<f32>, view_pos: vec3<f32>, flags: u32) -> vec3<f32> {
     let norm = normalize_or_zero(normal);
-    let light_dir = normalize_or_zero(0.5 * light.position - 0.5 * frag_pos);
-    let view_dir = normalize_or_zero(0.5 * view_pos - 0.5 * frag_pos);
+    let light_dir = direction_to(light.position, frag_pos);
+    let view_dir = direction_to(view_pos, frag_pos);
     let diff = lambert(norm, light_dir);
     // Summed in shade's order: ambient + (diffuse + specular).
     var direct = vec3<f32>(0.0);

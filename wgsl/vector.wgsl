@@ -73,3 +73,18 @@ fn normalize_or_zero(v: vec3<f32>) -> vec3<f32> {
     return w * inverseSqrt(max(dot(w, w), MIN_NORMAL));
 #endif // CANDELA_FULL_RANGE
 }
+
+// direction_to(to_pos, from_pos) = normalize_or_zero(s (to_pos - from_pos)): the unit vector from
+// from_pos towards to_pos (the lecture's normalize(lightPos - FragPos)), (0, 0, 0) where the
+// points coincide:
+//   ordinary path: s = 1, the difference itself (one rounding); beyond the path's domain it may
+//     overflow, and normalize_or_zero's clamp keeps the direction finite;
+//   CANDELA_FULL_RANGE: s = 1/2, (to_pos / 2) - (from_pos / 2): the halving is exact (but below
+//     2^-125, where it may be flushed) and the difference never overflows.
+fn direction_to(to_pos: vec3<f32>, from_pos: vec3<f32>) -> vec3<f32> {
+#ifdef CANDELA_FULL_RANGE
+    return normalize_or_zero(0.5 * to_pos - 0.5 * from_pos);
+#else
+    return normalize_or_zero(to_pos - from_pos);
+#endif // CANDELA_FULL_RANGE
+}

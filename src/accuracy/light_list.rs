@@ -2,10 +2,9 @@ use glam::Vec3;
 
 use super::directional::{directional_incidence_bounded, directional_light_bounded};
 use super::lights::{for_variant, sum_terms};
-use super::point::halved;
 use super::point::{point_incidence_bounded, point_light_bounded};
 use super::spot::{spot_incidence_bounded, spot_light_bounded};
-use super::vector::normalize_zero_bounded;
+use super::vector::{direction_to_bounded, normalize_zero_bounded};
 use super::{BVec3, Bounded};
 use crate::Material;
 use crate::layout::{DirectionalLight, LightList, PackedLight, PointLight, SpotLight};
@@ -90,7 +89,7 @@ pub(crate) fn packed_light_bounded(
 }
 
 /// `shade_light_range(material, n, frag, view, first, count)` over `list` (the module's buffer):
-/// the normal and the halved view difference by normalize's rule, once; each light's
+/// the normal and the view direction by candela::vector::direction's rule, once; each light's
 /// [`packed_light`] bound; per channel the sum of the ambient term and the run's, in any order.
 // The WGSL function's arguments in its order, then the numeric path.
 #[allow(clippy::too_many_arguments)]
@@ -141,9 +140,8 @@ pub(crate) fn shade_light_range_with(
     list: &LightList,
     range: NumericRange,
 ) -> BVec3 {
-    let half = |v: Vec3| halved(BVec3::input(v));
     let norm = normalize_zero_bounded(BVec3::input(normal), range);
-    let view_dir = normalize_zero_bounded(half(view_pos) - half(frag_pos), range);
+    let view_dir = direction_to_bounded(BVec3::input(view_pos), BVec3::input(frag_pos), range);
     let frag = BVec3::input(frag_pos);
     let colour = |v: [f32; 3]| BVec3::input(Vec3::from(v));
     let len = list.lights.len();

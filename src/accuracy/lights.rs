@@ -1,10 +1,9 @@
 use glam::Vec3;
 
 use super::directional::directional_light_bounded;
-use super::point::halved;
 use super::point::point_light_bounded;
 use super::spot::spot_light_bounded;
-use super::vector::normalize_zero_bounded;
+use super::vector::{direction_to_bounded, normalize_zero_bounded};
 use super::{BVec3, sum};
 use crate::Material;
 use crate::layout::Lights;
@@ -12,7 +11,7 @@ use crate::variant::NumericRange;
 use crate::variant::{SpecularModel, Variant};
 
 /// `shade_lights(material, lights, n, frag, view)` composed for `lights`' counts: the normal and
-/// the halved view difference by normalize's rule, once; each light's bound
+/// the view direction by candela::vector::direction's rule, once; each light's bound
 /// ([`super::directional_light`], [`super::point_light`], [`super::spot_light`]); and per channel
 /// the sum of the ambient term and every light's, `1 + n` terms in any order (γ(n)).
 pub fn shade_lights(
@@ -37,9 +36,8 @@ pub(crate) fn shade_lights_with(
     view_pos: Vec3,
     range: NumericRange,
 ) -> BVec3 {
-    let half = |v: Vec3| halved(BVec3::input(v));
     let norm = normalize_zero_bounded(BVec3::input(normal), range);
-    let view_dir = normalize_zero_bounded(half(view_pos) - half(frag_pos), range);
+    let view_dir = direction_to_bounded(BVec3::input(view_pos), BVec3::input(frag_pos), range);
     let frag = BVec3::input(frag_pos);
     let colour = |v: [f32; 3]| BVec3::input(Vec3::from(v));
     let mut terms = vec![colour(lights.ambient).zip(colour(material.ambient), |a, b| a * b)];

@@ -67,4 +67,4 @@ pub use surface::{
 };
 pub use trig::{SIN_COS_ERROR, Trig, cosine, sine};
 pub use uber::shade_uber;
-pub use vector::{frexp_scale, normalize_or, normalize_or_zero};
+pub use vector::{direction_to, frexp_scale, normalize_or, normalize_or_zero};

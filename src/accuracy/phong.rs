@@ -2,7 +2,7 @@ use glam::Vec3;
 
 use super::diffuse::lambert_bounded;
 use super::specular::{blinn_phong_bounded, phong_bounded};
-use super::vector::normalize_zero_bounded;
+use super::vector::{direction_to_bounded, normalize_zero_bounded};
 use super::{BVec3, Bounded, sum};
 use crate::variant::NumericRange;
 use crate::{Light, Material};
@@ -102,10 +102,8 @@ pub(crate) fn terms_bounded(
 ) -> [BVec3; 3] {
     let input = |v: [f32; 3]| BVec3::input(Vec3::from(v));
     let norm = normalize_zero_bounded(g.normal, range);
-    // Halved before the difference, as the shader does.
-    let half = |v: BVec3| v.map(|x| x * 0.5);
-    let light_dir = normalize_zero_bounded(half(g.light_pos) - half(g.frag_pos), range);
-    let view_dir = normalize_zero_bounded(half(g.view_pos) - half(g.frag_pos), range);
+    let light_dir = direction_to_bounded(g.light_pos, g.frag_pos, range);
+    let view_dir = direction_to_bounded(g.view_pos, g.frag_pos, range);
     let cosine = norm.dot(light_dir);
     let diff = lambert_bounded(norm, light_dir);
     let lobe = || {

@@ -3,7 +3,7 @@ use glam::Vec3;
 use super::attenuation::{attenuation_bounded, range_window_bounded};
 use super::light::shade_from_bounded;
 use super::vector::normalize_zero_bounded;
-use super::{BVec3, Bounded, FLUSH};
+use super::{BVec3, Bounded};
 use crate::Material;
 use crate::layout::PointLight;
 use crate::reference::MAX_DISTANCE;
@@ -20,17 +20,13 @@ pub fn point_incidence(light: &PointLight, frag_pos: Vec3, range: NumericRange) 
     [dir.0[0], dir.0[1], dir.0[2], w]
 }
 
-/// `0.5 * v`: exact, but for a product that falls below 2^-126 and may be flushed.
-pub(crate) fn halved(v: BVec3) -> BVec3 {
-    v.map(|x| Bounded::exact(0.5 * x.value).with_error(0.5 * x.error + FLUSH))
-}
-
 pub(crate) fn point_incidence_bounded(
     light: &PointLight,
     frag_pos: BVec3,
     range: NumericRange,
 ) -> (BVec3, Bounded) {
-    let h = halved(BVec3::input(Vec3::from(light.position))) - halved(frag_pos);
+    let h = super::vector::halved(BVec3::input(Vec3::from(light.position)))
+        - super::vector::halved(frag_pos);
     let dir = normalize_zero_bounded(h, range);
     let may_clamp = h.0.iter().any(|c| c.value.abs() + c.error >= MAX_DISTANCE);
     // Unclamped, c is h, and normalize(c) the light's direction itself.

@@ -34,6 +34,27 @@ pub fn normalize_or_zero(v: Vec3, range: NumericRange) -> BVec3 {
     normalize_zero_bounded(BVec3::input(v), range)
 }
 
+/// `direction_to(to_pos, from_pos)` on the numeric path `range`: the difference rounded once (`u`
+/// relative; under `CANDELA_FULL_RANGE` of the halved points, each halving exact but for a flush
+/// below 2^-125), then normalize's rule.
+pub fn direction_to(to_pos: Vec3, from_pos: Vec3, range: NumericRange) -> BVec3 {
+    direction_to_bounded(BVec3::input(to_pos), BVec3::input(from_pos), range)
+}
+
+/// `direction_to(to_pos, from_pos)` of computed points.
+pub(crate) fn direction_to_bounded(to: BVec3, from: BVec3, range: NumericRange) -> BVec3 {
+    let separation = match range {
+        NumericRange::Ordinary => to - from,
+        NumericRange::Full => halved(to) - halved(from),
+    };
+    normalize_zero_bounded(separation, range)
+}
+
+/// `0.5 * v`: exact, but for a product that falls below 2^-126 and may be flushed.
+pub(crate) fn halved(v: BVec3) -> BVec3 {
+    v.map(|x| Bounded::exact(0.5 * x.value).with_error(0.5 * x.error + FLUSH))
+}
+
 /// `normalize_or(v, fallback)` of a computed vector.
 pub(crate) fn normalize_bounded(v: BVec3, fallback: DVec3, range: NumericRange) -> BVec3 {
     match range {

@@ -55,4 +55,4 @@ pub use uber::{
     UBER_AMBIENT, UBER_BLINN_PHONG, UBER_DIFFUSE, UBER_SPECULAR, shade_uber, uber_material,
 };
 pub(crate) use vector::power_of_two_scale;
-pub use vector::{MIN_NORMAL, frexp_scale, normalize_or, normalize_or_zero};
+pub use vector::{MIN_NORMAL, direction_to, frexp_scale, normalize_or, normalize_or_zero};

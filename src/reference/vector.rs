@@ -39,3 +39,9 @@ pub fn normalize_or(v: DVec3, fallback: DVec3) -> DVec3 {
 pub fn normalize_or_zero(v: DVec3) -> DVec3 {
     normalize_or(v, DVec3::ZERO)
 }
+
+/// `(to_pos - from_pos) / |to_pos - from_pos|`, or zero where the points coincide. Twin of
+/// `candela::vector::direction_to`.
+pub fn direction_to(to_pos: DVec3, from_pos: DVec3) -> DVec3 {
+    normalize_or_zero(to_pos - from_pos)
+}

@@ -11,7 +11,7 @@
 // Otherwise every term (candela::phong::shade without defs) on the ripple at the element.
 //
 // The lighting is candela's ordinary-range path: components clamped to +-2^63, then
-// v * inverseSqrt(max(dot(v, v), 2^-126)); positions halved before they are subtracted; pow
+// v * inverseSqrt(max(dot(v, v), 2^-126)) of the plain differences of positions; pow
 // guarded as candela::specular::specular_power; no specular where diff == 0.
 // The ripple and its normal are candela::surface's on the ordinary path: radius and direction
 // from one inverseSqrt, the phase as one angle, the normal left for shade to normalize.
@@ -93,11 +93,11 @@ fn lit(normal: vec3<f32>, frag_pos: vec3<f32>) -> vec3<f32> {
     let material = params.material;
     let light = params.light;
     let norm = unit(normal);
-    let light_dir = unit(0.5 * light.position - 0.5 * frag_pos);
+    let light_dir = unit(light.position - frag_pos);
     let diff = max(dot(norm, light_dir), 0.0);
     var direct = light.diffuse * (diff * material.diffuse);
 #ifndef BENCH_NO_SPECULAR
-    let view_dir = unit(0.5 * params.view_pos - 0.5 * frag_pos);
+    let view_dir = unit(params.view_pos - frag_pos);
 #ifdef BENCH_BLINN_PHONG
     let cos_angle = dot(norm, unit(light_dir + view_dir));
 #else

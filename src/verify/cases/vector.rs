@@ -1,9 +1,10 @@
-//! `candela::vector`: frexp_scale, normalize_or, normalize_or_zero.
+//! `candela::vector`: frexp_scale, normalize_or, normalize_or_zero, direction_to.
 
 use super::{NORMALIZE, call, flat, three, vector_in, wide_vector};
 use crate::gpu::ArgType;
+use crate::variant::NumericRange;
 use crate::verify::Case;
-use crate::verify::sample::{stress_vectors, unit};
+use crate::verify::sample::{ORDINARY_EDGES, point, stress_vectors, unit};
 use crate::{accuracy, reference};
 
 const COINCIDENT: &str = "exact (power-of-two scaling), flush 2^-126";
@@ -84,7 +85,58 @@ pub(super) fn cases() -> Vec<Case> {
                 )
             },
         },
+        Case {
+            call: call("candela::vector::direction_to", &[Vec3, Vec3], Vec3),
+            domain: "points with coordinates below 1e4 (ordinary), 1e20 (full range)",
+            rule: "one rounding (u relative; the full range's halving exact, flush 2^-126), then \
+                   normalize's",
+            sample: |rng, range| {
+                let half = match range {
+                    NumericRange::Ordinary => 1e4,
+                    NumericRange::Full => 1e20,
+                };
+                flat(&[&point(rng, half).to_array(), &point(rng, half).to_array()])
+            },
+            edges: || {
+                vec![
+                    vec![0.0; 6],
+                    vec![1.0, 2.0, 3.0, 1.0, 2.0, 3.0],
+                    vec![3e38, -3e38, 1.0, -3e38, 3e38, 1.0],
+                    vec![1e-45, -1e-45, 0.0, -1e-45, 1e-45, 0.0],
+                    vec![1e-38, 0.0, 0.0, -1e-38, 0.0, 0.0],
+                ]
+            },
+            stress: stress_direction_to,
+            check: |a, g, range| {
+                let (to, from) = (a.vec3(), a.vec3());
+                three(
+                    g,
+                    reference::direction_to(to.as_dvec3(), from.as_dvec3()),
+                    accuracy::direction_to(to, from, range),
+                )
+            },
+        },
     ]
+}
+
+/// Pairs of points at the ordinary domain's edges, on both sides, and the stress vectors
+/// against their negations.
+fn stress_direction_to() -> Vec<Vec<f32>> {
+    let mut out: Vec<Vec<f32>> = ORDINARY_EDGES
+        .iter()
+        .flat_map(|&e| {
+            [
+                vec![e, 0.0, -e, -e, 0.0, e],
+                vec![e, 1.0, 0.0, 0.0, 1.0, 0.0],
+            ]
+        })
+        .collect();
+    out.extend(
+        stress_vectors()
+            .iter()
+            .map(|v| flat(&[&v.to_array(), &(-*v).to_array()])),
+    );
+    out
 }
 
 fn stress_one_vector() -> Vec<Vec<f32>> {
