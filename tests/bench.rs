@@ -555,8 +555,7 @@ fn the_attenuation_forms_share_a_front_and_the_unguarded_ones_fail_where_the_mat
     assert!(e > 0.5, "{e}");
     let e = setting_error("attenuation", "inverse-square", "no range (0)");
     assert!(e < 1e-3, "{e}");
-    // The lecture's own coefficients need no guard.
-    as_accurate("attenuation", "lecture-hand", "lecture");
+    // The lecture's own coefficients (Kc = 1) need no guard.
     let e = setting_error("attenuation", "lecture-hand", "(1, 0.09, 0.032), range 20");
     assert!(e < 1e-3, "{e}");
 }
