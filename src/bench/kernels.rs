@@ -189,54 +189,35 @@ impl<'g> Harness<'g> {
             count: None,
         };
         use wgpu::BufferBindingType as T;
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("candela bench"),
-            entries: &[
-                entry(0, T::Storage { read_only: true }),
-                entry(1, T::Storage { read_only: false }),
-                entry(2, T::Uniform),
-            ],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("candela bench"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let class_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("candela bench classes"),
-            entries: &[
-                entry(0, T::Storage { read_only: true }),
-                entry(1, T::Storage { read_only: false }),
-                entry(2, T::Uniform),
-                entry(3, T::Storage { read_only: true }),
-                entry(4, T::Storage { read_only: false }),
-                entry(5, T::Storage { read_only: false }),
-                entry(6, T::Storage { read_only: false }),
-            ],
-        });
-        let class_pipeline_layout =
-            device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some("candela bench classes"),
-                bind_group_layouts: &[Some(&class_layout)],
-                immediate_size: 0,
-            });
-        let light_layouts = [T::Uniform, T::Storage { read_only: true }].map(|lights| {
+        let layouts = |label, entries: &[wgpu::BindGroupLayoutEntry]| {
             let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some("candela bench lights"),
-                entries: &[
-                    entry(0, T::Storage { read_only: true }),
-                    entry(1, T::Storage { read_only: false }),
-                    entry(2, T::Uniform),
-                    entry(3, lights),
-                    entry(4, T::Storage { read_only: false }),
-                ],
+                label: Some(label),
+                entries,
             });
             let pipeline = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some("candela bench lights"),
+                label: Some(label),
                 bind_group_layouts: &[Some(&layout)],
                 immediate_size: 0,
             });
             (layout, pipeline)
+        };
+        let plain = [
+            entry(0, T::Storage { read_only: true }),
+            entry(1, T::Storage { read_only: false }),
+            entry(2, T::Uniform),
+        ];
+        let (layout, pipeline_layout) = layouts("candela bench", &plain);
+        let classes = [
+            entry(3, T::Storage { read_only: true }),
+            entry(4, T::Storage { read_only: false }),
+            entry(5, T::Storage { read_only: false }),
+            entry(6, T::Storage { read_only: false }),
+        ];
+        let (class_layout, class_pipeline_layout) =
+            layouts("candela bench classes", &[&plain[..], &classes].concat());
+        let light_layouts = [T::Uniform, T::Storage { read_only: true }].map(|lights| {
+            let extra = [entry(3, lights), entry(4, T::Storage { read_only: false })];
+            layouts("candela bench lights", &[&plain[..], &extra].concat())
         });
         let (clock, timestamps) = if gpu.has_timestamps() {
             let buffer = |label, usage| {

@@ -215,6 +215,18 @@ const LIGHT_RATIOS: [(&str, &str); 5] = [
     ("mix-dynamic", "mix-specialised"),
 ];
 
+/// The head of a table with a row per light count and these columns.
+fn count_header(columns: &[&str]) -> String {
+    let mut s = String::from("| lights |");
+    for name in columns {
+        let _ = write!(s, " {} |", cell(name));
+    }
+    s.push_str("\n|---|");
+    s.push_str(&"---|".repeat(columns.len()));
+    s.push('\n');
+    s
+}
+
 /// A group that varies the number of lights, compactly: one row per count, ns per element and
 /// per light for each series, then the ratios between series at each count.
 pub(crate) fn light_tables(group: &Group) -> String {
@@ -236,15 +248,9 @@ pub(crate) fn light_tables(group: &Group) -> String {
                 .is_some_and(|l| l.series == series && l.lights == n)
         })
     };
-    let mut s = String::from(
-        "ns per element (ns per light: over the count), medians over rounds:\n\n| lights |",
-    );
-    for name in &series {
-        let _ = write!(s, " {} |", cell(name));
-    }
-    s.push_str("\n|---|");
-    s.push_str(&"---|".repeat(series.len()));
-    s.push('\n');
+    let mut s =
+        String::from("ns per element (ns per light: over the count), medians over rounds:\n\n");
+    s.push_str(&count_header(&series));
     for &n in &counts {
         let _ = write!(s, "| {n} |");
         for name in &series {
@@ -274,13 +280,9 @@ pub(crate) fn light_tables(group: &Group) -> String {
         s.push('\n');
         return s;
     }
-    s.push_str("\nRatios at each count, medians of per-round ratios:\n\n| lights |");
-    for (_, _, name) in &pairs {
-        let _ = write!(s, " {} |", cell(name));
-    }
-    s.push_str("\n|---|");
-    s.push_str(&"---|".repeat(pairs.len()));
-    s.push('\n');
+    s.push_str("\nRatios at each count, medians of per-round ratios:\n\n");
+    let names: Vec<&str> = pairs.iter().map(|(_, _, name)| name.as_str()).collect();
+    s.push_str(&count_header(&names));
     for &n in &counts {
         let _ = write!(s, "| {n} |");
         for (a, b, _) in &pairs {

@@ -1,9 +1,10 @@
 //! Run time against error, on the current adapter, for every choice candela makes: the specular
 //! power, the ripple's normal, how time enters, the normal transform, specialised pipelines
 //! against the uber-shader and against kernels written by hand for their scene, the lighting
-//! alone, the vertex stage, a material pass with the materials mixed per pixel, and candela's
-//! composed shader against a tutorial's hand-written one. `cargo bench` and `candela bench` both
-//! run [`run`].
+//! alone, the vertex stage, a material pass with the materials mixed per pixel, candela's
+//! composed shader against a tutorial's hand-written one, how a fragment's cost grows with the
+//! number of lights (specialised, dynamic, per vertex) and the attenuation forms. `cargo bench`
+//! and `candela bench` both run [`run`].
 //!
 //! Two limits beside every group: the bandwidth floor (a kernel that moves the same bytes in
 //! 16-byte accesses and computes nothing) and the arithmetic floor (the group's result by the

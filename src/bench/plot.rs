@@ -93,6 +93,13 @@ fn draw<DB: DrawingBackend>(report: &Report, root: &DrawingArea<DB, Shift>) -> R
     Ok(())
 }
 
+/// The smallest and largest of `values` (infinity and 0 for none).
+fn extent(values: &[f64]) -> (f64, f64) {
+    values
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(l, h), &v| (l.min(v), h.max(v)))
+}
+
 /// Where a non-finite error is drawn: past the largest finite one.
 fn shown_error(error: f64, right: f64) -> f64 {
     if error.is_finite() { error } else { right }
@@ -117,9 +124,7 @@ fn panel<DB: DrawingBackend>(
         .map(|(_, e)| *e)
         .filter(|e| e.is_finite() && *e > 0.0)
         .collect();
-    let (mut lo, mut hi) = finite
-        .iter()
-        .fold((f64::INFINITY, 0.0f64), |(l, h), &e| (l.min(e), h.max(e)));
+    let (mut lo, mut hi) = extent(&finite);
     if finite.is_empty() {
         (lo, hi) = (1e-8, 1.0);
     }
@@ -132,9 +137,7 @@ fn panel<DB: DrawingBackend>(
         .chain(floor)
         .chain(arithmetic)
         .collect();
-    let (t0, t1) = times
-        .iter()
-        .fold((f64::INFINITY, 0.0f64), |(l, h), &t| (l.min(t), h.max(t)));
+    let (t0, t1) = extent(&times);
     // At least a factor of 10, so a log axis has labelled ticks.
     let (y0, y1) = if times.is_empty() {
         (0.1, 10.0)
@@ -289,9 +292,7 @@ fn count_panel<DB: DrawingBackend>(
         .flat_map(|(_, p)| p.iter().map(|&(_, t)| t))
         .filter(|t| *t > 0.0 && t.is_finite())
         .collect();
-    let (t0, t1) = times
-        .iter()
-        .fold((f64::INFINITY, 0.0f64), |(l, h), &t| (l.min(t), h.max(t)));
+    let (t0, t1) = extent(&times);
     let (y0, y1) = if times.is_empty() {
         (0.1, 10.0)
     } else {
