@@ -1,7 +1,7 @@
 #define_import_path candela::point
 
 #import candela::material::Material
-#import candela::vector::normalize_or_zero
+#import candela::vector::{MIN_NORMAL, ORDINARY_CLAMP, normalize_or_zero}
 // Imported as a module: a struct member named like an imported item would be renamed with it.
 #import candela::attenuation as falloff
 #import candela::light::shade_from
@@ -30,19 +30,32 @@ struct PointLight {
 //   lightDir  = normalize(light.position - FragPos),   d = |light.position - FragPos|
 //   incidence = (lightDir, attenuation(light.attenuation, d) * range_window(d, light.range))
 //   frag_pos: the fragment's world-space position (FragPos)
-// The positions are halved before they are subtracted (exact), so no difference overflows, and
-// d = 2 dot(c, normalize(c)) for the half difference clamped to c in [-2^42, 2^42]^3: no sqrt
-// (WGSL's is undefined at 0), 0 where the light is at the fragment. Where no component of h
-// reaches 2^42, c = h and d = 2 |h|; where one does, |c| >= 2^42 and the true distance is
-// beyond 2^42 too, so both count as 2^42 (attenuation's clamp). c is normalized on its own so
-// that d stays right for lights up to the f32 range whatever range normalize covers.
+// No sqrt (WGSL's is undefined at 0), and d = 0 where the light is at the fragment:
+//   ordinary path: w = clamp(light.position - FragPos, -2^63, 2^63), q = dot(w, w),
+//     s = inverseSqrt(max(q, 2^-126)): lightDir = w s and d = q s, one inverseSqrt for both (as
+//     candela::vector::normalize_or_zero computes lightDir). Within its bound on the path's
+//     domain; beyond it (a difference of 2^63 or more) finite, and d past 2^42, which
+//     attenuation's clamp settles;
+//   CANDELA_FULL_RANGE: the positions are halved before they are subtracted (exact), so no
+//     difference overflows, and d = 2 dot(c, normalize(c)) for the half difference clamped to c
+//     in [-2^42, 2^42]^3. Where no component of h reaches 2^42, c = h and d = 2 |h|; where one
+//     does, |c| >= 2^42 and the true distance is beyond 2^42 too, so both count as 2^42. c is
+//     normalized on its own so that d stays right for lights up to the f32 range.
 // The light at the fragment: lightDir = (0, 0, 0) (no diffuse or specular light) and the
 // falloff at d = 0, 1 / Kc (at most 2^40): the ambient term remains.
 fn point_incidence(light: PointLight, frag_pos: vec3<f32>) -> vec4<f32> {
+#ifdef CANDELA_FULL_RANGE
     let half = 0.5 * light.position - 0.5 * frag_pos;
     let light_dir = normalize_or_zero(half);
     let c = clamp(half, vec3<f32>(-falloff::MAX_DISTANCE), vec3<f32>(falloff::MAX_DISTANCE));
     let d = 2.0 * dot(c, normalize_or_zero(c));
+#else
+    let w = clamp(light.position - frag_pos, vec3<f32>(-ORDINARY_CLAMP), vec3<f32>(ORDINARY_CLAMP));
+    let q = dot(w, w);
+    let s = inverseSqrt(max(q, MIN_NORMAL));
+    let light_dir = w * s;
+    let d = q * s;
+#endif // CANDELA_FULL_RANGE
     let strength = falloff::attenuation(light.attenuation, d) * falloff::range_window(d, light.range);
     return vec4<f32>(light_dir, strength);
 }

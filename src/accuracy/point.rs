@@ -2,8 +2,8 @@ use glam::Vec3;
 
 use super::attenuation::{attenuation_bounded, range_window_bounded};
 use super::light::shade_from_bounded;
-use super::vector::normalize_zero_bounded;
-use super::{BVec3, Bounded};
+use super::vector::{ORDINARY_CLAMP, halved, normalize_zero_bounded};
+use super::{BVec3, Bounded, U, ULP, gamma};
 use crate::Material;
 use crate::layout::PointLight;
 use crate::reference::MAX_DISTANCE;
@@ -25,19 +25,45 @@ pub(crate) fn point_incidence_bounded(
     frag_pos: BVec3,
     range: NumericRange,
 ) -> (BVec3, Bounded) {
-    let h = super::vector::halved(BVec3::input(Vec3::from(light.position)))
-        - super::vector::halved(frag_pos);
-    let dir = normalize_zero_bounded(h, range);
-    let may_clamp = h.0.iter().any(|c| c.value.abs() + c.error >= MAX_DISTANCE);
-    // Unclamped, c is h, and normalize(c) the light's direction itself.
-    let distance = if may_clamp {
-        Bounded::exact(MAX_DISTANCE)
-    } else {
-        h.dot(dir) * 2.0
+    let position = BVec3::input(Vec3::from(light.position));
+    let (dir, distance) = match range {
+        NumericRange::Ordinary => ordinary_incidence(position - frag_pos),
+        NumericRange::Full => {
+            let h = halved(position) - halved(frag_pos);
+            let dir = normalize_zero_bounded(h, range);
+            let may_clamp = h.0.iter().any(|c| c.value.abs() + c.error >= MAX_DISTANCE);
+            // Unclamped, c is h, and normalize(c) the light's direction itself.
+            let distance = if may_clamp {
+                Bounded::exact(MAX_DISTANCE)
+            } else {
+                h.dot(dir) * 2.0
+            };
+            (dir, distance)
+        }
     };
     let k = BVec3::input(Vec3::from(light.attenuation));
     let falloff = attenuation_bounded(k, distance) * range_window_bounded(distance, light.range);
     (dir, falloff)
+}
+
+/// The ordinary path's direction and distance from the difference `c` (with its error):
+/// `w s` by normalize's rule, and `d = q s` with `q = dot(w, w)` and `s = inverseSqrt(max(q,
+/// 2^-126))`: `|c| (1 + γ(3))^(1/2) (1 + 2 ULP)(1 + u)`, and where q may fall below 2^-126 or its
+/// squares be flushed, within 2^-61 of it. Where a component may reach the clamp, both the true
+/// and the computed distance are past 2^42, where attenuation's clamp makes them equal.
+fn ordinary_incidence(c: BVec3) -> (BVec3, Bounded) {
+    let dir = normalize_zero_bounded(c, NumericRange::Ordinary);
+    if (c.value().abs() + c.error()).max_element() >= ORDINARY_CLAMP {
+        return (dir, Bounded::exact(MAX_DISTANCE));
+    }
+    let length = c.value().length();
+    let own = length * (gamma(3) / 2.0 + 2.0 * ULP + U);
+    // sqrt(3 2^-126) from flushed squares, and 2^-63 from the max: below 2^-61 together.
+    let tiny = 2.0f64.powi(-61);
+    (
+        dir,
+        Bounded::exact(length).with_error(c.error_norm() + own + tiny),
+    )
 }
 
 /// `point_light(material, light, n, frag, v)`: the incidence, [`super::shade_from`] and its

@@ -5,7 +5,7 @@ use crate::reference::{self, MIN_NORMAL};
 use crate::variant::NumericRange;
 
 /// The ordinary path's clamp of `candela::vector`, 2^63.
-const ORDINARY_CLAMP: f64 = 9_223_372_036_854_775_808.0;
+pub(crate) const ORDINARY_CLAMP: f64 = 9_223_372_036_854_775_808.0;
 
 /// `frexp_scale(v)`: exact, but components that end up below 2^-126 may be flushed.
 pub fn frexp_scale(v: Vec3) -> BVec3 {
