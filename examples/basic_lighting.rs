@@ -15,8 +15,8 @@ impl common::Example for Basic {
         "basic_lighting: ambient + diffuse + specular"
     }
 
-    fn scene(&self, _time: f64) -> Scene {
-        lecture::basic_lighting(&self.0)
+    fn scene(&self, _time: f64) -> Result<Scene, String> {
+        Ok(lecture::basic_lighting(&self.0))
     }
 
     fn ui(&mut self, ui: &mut egui::Ui) {

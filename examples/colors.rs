@@ -13,8 +13,8 @@ impl common::Example for Colors {
         "colors: the coral cube and the lamp"
     }
 
-    fn scene(&self, _time: f64) -> Scene {
-        lecture::colors()
+    fn scene(&self, _time: f64) -> Result<Scene, String> {
+        Ok(lecture::colors())
     }
 
     fn ui(&mut self, ui: &mut egui::Ui) {

@@ -14,8 +14,8 @@ impl common::Example for GouraudVsPhong {
         "gouraud_vs_phong: per vertex (left), per fragment (right)"
     }
 
-    fn scene(&self, _time: f64) -> Scene {
-        lecture::gouraud_vs_phong()
+    fn scene(&self, _time: f64) -> Result<Scene, String> {
+        Ok(lecture::gouraud_vs_phong())
     }
 
     fn ui(&mut self, ui: &mut egui::Ui) {

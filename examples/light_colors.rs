@@ -14,8 +14,8 @@ impl common::Example for LightColors {
         "light_colors: a light that changes colour"
     }
 
-    fn scene(&self, time: f64) -> Scene {
-        lecture::light_colors(time)
+    fn scene(&self, time: f64) -> Result<Scene, String> {
+        Ok(lecture::light_colors(time))
     }
 
     fn ui(&mut self, ui: &mut egui::Ui) {

@@ -16,8 +16,8 @@ impl common::Example for Materials {
         "materials: the 24 of the table"
     }
 
-    fn scene(&self, _time: f64) -> Scene {
-        lecture::materials(self.blinn)
+    fn scene(&self, _time: f64) -> Result<Scene, String> {
+        Ok(lecture::materials(self.blinn))
     }
 
     fn ui(&mut self, ui: &mut egui::Ui) {

@@ -14,8 +14,8 @@ impl common::Example for NormalMatrix {
         "normal_matrix: without (left) and with (right)"
     }
 
-    fn scene(&self, _time: f64) -> Scene {
-        lecture::normal_matrix()
+    fn scene(&self, _time: f64) -> Result<Scene, String> {
+        Ok(lecture::normal_matrix())
     }
 
     fn ui(&mut self, ui: &mut egui::Ui) {

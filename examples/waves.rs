@@ -19,13 +19,13 @@ impl common::Example for Waves {
         "waves: the animated ripple"
     }
 
-    fn scene(&self, time: f64) -> Scene {
+    fn scene(&self, time: f64) -> Result<Scene, String> {
         let shading = if self.gouraud {
             Shading::PerVertex
         } else {
             Shading::PerFragment
         };
-        lecture::waves(time, self.grid, shading)
+        Ok(lecture::waves(time, self.grid, shading))
     }
 
     fn ui(&mut self, ui: &mut egui::Ui) {

@@ -27,7 +27,7 @@ pub fn source(pipeline: Pipeline) -> (&'static str, &'static str) {
 pub struct PipelineShaders {
     shaders: Shaders,
     cache: HashMap<(Pipeline, Variant), Arc<Composed>>,
-    lights: HashMap<Variant, Arc<Composed>>,
+    lights: HashMap<(Pipeline, Variant), Arc<Composed>>,
 }
 
 impl PipelineShaders {
@@ -58,14 +58,33 @@ impl PipelineShaders {
     /// form, [`Variant::canonical_lights`]) with [`Variant::light_pipeline_defs`], composed on
     /// first use and compacted.
     pub fn lights(&mut self, variant: Variant) -> Result<Arc<Composed>, Error> {
-        let key = variant.canonical_lights();
+        self.lights_on(Pipeline::Lit, variant)
+    }
+
+    /// The light pipeline drawing `pipeline`'s geometry: a mesh with normals ([`Pipeline::Lit`],
+    /// as [`PipelineShaders::lights`]) or the lecture's ripple on a grid ([`Pipeline::Surface`],
+    /// with [`Variant::light_pipeline_defs_on`]), `variant` taken in its canonical form
+    /// ([`Variant::canonical_lights_on`]). The light pipeline lights in world space and is not
+    /// the lamp: other pipelines are an [`Error::Input`].
+    pub fn lights_on(
+        &mut self,
+        pipeline: Pipeline,
+        variant: Variant,
+    ) -> Result<Arc<Composed>, Error> {
+        if !matches!(pipeline, Pipeline::Lit | Pipeline::Surface) {
+            return Err(Error::Input(format!(
+                "the light pipeline draws meshes (lit) or the surface (surface), not {}",
+                pipeline.name()
+            )));
+        }
+        let key = (pipeline, variant.canonical_lights_on(pipeline));
         if let Some(composed) = self.lights.get(&key) {
             return Ok(composed.clone());
         }
         let file = "lights.wgsl";
-        let composed = self
-            .shaders
-            .compose(file, LIGHTS, &key.light_pipeline_defs())?;
+        let composed =
+            self.shaders
+                .compose(file, LIGHTS, &key.1.light_pipeline_defs_on(pipeline))?;
         let composed = Arc::new(crate::compact(file, composed)?);
         self.lights.insert(key, composed.clone());
         Ok(composed)

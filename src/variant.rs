@@ -262,6 +262,16 @@ impl Variant {
         self
     }
 
+    /// [`Variant::canonical_lights`] for the light pipeline drawing `pipeline`'s geometry: the
+    /// surface ([`Pipeline::Surface`]) keeps whether it moves.
+    pub fn canonical_lights_on(self, pipeline: Pipeline) -> Variant {
+        let mut v = self.canonical_lights();
+        if pipeline == Pipeline::Surface {
+            v.animated = self.animated;
+        }
+        v
+    }
+
     /// The shader defs of this variant for `pipeline`.
     pub fn defs(&self, pipeline: Pipeline) -> Vec<(String, ShaderDefValue)> {
         let v = self.canonical(pipeline);
@@ -489,6 +499,20 @@ impl Variant {
             NormalTransform::Cofactor => None,
         };
         out.extend(normals.map(|d| (d.to_string(), ShaderDefValue::Bool(true))));
+        out
+    }
+
+    /// The defs of the light pipeline drawing `pipeline`'s geometry: [`Variant::light_pipeline_defs`],
+    /// and for the surface `CANDELA_SURFACE` (with `CANDELA_STATIC_SURFACE` where it does not
+    /// move). Take the variant in its canonical form ([`Variant::canonical_lights_on`]).
+    pub fn light_pipeline_defs_on(&self, pipeline: Pipeline) -> Vec<(String, ShaderDefValue)> {
+        let mut out = self.light_pipeline_defs();
+        if pipeline == Pipeline::Surface {
+            out.push((defs::SURFACE.to_string(), ShaderDefValue::Bool(true)));
+            if !self.animated {
+                out.push((defs::STATIC_SURFACE.to_string(), ShaderDefValue::Bool(true)));
+            }
+        }
         out
     }
 

@@ -8,10 +8,11 @@ mod common;
 use std::process::Command;
 
 use candela::render::lecture::{self, Scene};
+use candela::render::light_scenes::{self, LightCasters};
 use candela::render::probe::Probe;
 use candela::variant::{Pipeline, Shading};
 
-const EXAMPLES: [&str; 7] = [
+const EXAMPLES: [&str; 9] = [
     "colors",
     "basic_lighting",
     "normal_matrix",
@@ -19,6 +20,8 @@ const EXAMPLES: [&str; 7] = [
     "materials",
     "light_colors",
     "waves",
+    "light_casters",
+    "many_lights",
 ];
 
 #[test]
@@ -138,6 +141,8 @@ fn scene_of(name: &str, time: f64) -> Scene {
         "materials" => lecture::materials(true),
         "light_colors" => lecture::light_colors(time),
         "waves" => lecture::waves(time, 100, Shading::PerFragment),
+        "light_casters" => light_scenes::light_casters(&LightCasters::default()).unwrap(),
+        "many_lights" => light_scenes::many_lights(time, 32, true).unwrap(),
         other => panic!("no scene for {other}"),
     }
 }

@@ -2,13 +2,17 @@
 //! twin: the CPU probe (`candela::render::probe`) rasterises the same geometry, interpolates as
 //! the GPU does and shades with `candela::reference`; after the sRGB encode each probed pixel is
 //! within 2/255 per channel. The lamp is exactly white and the background exactly the clear colour.
+//! The scenes lit by light sources (`candela::render::light_scenes`) go through the light
+//! pipeline and are probed against the twins of `candela::lights` and `candela::light_list`.
 
 mod common;
 
+use candela::lights::{Falloff, LightCounts};
 use candela::render::lecture::{self, Scene};
+use candela::render::light_scenes::{self, LightCasters};
 use candela::render::probe::{Expected, Probe};
 use candela::render::{self, Image, Renderer};
-use candela::variant::{Pipeline, Shading};
+use candela::variant::{LightLayout, ListBuffer, Pipeline, Shading};
 
 const W: u32 = 320;
 const H: u32 = 240;
@@ -345,4 +349,159 @@ fn an_impossible_size_is_an_error() {
     let mut renderer = Renderer::new(gpu.device(), render::OFFSCREEN_FORMAT).unwrap();
     let e = render::render(gpu, &mut renderer, &lecture::colors(), 0, 10).unwrap_err();
     assert!(e.to_string().contains("cannot render 0 x 10"), "{e}");
+}
+
+#[test]
+fn light_casters_each_light_alone_together_and_through_the_list() {
+    let all = LightCasters::default();
+    let none = LightCasters {
+        directional: false,
+        point: false,
+        spot: false,
+        ..all
+    };
+    let inverse_square = Falloff::inverse_square(Some(12.0)).unwrap();
+    for (name, p, counts) in [
+        ("all three", all, (1, 1, 1)),
+        (
+            "directional",
+            LightCasters {
+                directional: true,
+                ..none
+            },
+            (1, 0, 0),
+        ),
+        (
+            "point",
+            LightCasters {
+                point: true,
+                ..none
+            },
+            (0, 1, 0),
+        ),
+        ("spot", LightCasters { spot: true, ..none }, (0, 0, 1)),
+        ("none", none, (0, 0, 0)),
+        (
+            "inverse square with a range",
+            LightCasters {
+                point_falloff: inverse_square,
+                point_power: 6.0,
+                spot_falloff: inverse_square,
+                spot_power: 6.0,
+                ..all
+            },
+            (1, 1, 1),
+        ),
+        (
+            "hard-edged cone",
+            LightCasters {
+                inner: all.outer,
+                ..all
+            },
+            (1, 1, 1),
+        ),
+    ] {
+        let scene = light_scenes::light_casters(&p).unwrap();
+        // Each light switched off leaves its kind out of the specialised shader.
+        let (directional, point, spot) = counts;
+        let counts = LightCounts {
+            directional,
+            point,
+            spot,
+        };
+        assert_eq!(
+            scene.objects[0].drawn_variant().lights,
+            LightLayout::Specialised(counts),
+            "{name}"
+        );
+        // The far cubes are small: a larger image gives each enough steady pixels.
+        check_sized(&format!("light_casters, {name}"), &scene, 640, 480);
+        let dynamic = light_scenes::light_casters(&LightCasters { dynamic: true, ..p }).unwrap();
+        assert_eq!(
+            dynamic.objects[0].drawn_variant().lights,
+            LightLayout::Dynamic(ListBuffer::Storage)
+        );
+        check_sized(
+            &format!("light_casters, {name}, dynamic list"),
+            &dynamic,
+            640,
+            480,
+        );
+    }
+}
+
+#[test]
+fn the_spotlight_lights_inside_its_cone_only() {
+    let p = LightCasters {
+        directional: false,
+        point: false,
+        ..LightCasters::default()
+    };
+    let scene = light_scenes::light_casters(&p).unwrap();
+    let image = draw(&scene);
+    let probe = Probe::new(&scene, W, H);
+    // On the cubes, the spot's pixels are bright and the rest black (no ambient anywhere).
+    let (mut lit, mut dark) = (0, 0);
+    for y in 0..H {
+        for x in 0..W {
+            let e = probe.expected(x, y);
+            if e.object
+                .is_none_or(|i| scene.objects[i].pipeline == Pipeline::Lamp)
+            {
+                continue;
+            }
+            let red = image.pixel(x, y)[0];
+            lit += usize::from(e.linear.x > 0.5 && red > 180);
+            dark += usize::from(e.linear.x == 0.0 && red == 0);
+        }
+    }
+    eprintln!("spotlight: {lit} lit pixels, {dark} dark ones");
+    assert!(lit > 500 && dark > 5000, "{lit} lit, {dark} dark");
+}
+
+#[test]
+fn many_lights_dynamic_and_specialised() {
+    for (count, dynamic) in [
+        (32, true),
+        (32, false),
+        (1, true),
+        (256, true),
+        (256, false),
+    ] {
+        let scene = light_scenes::many_lights(1.0, count, dynamic).unwrap();
+        assert_eq!(scene.objects.len(), 1 + count as usize);
+        check(
+            &format!(
+                "many_lights, {count} lights, {}",
+                if dynamic { "dynamic" } else { "specialised" }
+            ),
+            &scene,
+        );
+    }
+    let e = light_scenes::many_lights(0.0, light_scenes::MAX_MANY_LIGHTS + 1, true).unwrap_err();
+    assert!(e.to_string().contains("at most 512"), "{e}");
+}
+
+#[test]
+fn an_object_lit_by_sources_in_a_scene_without_them_is_an_error() {
+    let mut scene = light_scenes::light_casters(&LightCasters::default()).unwrap();
+    scene.sources = None;
+    let gpu = common::gpu();
+    let mut renderer = Renderer::new(gpu.device(), render::OFFSCREEN_FORMAT).unwrap();
+    let e = render::render(gpu, &mut renderer, &scene, W, H).unwrap_err();
+    assert!(e.to_string().contains("the scene has none"), "{e}");
+    // A specialised shader composed for other counts than the scene's is refused too.
+    let mut scene = light_scenes::light_casters(&LightCasters::default()).unwrap();
+    let fewer = light_scenes::light_casters(&LightCasters {
+        spot: false,
+        ..LightCasters::default()
+    })
+    .unwrap();
+    scene.sources = fewer.sources;
+    let e = render::render(gpu, &mut renderer, &scene, W, H).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("composed for 1 directional, 1 point, 1 spot"),
+        "{e}"
+    );
 }

@@ -14,8 +14,8 @@ use candela::render::{self, Renderer};
 pub trait Example {
     /// The window's title.
     fn title(&self) -> &'static str;
-    /// The scene at `time` seconds.
-    fn scene(&self, time: f64) -> Scene;
+    /// The scene at `time` seconds, or why it cannot be built.
+    fn scene(&self, time: f64) -> Result<Scene, String>;
     /// The example's own controls in the side panel.
     fn ui(&mut self, ui: &mut egui::Ui);
     /// A key press: the main toggles. Returns whether it did something.
@@ -138,11 +138,8 @@ impl Args {
 
 /// The names of the shader variants `scene` draws with, each once, in order.
 pub fn variant_names(scene: &Scene) -> Vec<String> {
-    let names: std::collections::BTreeSet<String> = scene
-        .objects
-        .iter()
-        .map(|o| o.variant.name(o.pipeline))
-        .collect();
+    let names: std::collections::BTreeSet<String> =
+        scene.objects.iter().map(|o| o.shader_name()).collect();
     names.into_iter().collect()
 }
 
@@ -189,7 +186,7 @@ pub fn screenshot(
     args: &Args,
     path: &std::path::Path,
 ) -> Result<(), String> {
-    let rgba = Headless::new()?.frame(&example.scene(args.time), args.size)?;
+    let rgba = Headless::new()?.frame(&example.scene(args.time)?, args.size)?;
     let (width, height) = args.size;
     image::save_buffer(path, &rgba, width, height, image::ExtendedColorType::Rgba8)
         .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
@@ -221,7 +218,7 @@ pub fn animation(
         .set_repeat(image::codecs::gif::Repeat::Infinite)
         .map_err(cannot)?;
     for i in 0..count {
-        let scene = example.scene(args.time + f64::from(i) / f64::from(GIF_FPS));
+        let scene = example.scene(args.time + f64::from(i) / f64::from(GIF_FPS))?;
         let frame = image::RgbaImage::from_raw(width, height, headless.frame(&scene, args.size)?)
             .ok_or("the rendered frame has the wrong size")?;
         let delay = image::Delay::from_numer_denom_ms(1000, GIF_FPS);

@@ -175,7 +175,7 @@ impl<E: Example> App<E> {
         let Some(gfx) = self.gfx.as_mut() else {
             return Ok(());
         };
-        let mut scene = self.example.scene(self.time);
+        let mut scene = self.example.scene(self.time)?;
         let camera = *self.camera.get_or_insert(scene.camera);
         scene.camera = camera;
         let frame = match gfx.surface.get_current_texture() {

@@ -1,8 +1,10 @@
-//! The lecture's scenes, as data a [`super::Renderer`] draws and the tests probe.
+//! The lecture's scenes, as data a [`super::Renderer`] draws and the tests probe (the scenes lit
+//! by light sources are in [`super::light_scenes`]).
 
 use glam::{DVec3, Mat4, Vec3};
 
 use super::camera::OrbitCamera;
+use crate::lights::SceneLights;
 use crate::variant::{NormalTransform, Pipeline, SceneData, Shading, SpecularModel, Variant};
 use crate::{Light, Material, material_table, stages};
 
@@ -28,13 +30,27 @@ impl MeshKind {
     }
 }
 
+/// What lights an object.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Lighting {
+    /// The scene's one light ([`Scene::light`]), by the object's pipeline shader.
+    Lecture,
+    /// The scene's light sources ([`Scene::sources`]), by the light pipeline
+    /// (`wgsl/pipelines/lights.wgsl`) on the object's geometry (a mesh for [`Pipeline::Lit`],
+    /// the ripple for [`Pipeline::Surface`]), read as the variant's [`Variant::lights`] says.
+    /// A lamp is never lit.
+    Sources,
+}
+
 /// One drawn object.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Object {
     /// Its mesh.
     pub mesh: MeshKind,
-    /// Its pipeline shader.
+    /// Its pipeline shader, or with [`Lighting::Sources`] the geometry the light pipeline draws.
     pub pipeline: Pipeline,
+    /// What lights it.
+    pub lighting: Lighting,
     /// What its shader computes.
     pub variant: Variant,
     /// Its material.
@@ -45,13 +61,48 @@ pub struct Object {
     pub label: Option<String>,
 }
 
-/// A frame's worth of scene: camera, light, objects, background, and the wave's phase.
+impl Object {
+    /// Whether the light pipeline draws it: lit by the scene's sources, and not a lamp.
+    pub fn lit_by_sources(&self) -> bool {
+        self.lighting == Lighting::Sources && self.pipeline != Pipeline::Lamp
+    }
+
+    /// The variant its shader is composed for: [`Variant::canonical`] for its pipeline, or for
+    /// the light pipeline [`Variant::canonical_lights_on`] its geometry.
+    pub fn drawn_variant(&self) -> Variant {
+        if self.lit_by_sources() {
+            self.variant.canonical_lights_on(self.pipeline)
+        } else {
+            self.variant.canonical(self.pipeline)
+        }
+    }
+
+    /// The name of the shader variant it is drawn with, such as
+    /// `lit.ambient+diffuse+phong.per_fragment.cofactor` or
+    /// `lights.1_directional+1_point.ambient+diffuse+phong.rigid`; the light pipeline on the
+    /// surface adds `.surface.animated` (or `.surface.static`).
+    pub fn shader_name(&self) -> String {
+        if !self.lit_by_sources() {
+            return self.variant.name(self.pipeline);
+        }
+        let v = self.drawn_variant();
+        match self.pipeline {
+            Pipeline::Surface if v.animated => format!("{}.surface.animated", v.light_name()),
+            Pipeline::Surface => format!("{}.surface.static", v.light_name()),
+            _ => v.light_name(),
+        }
+    }
+}
+
+/// A frame's worth of scene: camera, lights, objects, background, and the wave's phase.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
     /// The camera.
     pub camera: OrbitCamera,
-    /// The one light.
+    /// The one light of the lecture's pipelines ([`Lighting::Lecture`]).
     pub light: Light,
+    /// The light sources of objects lit by [`Lighting::Sources`], if the scene has any.
+    pub sources: Option<SceneLights>,
     /// What is drawn.
     pub objects: Vec<Object>,
     /// The clear colour, linear RGBA.
@@ -63,10 +114,11 @@ pub struct Scene {
 /// The lecture's background, `glClearColor(0.1, 0.1, 0.1, 1.0)`.
 pub const CLEAR: [f64; 4] = [0.1, 0.1, 0.1, 1.0];
 
-fn lamp(position: Vec3) -> Object {
+pub(super) fn lamp(position: Vec3) -> Object {
     Object {
         mesh: MeshKind::Cube,
         pipeline: Pipeline::Lamp,
+        lighting: Lighting::Lecture,
         variant: Variant::COMPLETE,
         material: Material::default(),
         model: Mat4::from_translation(position) * Mat4::from_scale(Vec3::splat(0.2)),
@@ -78,6 +130,7 @@ fn lit(mesh: MeshKind, variant: Variant, material: Material, model: Mat4, label:
     Object {
         mesh,
         pipeline: Pipeline::Lit,
+        lighting: Lighting::Lecture,
         variant,
         material,
         model,
@@ -120,6 +173,7 @@ fn scene(light: Light, objects: Vec<Object>, camera: OrbitCamera) -> Scene {
     Scene {
         camera,
         light,
+        sources: None,
         objects,
         clear: CLEAR,
         phase: crate::phase(0.0),
@@ -329,7 +383,7 @@ pub fn materials(blinn: bool) -> Scene {
 }
 
 /// The lecture's material of Setting Materials: coral, a grey highlight, shininess 32.
-fn coral_material() -> Material {
+pub(super) fn coral_material() -> Material {
     Material::new(
         Vec3::new(1.0, 0.5, 0.31),
         Vec3::new(1.0, 0.5, 0.31),
@@ -384,6 +438,7 @@ pub fn waves(t: f64, n: u32, shading: Shading) -> Scene {
     let surface = Object {
         mesh: MeshKind::Grid(n),
         pipeline: Pipeline::Surface,
+        lighting: Lighting::Lecture,
         variant,
         material,
         model,

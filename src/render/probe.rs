@@ -1,14 +1,15 @@
 //! What colour a pixel must have: a CPU rasterisation of the scene in f64 that finds the
 //! triangle covering a pixel centre, interpolates its attributes perspective-correctly as the GPU
-//! does, and shades the fragment with the f64 twin, then encodes it as sRGB.
+//! does, and shades the fragment with the f64 twin (of the lecture's light, or of the scene's
+//! light sources in the form the object's shader reads them), then encodes it as sRGB.
 
 use glam::{DMat3, DVec2, DVec3, DVec4, Mat4, Vec3};
 
-use super::lecture::Scene;
+use super::lecture::{Lighting, Object, Scene};
 use super::mesh;
 use crate::layout::Model;
 use crate::reference;
-use crate::variant::{NormalTransform, Pipeline, Shading};
+use crate::variant::{LightLayout, NormalTransform, Pipeline, Shading, Variant};
 
 /// How far from every triangle a background pixel's distance is measured, in pixels.
 const NEAR: f64 = 4.0;
@@ -22,9 +23,10 @@ pub struct Expected {
     pub linear: DVec3,
     /// The colour as the sRGB target stores it.
     pub srgb: [u8; 3],
-    /// Distance in pixels from the pixel centre to the nearest edge of the covering triangle,
-    /// or for the background to the nearest triangle (infinite beyond a few pixels): probes away
-    /// from edges are not at the mercy of the rasteriser's tie rules.
+    /// Distance in pixels from the pixel centre to the nearest edge of the covering triangle or
+    /// of another object's triangle (an occluder's silhouette), or for the background to the
+    /// nearest triangle (infinite beyond a few pixels): probes away from edges are not at the
+    /// mercy of the rasteriser's tie rules.
     pub edge_distance: f64,
     /// The world-space position of the fragment.
     pub position: DVec3,
@@ -68,6 +70,8 @@ pub struct Probe<'a> {
     width: u32,
     height: u32,
     eye: DVec3,
+    /// The scene's light sources as the twin takes them, specialised and as a list.
+    sources: Option<(reference::Lights, reference::LightList)>,
     triangles: Vec<Triangle>,
     /// For each [`TILE`]-pixel square, row by row, the triangles within [`NEAR`] of it.
     tiles: Vec<Vec<usize>>,
@@ -94,7 +98,7 @@ impl<'a> Probe<'a> {
         for (index, object) in scene.objects.iter().enumerate() {
             let built = object.mesh.build();
             let model = object.model.as_dmat4();
-            let normals = object.variant.canonical(object.pipeline).normals;
+            let normals = object.drawn_variant().normals;
             let vertex = |i: u32| {
                 let (p, n) = mesh::vertex(&built, i, |g| {
                     let g = g.as_dvec2();
@@ -145,11 +149,16 @@ impl<'a> Probe<'a> {
                 }
             }
         }
+        let sources = scene
+            .sources
+            .as_ref()
+            .map(|s| ((&s.specialised()).into(), (&s.list()).into()));
         Self {
             scene,
             width,
             height,
             eye,
+            sources,
             triangles,
             tiles,
             columns,
@@ -191,7 +200,7 @@ impl<'a> Probe<'a> {
                 object: None,
                 linear,
                 srgb: to_bytes(linear),
-                edge_distance: self.nearest_triangle(pixel),
+                edge_distance: self.nearest_triangle(pixel, None),
                 position: DVec3::ZERO,
             };
         };
@@ -199,7 +208,8 @@ impl<'a> Probe<'a> {
         let edge_distance = [(s[1], s[2]), (s[2], s[0]), (s[0], s[1])]
             .map(|(a, b)| edge(a, b, pixel).abs() / (b - a).length())
             .into_iter()
-            .fold(f64::INFINITY, f64::min);
+            .fold(f64::INFINITY, f64::min)
+            .min(self.nearest_triangle(pixel, Some(t.object)));
         // Perspective-correct weights, as the GPU interpolates vertex outputs.
         let weights = [0, 1, 2].map(|i| lambda[i] / t.w[i]);
         let total: f64 = weights.iter().sum();
@@ -210,17 +220,8 @@ impl<'a> Probe<'a> {
         let linear = if object.pipeline == Pipeline::Lamp {
             DVec3::ONE
         } else {
-            let variant = object.variant.canonical(object.pipeline);
-            let shade = |p: DVec3, n: DVec3| {
-                reference::shade_for(
-                    &variant,
-                    object.material.into(),
-                    self.scene.light.into(),
-                    n,
-                    p,
-                    self.eye,
-                )
-            };
+            let variant = object.drawn_variant();
+            let shade = |p: DVec3, n: DVec3| self.shade(object, &variant, p, n);
             match variant.shading {
                 Shading::PerFragment => shade(position, interpolate(&|i| t.normal[i])),
                 Shading::PerVertex => interpolate(&|i| shade(t.world[i], t.normal[i])),
@@ -235,6 +236,38 @@ impl<'a> Probe<'a> {
         }
     }
 
+    /// The twin's colour of `object` at `position` with `normal`, lit as its shader lights it.
+    fn shade(&self, object: &Object, variant: &Variant, position: DVec3, normal: DVec3) -> DVec3 {
+        let material = object.material.into();
+        match (object.lighting, &self.sources) {
+            (Lighting::Lecture, _) => reference::shade_for(
+                variant,
+                material,
+                self.scene.light.into(),
+                normal,
+                position,
+                self.eye,
+            ),
+            (Lighting::Sources, Some((lights, list))) => match variant.lights {
+                LightLayout::Specialised(_) => reference::shade_lights_for(
+                    variant, material, lights, normal, position, self.eye,
+                ),
+                LightLayout::Dynamic(_) => reference::shade_light_range_for(
+                    variant,
+                    material,
+                    normal,
+                    position,
+                    self.eye,
+                    0,
+                    u32::MAX,
+                    list,
+                ),
+            },
+            // The renderer refuses to draw such an object: nothing lights it.
+            (Lighting::Sources, None) => DVec3::ZERO,
+        }
+    }
+
     /// The triangles within [`NEAR`] pixels of `pixel`'s tile.
     fn near(&self, pixel: DVec2) -> impl Iterator<Item = &Triangle> {
         let column = ((pixel.x / TILE) as usize).min(self.columns - 1);
@@ -244,10 +277,11 @@ impl<'a> Probe<'a> {
             .map(|&i| &self.triangles[i])
     }
 
-    /// Distance from `pixel` (a centre no triangle covers) to the nearest triangle, up to
-    /// [`NEAR`] pixels (infinite beyond): a background pixel beside a silhouette is as much at
-    /// the rasteriser's mercy as one beside an edge inside.
-    fn nearest_triangle(&self, pixel: DVec2) -> f64 {
+    /// Distance from `pixel` to the nearest triangle, up to [`NEAR`] pixels (infinite beyond),
+    /// leaving out those of object `except`: a background pixel beside a silhouette, or an
+    /// object's pixel beside another object's, is as much at the rasteriser's mercy as one
+    /// beside an edge inside.
+    fn nearest_triangle(&self, pixel: DVec2, except: Option<usize>) -> f64 {
         let segment = |a: DVec2, b: DVec2| {
             let ab = b - a;
             let t = ((pixel - a).dot(ab) / ab.length_squared().max(1e-300)).clamp(0.0, 1.0);
@@ -255,6 +289,7 @@ impl<'a> Probe<'a> {
         };
         let near = DVec2::splat(NEAR);
         self.near(pixel)
+            .filter(|t| Some(t.object) != except)
             .filter(|t| !(pixel.cmplt(t.min - near).any() || pixel.cmpgt(t.max + near).any()))
             .flat_map(|t| {
                 let s = t.screen;

@@ -1,5 +1,6 @@
 //! Draws [`Scene`]s with the pipeline shaders: one render pipeline per (pipeline, variant), one
-//! GPU copy per mesh, into a window's surface or an offscreen texture read back as RGBA8.
+//! GPU copy per mesh, into a window's surface or an offscreen texture read back as RGBA8. Objects
+//! lit by the scene's light sources go through the light pipeline ([`super::sources`]).
 //!
 //! The uniform buffers and their bind groups live as long as the renderer: the frame's (camera,
 //! light, wave) from the start, one slot per object drawn at once, added when a scene has more
@@ -11,10 +12,11 @@ use wgpu::util::DeviceExt;
 
 use super::lecture::{MeshKind, Object, Scene};
 use super::mesh::Mesh;
+use super::sources::Sources;
 use crate::layout::{Camera, Model, Wave};
 use crate::pipelines::PipelineShaders;
 use crate::variant::{Pipeline, Variant};
-use crate::{Error, gpu::Gpu};
+use crate::{Composed, Error, gpu::Gpu};
 
 /// The depth buffer's format.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
@@ -78,6 +80,7 @@ pub struct Renderer {
     depth: Option<((u32, u32), wgpu::TextureView)>,
     frame: FrameUniforms,
     objects: Vec<ObjectUniforms>,
+    sources: Sources,
 }
 
 /// A rectangle of a render target in pixels, where a scene is drawn.
@@ -162,6 +165,7 @@ impl Renderer {
         let wave = uniform_buffer::<Wave>(device, "candela wave");
         let group =
             crate::gpu::bind_buffers(device, &frame_layout, "candela frame", &[&camera, &light]);
+        let sources = Sources::new(device, &camera);
         Ok(Self {
             shaders: PipelineShaders::new()?,
             format,
@@ -177,15 +181,23 @@ impl Renderer {
                 group,
             },
             objects: Vec::new(),
+            sources,
         })
     }
 
-    /// How many render pipelines have been built (one per distinct variant drawn).
+    /// How many render pipelines have been built (one per distinct variant drawn, light
+    /// pipelines included).
     pub fn pipelines_built(&self) -> usize {
-        self.pipelines.len()
+        self.pipelines.len() + self.sources.pipelines_built()
     }
 
     fn pipeline(&mut self, device: &wgpu::Device, object: &Object) -> Result<(), Error> {
+        if object.lit_by_sources() {
+            let (shaders, layout) = (&mut self.shaders, &self.object_layout);
+            return self
+                .sources
+                .prepare(device, shaders, layout, self.format, object);
+        }
         self.prepare(device, object.pipeline, object.variant)
     }
 
@@ -202,68 +214,15 @@ impl Renderer {
             return Ok(());
         }
         let composed = self.shaders.get(key.0, key.1)?;
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some(&key.1.name(key.0)),
-            source: wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(composed.module.clone())),
-        });
-        let lit = [
-            wgpu::VertexAttribute {
-                format: wgpu::VertexFormat::Float32x3,
-                offset: 0,
-                shader_location: 0,
-            },
-            wgpu::VertexAttribute {
-                format: wgpu::VertexFormat::Float32x3,
-                offset: 12,
-                shader_location: 1,
-            },
-        ];
-        let grid = [wgpu::VertexAttribute {
-            format: wgpu::VertexFormat::Float32x2,
-            offset: 0,
-            shader_location: 0,
-        }];
-        let (stride, attributes): (u64, &[wgpu::VertexAttribute]) = match key.0 {
-            Pipeline::Surface => (8, &grid),
-            // The lamp reads the lit object's buffer and ignores the normals.
-            Pipeline::Lamp => (24, &lit[..1]),
-            _ => (24, &lit),
-        };
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some(&key.1.name(key.0)),
-            layout: Some(&self.pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: stride,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes,
-                })],
-            },
-            primitive: wgpu::PrimitiveState::default(),
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: Default::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(self.format.into())],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(Error::Gpu(format!("pipeline {}: {e}", key.1.name(key.0))));
-        }
+        let name = key.1.name(key.0);
+        let pipeline = render_pipeline(
+            device,
+            &name,
+            &self.pipeline_layout,
+            &composed,
+            key.0,
+            self.format,
+        )?;
         self.pipelines.insert(key, pipeline);
         Ok(())
     }
@@ -385,6 +344,7 @@ impl Renderer {
         queue.write_buffer(&frame.light, 0, bytemuck::bytes_of(&scene.light));
         let wave = Wave { phase: scene.phase };
         queue.write_buffer(&frame.wave, 0, bytemuck::bytes_of(&wave));
+        self.sources.write(device, queue, scene)?;
         for (object, slot) in scene.objects.iter().zip(&self.objects) {
             queue.write_buffer(&slot.material, 0, bytemuck::bytes_of(&object.material));
             let model = Model::new(object.model);
@@ -418,11 +378,15 @@ impl Renderer {
         let (x, y, w, h) = (viewport.x, viewport.y, viewport.width, viewport.height);
         pass.set_viewport(x as f32, y as f32, w as f32, h as f32, 0.0, 1.0);
         pass.set_scissor_rect(x, y, w, h);
-        pass.set_bind_group(0, &self.frame.group, &[]);
         for (object, slot) in scene.objects.iter().zip(&self.objects) {
-            let key = (object.pipeline, object.variant.canonical(object.pipeline));
             let mesh = &self.meshes[&object.mesh];
-            pass.set_pipeline(&self.pipelines[&key]);
+            if object.lit_by_sources() {
+                self.sources.set(&mut pass, object);
+            } else {
+                let key = (object.pipeline, object.variant.canonical(object.pipeline));
+                pass.set_pipeline(&self.pipelines[&key]);
+                pass.set_bind_group(0, &self.frame.group, &[]);
+            }
             pass.set_bind_group(1, &slot.group, &[]);
             pass.set_vertex_buffer(0, mesh.vertices.slice(..));
             match &mesh.indices {
@@ -435,6 +399,82 @@ impl Renderer {
         }
         Ok(())
     }
+}
+
+/// A render pipeline of `composed` for `geometry`'s vertex buffer (the surface's grid points,
+/// or positions and normals, of which the lamp reads only the positions), drawing into `format`
+/// with depth; a shader or pipeline the device refuses comes back as `Err` naming `label`.
+pub(super) fn render_pipeline(
+    device: &wgpu::Device,
+    label: &str,
+    layout: &wgpu::PipelineLayout,
+    composed: &Composed,
+    geometry: Pipeline,
+    format: wgpu::TextureFormat,
+) -> Result<wgpu::RenderPipeline, Error> {
+    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(label),
+        source: wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(composed.module.clone())),
+    });
+    let lit = [
+        wgpu::VertexAttribute {
+            format: wgpu::VertexFormat::Float32x3,
+            offset: 0,
+            shader_location: 0,
+        },
+        wgpu::VertexAttribute {
+            format: wgpu::VertexFormat::Float32x3,
+            offset: 12,
+            shader_location: 1,
+        },
+    ];
+    let grid = [wgpu::VertexAttribute {
+        format: wgpu::VertexFormat::Float32x2,
+        offset: 0,
+        shader_location: 0,
+    }];
+    let (stride, attributes): (u64, &[wgpu::VertexAttribute]) = match geometry {
+        Pipeline::Surface => (8, &grid),
+        // The lamp reads the lit object's buffer and ignores the normals.
+        Pipeline::Lamp => (24, &lit[..1]),
+        _ => (24, &lit),
+    };
+    let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(label),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module: &module,
+            entry_point: Some("vs_main"),
+            compilation_options: Default::default(),
+            buffers: &[Some(wgpu::VertexBufferLayout {
+                array_stride: stride,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes,
+            })],
+        },
+        primitive: wgpu::PrimitiveState::default(),
+        depth_stencil: Some(wgpu::DepthStencilState {
+            format: DEPTH_FORMAT,
+            depth_write_enabled: Some(true),
+            depth_compare: Some(wgpu::CompareFunction::Less),
+            stencil: Default::default(),
+            bias: Default::default(),
+        }),
+        multisample: Default::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: &module,
+            entry_point: Some("fs_main"),
+            compilation_options: Default::default(),
+            targets: &[Some(format.into())],
+        }),
+        multiview_mask: None,
+        cache: None,
+    });
+    if let Some(e) = pollster::block_on(scope.pop()) {
+        return Err(Error::Gpu(format!("pipeline {label}: {e}")));
+    }
+    Ok(pipeline)
 }
 
 /// Renders `scene` offscreen at `width x height` and reads it back: the headless path of every

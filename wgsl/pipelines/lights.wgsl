@@ -1,4 +1,4 @@
-// A mesh lit by a scene's lights of any kinds: the specialised list (candela::lights, the count
+// A mesh, or under CANDELA_SURFACE the lecture's animated ripple, lit by a scene's lights of any kinds: the specialised list (candela::lights, the count
 // of each kind fixed by defs) or, under CANDELA_LIGHT_LIST, the dynamic one (candela::light_list).
 //
 // Defs (candela::variant::Variant::light_pipeline_defs derives them from the scene):
@@ -6,18 +6,28 @@
 //                           CANDELA_LIGHT_LIST_UNIFORM, CANDELA_LIGHT_LIST_CAPACITY, ...)
 //   CANDELA_DIRECTIONAL_LIGHTS, CANDELA_POINT_LIGHTS, CANDELA_SPOT_LIGHTS and their
 //   CANDELA_NO_*_LIGHTS     the specialised counts (candela::lights)
+//   CANDELA_SURFACE         the vertex stage evaluates the ripple on a grid point, with its
+//                           analytic normal, instead of reading a position and a normal (as
+//                           wgsl/pipelines/lit.wgsl does)
+//   CANDELA_STATIC_SURFACE  the surface at t = 0: no Wave uniform
 //   CANDELA_NORMALS_*       how normals reach world space (candela::normal::world_normal)
 //   CANDELA_NO_AMBIENT, CANDELA_NO_DIFFUSE, CANDELA_NO_SPECULAR, CANDELA_BLINN_PHONG
 //                           the lighting terms (candela::light::shade_from)
 // Lighting is per fragment.
 //
 // Bindings: group 0 is the frame (camera, and the specialised lights at binding 1), group 1 the
-// object (material, model), group 2 the dynamic list (binding 0).
-// Vertex input: position @location(0) and normal @location(1) (vec3<f32> each).
+// object (material, model, and the moving surface's wave at binding 2), group 2 the dynamic list
+// (binding 0).
+// Vertex input: position @location(0) and normal @location(1) (vec3<f32> each), or for the
+// surface the grid point (x, y) @location(0).
 
 #import candela::material::Material
 #import candela::scene::{Camera, Model}
 #import candela::normal::world_normal
+#ifdef CANDELA_SURFACE
+#import candela::scene::Wave
+#import candela::surface::{ripple, ripple_normal_unnormalized}
+#endif // CANDELA_SURFACE
 #ifdef CANDELA_LIGHT_LIST
 #import candela::light_list::shade_light_list
 #else
@@ -30,6 +40,11 @@
 #endif // CANDELA_LIGHT_LIST
 @group(1) @binding(0) var<uniform> material: Material;
 @group(1) @binding(1) var<uniform> model: Model;
+#ifdef CANDELA_SURFACE
+#ifndef CANDELA_STATIC_SURFACE
+@group(1) @binding(2) var<uniform> wave: Wave;
+#endif // CANDELA_STATIC_SURFACE
+#endif // CANDELA_SURFACE
 
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
@@ -37,8 +52,7 @@ struct VertexOut {
     @location(1) normal: vec3<f32>,
 }
 
-@vertex
-fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> VertexOut {
+fn vertex_out(position: vec3<f32>, normal: vec3<f32>) -> VertexOut {
     let world_pos = (model.model * vec4<f32>(position, 1.0)).xyz;
     let m = mat3x3<f32>(model.model[0].xyz, model.model[1].xyz, model.model[2].xyz);
 #ifdef CANDELA_NORMALS_CPU_MATRIX
@@ -53,6 +67,23 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
     out.normal = world_normal(m, cpu_normal, normal);
     return out;
 }
+
+#ifdef CANDELA_SURFACE
+@vertex
+fn vs_main(@location(0) grid: vec2<f32>) -> VertexOut {
+#ifdef CANDELA_STATIC_SURFACE
+    let phase: f32 = 0.0;
+#else
+    let phase = wave.phase;
+#endif // CANDELA_STATIC_SURFACE
+    return vertex_out(ripple(grid, phase), ripple_normal_unnormalized(grid, phase));
+}
+#else
+@vertex
+fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> VertexOut {
+    return vertex_out(position, normal);
+}
+#endif // CANDELA_SURFACE
 
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
