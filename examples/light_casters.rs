@@ -114,12 +114,9 @@ impl common::Example for Casters {
         ui.separator();
         ui.checkbox(&mut p.point, "point light (2)");
         if p.point {
-            falloff(
-                ui,
-                "point falloff",
-                &mut p.point_falloff,
-                &mut p.point_power,
-            );
+            egui::CollapsingHeader::new("point falloff").show(ui, |ui| {
+                falloff(ui, "point", &mut p.point_falloff, &mut p.point_power);
+            });
         }
         ui.separator();
         ui.checkbox(&mut p.spot, "spotlight (3)");
@@ -128,7 +125,9 @@ impl common::Example for Casters {
             let outer = p.outer.to_degrees();
             angle(ui, "inner", &mut p.inner, outer);
             p.inner = p.inner.min(p.outer);
-            falloff(ui, "spot falloff", &mut p.spot_falloff, &mut p.spot_power);
+            egui::CollapsingHeader::new("spot falloff").show(ui, |ui| {
+                falloff(ui, "spot", &mut p.spot_falloff, &mut p.spot_power);
+            });
         }
         if p != self.p {
             match light_scenes::light_casters(&p) {

@@ -137,44 +137,10 @@ impl Sources {
     /// without storage buffers in fragment shaders gets an `Err` rather than a pipeline it
     /// cannot run.
     fn list(&mut self, device: &wgpu::Device, source: Source) -> Result<&mut List, Error> {
-        if !self.lists.contains_key(&source) {
-            let (ty, usage) = match source {
-                Source::Uniform => (
-                    wgpu::BufferBindingType::Uniform,
-                    wgpu::BufferUsages::UNIFORM,
-                ),
-                _ => {
-                    if device.limits().max_storage_buffers_per_shader_stage == 0 {
-                        return Err(Error::Gpu(
-                            "this device has no storage buffers in fragment shaders: draw the \
-                             light list from a uniform buffer (ListBuffer::Uniform)"
-                                .into(),
-                        ));
-                    }
-                    (
-                        wgpu::BufferBindingType::Storage { read_only: true },
-                        wgpu::BufferUsages::STORAGE,
-                    )
-                }
-            };
-            let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some("candela light list"),
-                entries: &[entry(0, ty)],
-            });
-            let list = buffer(device, "candela light list", MIN_BYTES, usage);
-            let group = bind(device, &layout, "candela light list", &[&list]);
-            self.lists.insert(
-                source,
-                List {
-                    layout,
-                    bound: Grown {
-                        buffer: list,
-                        group,
-                    },
-                },
-            );
+        match self.lists.entry(source) {
+            std::collections::hash_map::Entry::Occupied(e) => Ok(e.into_mut()),
+            std::collections::hash_map::Entry::Vacant(e) => Ok(e.insert(new_list(device, source)?)),
         }
-        Ok(self.lists.get_mut(&source).expect("inserted above"))
     }
 
     /// Builds the light pipeline of `object` (composed once, cached); `object_layout` is group 1.
@@ -261,7 +227,7 @@ impl Sources {
                         )));
                     }
                     let bytes = sources.specialised().to_bytes();
-                    let limit = u64::from(limits.max_uniform_buffer_binding_size);
+                    let limit = limits.max_uniform_buffer_binding_size;
                     let fitted = fit(
                         device,
                         &mut self.lights,
@@ -287,12 +253,12 @@ impl Sources {
                     let (bytes, limit, usage) = match buffer_type {
                         ListBuffer::Storage => (
                             list.storage_bytes(),
-                            u64::from(limits.max_storage_buffer_binding_size),
+                            limits.max_storage_buffer_binding_size,
                             wgpu::BufferUsages::STORAGE,
                         ),
                         ListBuffer::Uniform { capacity } => (
                             list.uniform_bytes(capacity)?,
-                            u64::from(limits.max_uniform_buffer_binding_size),
+                            limits.max_uniform_buffer_binding_size,
                             wgpu::BufferUsages::UNIFORM,
                         ),
                     };
@@ -335,6 +301,42 @@ impl Sources {
             pass.set_bind_group(2, &list.bound.group, &[]);
         }
     }
+}
+
+/// The dynamic list's group in `source`'s buffer type, with a first, small buffer.
+fn new_list(device: &wgpu::Device, source: Source) -> Result<List, Error> {
+    let (ty, usage) = match source {
+        Source::Uniform => (
+            wgpu::BufferBindingType::Uniform,
+            wgpu::BufferUsages::UNIFORM,
+        ),
+        _ => {
+            if device.limits().max_storage_buffers_per_shader_stage == 0 {
+                return Err(Error::Gpu(
+                    "this device has no storage buffers in fragment shaders: draw the \
+                         light list from a uniform buffer (ListBuffer::Uniform)"
+                        .into(),
+                ));
+            }
+            (
+                wgpu::BufferBindingType::Storage { read_only: true },
+                wgpu::BufferUsages::STORAGE,
+            )
+        }
+    };
+    let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("candela light list"),
+        entries: &[entry(0, ty)],
+    });
+    let list = buffer(device, "candela light list", MIN_BYTES, usage);
+    let group = bind(device, &layout, "candela light list", &[&list]);
+    Ok(List {
+        layout,
+        bound: Grown {
+            buffer: list,
+            group,
+        },
+    })
 }
 
 /// Makes `grown`'s buffer hold `needed` bytes, doubling it where it must grow but never past

@@ -52,7 +52,22 @@ struct VertexOut {
     @location(1) normal: vec3<f32>,
 }
 
-fn vertex_out(position: vec3<f32>, normal: vec3<f32>) -> VertexOut {
+// One vertex stage for both geometries: the surface's entry point evaluates the ripple into the
+// position and normal that the mesh's entry point reads, and the rest is the same.
+#ifdef CANDELA_SURFACE
+@vertex
+fn vs_main(@location(0) grid: vec2<f32>) -> VertexOut {
+#ifdef CANDELA_STATIC_SURFACE
+    let phase: f32 = 0.0;
+#else
+    let phase = wave.phase;
+#endif // CANDELA_STATIC_SURFACE
+    let position = ripple(grid, phase);
+    let normal = ripple_normal_unnormalized(grid, phase);
+#else
+@vertex
+fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> VertexOut {
+#endif // CANDELA_SURFACE
     let world_pos = (model.model * vec4<f32>(position, 1.0)).xyz;
     let m = mat3x3<f32>(model.model[0].xyz, model.model[1].xyz, model.model[2].xyz);
 #ifdef CANDELA_NORMALS_CPU_MATRIX
@@ -67,23 +82,6 @@ fn vertex_out(position: vec3<f32>, normal: vec3<f32>) -> VertexOut {
     out.normal = world_normal(m, cpu_normal, normal);
     return out;
 }
-
-#ifdef CANDELA_SURFACE
-@vertex
-fn vs_main(@location(0) grid: vec2<f32>) -> VertexOut {
-#ifdef CANDELA_STATIC_SURFACE
-    let phase: f32 = 0.0;
-#else
-    let phase = wave.phase;
-#endif // CANDELA_STATIC_SURFACE
-    return vertex_out(ripple(grid, phase), ripple_normal_unnormalized(grid, phase));
-}
-#else
-@vertex
-fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> VertexOut {
-    return vertex_out(position, normal);
-}
-#endif // CANDELA_SURFACE
 
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
