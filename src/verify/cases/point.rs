@@ -19,7 +19,7 @@ pub(super) fn light_type() -> ArgType {
 }
 
 /// The rule of point_incidence, shared by the lights that use it.
-pub(super) const INCIDENCE: &str = "halved difference u, normalize's rule, d = 2 dot γ(3), then attenuation's and range_window's rules and their product u";
+pub(super) const INCIDENCE: &str = "the difference u (full range: of the halved points), normalize's rule, d = q s (γ(3)/2 + 2 ULP + u; full range: 2 dot, γ(3)), then attenuation's and range_window's rules and their product u";
 
 pub(super) fn cases() -> Vec<Case> {
     use ArgType::{Vec3 as V3, Vec4 as V4};
