@@ -7,7 +7,7 @@ use super::spot::{spot_incidence_bounded, spot_light_bounded};
 use super::vector::{direction_to_bounded, normalize_zero_bounded};
 use super::{BVec3, Bounded};
 use crate::Material;
-use crate::layout::{DirectionalLight, LightList, PackedLight, PointLight, SpotLight};
+use crate::layout::{LightList, PackedLight};
 use crate::reference::{LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT};
 use crate::variant::NumericRange;
 use crate::variant::Variant;
@@ -18,9 +18,9 @@ use crate::variant::Variant;
 pub fn packed_incidence(light: &PackedLight, frag_pos: Vec3, range: NumericRange) -> [Bounded; 4] {
     let frag = BVec3::input(frag_pos);
     let (dir, w) = match light.kind {
-        LIGHT_DIRECTIONAL => directional_incidence_bounded(&directional(light), range),
-        LIGHT_POINT => point_incidence_bounded(&point(light), frag, range),
-        LIGHT_SPOT => spot_incidence_bounded(&spot(light), frag, range),
+        LIGHT_DIRECTIONAL => directional_incidence_bounded(&light.directional(), range),
+        LIGHT_POINT => point_incidence_bounded(&light.point(), frag, range),
+        LIGHT_SPOT => spot_incidence_bounded(&light.spot(), frag, range),
         _ => (BVec3::exact(glam::DVec3::ZERO), Bounded::exact(0.0)),
     };
     [dir.0[0], dir.0[1], dir.0[2], w]
@@ -61,7 +61,7 @@ pub(crate) fn packed_light_bounded(
         LIGHT_DIRECTIONAL => directional_light_bounded(
             blinn,
             material,
-            &directional(light),
+            &light.directional(),
             normal,
             view_dir,
             range,
@@ -69,7 +69,7 @@ pub(crate) fn packed_light_bounded(
         LIGHT_POINT => point_light_bounded(
             blinn,
             material,
-            &point(light),
+            &light.point(),
             normal,
             frag_pos,
             view_dir,
@@ -78,7 +78,7 @@ pub(crate) fn packed_light_bounded(
         LIGHT_SPOT => spot_light_bounded(
             blinn,
             material,
-            &spot(light),
+            &light.spot(),
             normal,
             frag_pos,
             view_dir,
@@ -175,41 +175,4 @@ pub fn shade_light_list(
         list,
         range,
     )
-}
-
-fn directional(l: &PackedLight) -> DirectionalLight {
-    DirectionalLight {
-        direction: l.direction,
-        ambient: l.ambient,
-        diffuse: l.diffuse,
-        specular: l.specular,
-        ..DirectionalLight::default()
-    }
-}
-
-fn spot(l: &PackedLight) -> SpotLight {
-    SpotLight {
-        position: l.position,
-        range: l.range,
-        direction: l.direction,
-        cos_inner: l.cos_inner,
-        attenuation: l.attenuation,
-        cos_outer: l.cos_outer,
-        ambient: l.ambient,
-        diffuse: l.diffuse,
-        specular: l.specular,
-        ..SpotLight::default()
-    }
-}
-
-fn point(l: &PackedLight) -> PointLight {
-    PointLight {
-        position: l.position,
-        range: l.range,
-        attenuation: l.attenuation,
-        ambient: l.ambient,
-        diffuse: l.diffuse,
-        specular: l.specular,
-        ..PointLight::default()
-    }
 }

@@ -84,6 +84,48 @@ impl From<SpotLight> for PackedLight {
     }
 }
 
+impl PackedLight {
+    /// The light as a spotlight (all of its members), whatever its kind.
+    pub fn spot(&self) -> SpotLight {
+        SpotLight {
+            position: self.position,
+            range: self.range,
+            direction: self.direction,
+            cos_inner: self.cos_inner,
+            attenuation: self.attenuation,
+            cos_outer: self.cos_outer,
+            ambient: self.ambient,
+            diffuse: self.diffuse,
+            specular: self.specular,
+            ..SpotLight::default()
+        }
+    }
+
+    /// The light as a point light: its position, range, attenuation and intensities.
+    pub fn point(&self) -> PointLight {
+        PointLight {
+            position: self.position,
+            range: self.range,
+            attenuation: self.attenuation,
+            ambient: self.ambient,
+            diffuse: self.diffuse,
+            specular: self.specular,
+            ..PointLight::default()
+        }
+    }
+
+    /// The light as a directional light: its direction and intensities.
+    pub fn directional(&self) -> DirectionalLight {
+        DirectionalLight {
+            direction: self.direction,
+            ambient: self.ambient,
+            diffuse: self.diffuse,
+            specular: self.specular,
+            ..DirectionalLight::default()
+        }
+    }
+}
+
 impl From<PackedLight> for reference::PackedLight {
     fn from(l: PackedLight) -> Self {
         Self {
