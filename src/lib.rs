@@ -52,6 +52,10 @@
 
 #![warn(missing_docs)]
 
+// `crate::functions` (each WGSL module's twins, bounds and cases) and the macros that list them,
+// written by the build script from `wgsl/` and `src/functions/`.
+include!(concat!(env!("OUT_DIR"), "/functions.rs"));
+
 pub mod accuracy;
 pub mod baselines;
 #[cfg(feature = "bench")]

@@ -1,4 +1,5 @@
-//! The embedded WGSL modules, in dependency order, and their registration with naga_oil.
+//! The embedded WGSL modules, found in `wgsl/` by the build script and listed in the order their
+//! imports give, and their registration with naga_oil.
 
 use naga_oil::compose::{ComposableModuleDescriptor, Composer, ShaderLanguage};
 
@@ -15,38 +16,7 @@ pub struct Module {
     pub source: &'static str,
 }
 
-macro_rules! module {
-    ($name:literal) => {
-        Module {
-            import_path: concat!("candela::", $name),
-            file_name: concat!($name, ".wgsl"),
-            source: include_str!(concat!("../wgsl/", $name, ".wgsl")),
-        }
-    };
-}
-
-/// Every module, each after the modules it imports.
-pub const MODULES: &[Module] = &[
-    module!("vector"),
-    module!("color"),
-    module!("ambient"),
-    module!("diffuse"),
-    module!("specular"),
-    module!("normal"),
-    module!("material"),
-    module!("phong"),
-    module!("trig"),
-    module!("surface"),
-    module!("scene"),
-    module!("uber"),
-    module!("attenuation"),
-    module!("light"),
-    module!("directional"),
-    module!("point"),
-    module!("spot"),
-    module!("lights"),
-    module!("light_list"),
-];
+include!(concat!(env!("OUT_DIR"), "/modules.rs"));
 
 /// The module with this import path (`candela::diffuse`) or short name (`diffuse`).
 pub fn find(name: &str) -> Option<&'static Module> {

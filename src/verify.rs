@@ -6,9 +6,10 @@
 //! bound (a shader cannot test for NaN itself; lavapipe folds `x != x` to false).
 
 mod args;
-mod cases;
+pub(crate) mod cases;
 pub mod contract;
-mod sample;
+mod declare;
+pub(crate) mod sample;
 
 use rand::SeedableRng;
 use rand::rngs::StdRng;
@@ -19,6 +20,7 @@ use crate::variant::NumericRange;
 
 pub use args::Args;
 pub use cases::cases;
+pub use declare::{Arg, ArgList, Declaration};
 
 /// How one element's GPU result compares with the twin.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -96,7 +98,15 @@ impl Measure {
     }
 }
 
-/// One public WGSL function with its domain, edge cases, twin and bound.
+/// A random element's packed arguments, from the domain of the numeric path.
+pub type Sampler = Box<dyn Fn(&mut StdRng, NumericRange) -> Vec<f32> + Send + Sync>;
+/// A set of elements' packed arguments.
+pub type Elements = Box<dyn Fn() -> Vec<Vec<f32>> + Send + Sync>;
+/// Compares one element's GPU result with the twin (see [`Case::check`]).
+pub type Check = Box<dyn Fn(&mut Args<'_>, &[f32], NumericRange) -> Measure + Send + Sync>;
+
+/// One public WGSL function with its domain, edge cases, twin and bound, as the sweep runs it:
+/// made from the function's typed [`Declaration`].
 pub struct Case {
     /// The call: the function's path, argument and result types.
     pub call: Call,
@@ -105,20 +115,35 @@ pub struct Case {
     /// Which WGSL accuracy rules the bound is built from.
     pub rule: &'static str,
     /// One random element's packed arguments, from the domain of the numeric path.
-    pub sample: fn(&mut StdRng, NumericRange) -> Vec<f32>,
+    pub sample: Sampler,
     /// Hand-picked elements: degenerate, extreme and textbook inputs.
-    pub edges: fn() -> Vec<Vec<f32>>,
+    pub edges: Elements,
     /// Stress elements: adversarial sets built from the degenerate cases of each argument.
-    pub stress: fn() -> Vec<Vec<f32>>,
+    pub stress: Elements,
     /// Compares one element's result with the twin: (the element's arguments, read by the
     /// call's types, the GPU's result, and the numeric path it was composed for).
-    pub check: fn(&mut Args<'_>, &[f32], NumericRange) -> Measure,
+    pub check: Check,
 }
 
 impl Case {
     /// The function's full path.
     pub fn name(&self) -> &str {
         &self.call.function
+    }
+
+    /// The case with its call changed by `f` (shader defs, a bound buffer).
+    pub fn with_call(mut self, f: impl FnOnce(Call) -> Call) -> Self {
+        self.call = f(self.call);
+        self
+    }
+
+    /// The seed of this function's random samples in a sweep seeded `seed`: mixed with the
+    /// function's name (FNV-1a), so that a function's samples do not depend on where it is listed.
+    pub fn seed(&self, seed: u64) -> u64 {
+        let name = self.name().bytes().fold(0xcbf2_9ce4_8422_2325u64, |h, b| {
+            (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+        });
+        seed ^ name
     }
 }
 
@@ -334,11 +359,12 @@ fn describe(args: &[f32], result: &[f32], measure: &Measure, misread: Option<&Er
     )
 }
 
-/// Runs every case on each numeric path; `samples` random elements each.
+/// Runs every case on each numeric path; `samples` random elements each, seeded by
+/// [`Case::seed`].
 pub fn sweep(gpu: &Gpu, samples: usize, seed: u64) -> Result<Vec<Report>, Error> {
     let mut reports = Vec::new();
-    for (i, case) in cases().iter().enumerate() {
-        reports.extend(run_case(gpu, case, samples, seed.wrapping_add(i as u64))?);
+    for case in &cases() {
+        reports.extend(run_case(gpu, case, samples, case.seed(seed))?);
     }
     Ok(reports)
 }

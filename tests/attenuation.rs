@@ -7,21 +7,6 @@ use candela::reference::{self, MAX_DISTANCE, MIN_DENOMINATOR};
 use glam::DVec3;
 
 #[test]
-fn attenuation_matches_twin() {
-    common::sweep("candela::attenuation::attenuation");
-}
-
-#[test]
-fn range_window_matches_twin() {
-    common::sweep("candela::attenuation::range_window");
-}
-
-#[test]
-fn inverse_square_matches_twin() {
-    common::sweep("candela::attenuation::inverse_square");
-}
-
-#[test]
 fn the_twin_is_the_lecture_familys_formula_inside_the_clamps() {
     // LearnOpenGL's distance-50 row at d = 10: 1 / (1 + 0.9 + 3.2).
     let k = DVec3::new(1.0, 0.09, 0.032);

@@ -6,11 +6,6 @@ mod common;
 use candela::gpu::{ArgType, Call};
 
 #[test]
-fn reflected_matches_twin() {
-    common::sweep("candela::color::reflected");
-}
-
-#[test]
 fn lecture_examples_coral_under_white_green_and_olive_light() {
     let coral = [1.0f32, 0.5, 0.31];
     let lights = [[1.0f32, 1.0, 1.0], [0.0, 1.0, 0.0], [0.33, 0.42, 0.18]];

@@ -5,11 +5,6 @@ mod common;
 use glam::DVec3;
 
 #[test]
-fn lambert_matches_twin() {
-    common::sweep("candela::diffuse::lambert");
-}
-
-#[test]
 fn lambert_is_the_clamped_cosine() {
     use candela::reference::lambert;
     assert_eq!(lambert(DVec3::Z, DVec3::Z), 1.0);

@@ -6,16 +6,6 @@ mod common;
 use candela::reference::{self, DirectionalLight, Light, Material};
 use glam::DVec3;
 
-#[test]
-fn directional_incidence_matches_twin() {
-    common::sweep("candela::directional::directional_incidence");
-}
-
-#[test]
-fn directional_light_matches_twin() {
-    common::sweep("candela::directional::directional_light");
-}
-
 fn sun() -> DirectionalLight {
     DirectionalLight {
         direction: DVec3::new(-0.2, -1.0, -0.3),

@@ -220,14 +220,14 @@ fn a_check_that_misreads_its_arguments_fails_with_a_message() {
         ),
         domain: "",
         rule: "",
-        sample: |_, _| vec![0.0; 6],
-        edges: Vec::new,
-        stress: Vec::new,
-        check: |a: &mut Args<'_>, g, _| {
+        sample: Box::new(|_, _| vec![0.0; 6]),
+        edges: Box::new(Vec::new),
+        stress: Box::new(Vec::new),
+        check: Box::new(|a: &mut Args<'_>, g: &[f32], _| {
             let (n, l) = (a.vec3(), a.f32());
             let twin = f64::from(n.dot(glam::Vec3::splat(l)));
             Measure::compare(g, &[twin], &[1.0], &[twin])
-        },
+        }),
     };
     let report = judge(&case, NumericRange::Ordinary, &[0.0; 6], &[0.0], 0);
     assert_eq!(report.failures, 1);

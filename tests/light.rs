@@ -7,11 +7,6 @@ use candela::reference::{self, Light, Material};
 use glam::DVec3;
 use rand::{Rng, SeedableRng};
 
-#[test]
-fn shade_from_matches_twin() {
-    common::sweep("candela::light::shade_from");
-}
-
 fn random_scene(rng: &mut rand::rngs::StdRng) -> (Material, Light, DVec3, DVec3, DVec3) {
     let mut v = |lo: f64, hi: f64| {
         DVec3::new(

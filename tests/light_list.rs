@@ -14,26 +14,6 @@ use candela::{Material, ShaderDefValue, accuracy, defs, reference};
 use glam::Vec3;
 use rand::{Rng, SeedableRng};
 
-#[test]
-fn packed_incidence_matches_twin() {
-    common::sweep("candela::light_list::packed_incidence");
-}
-
-#[test]
-fn packed_light_matches_twin() {
-    common::sweep("candela::light_list::packed_light");
-}
-
-#[test]
-fn shade_light_range_matches_twin() {
-    common::sweep("candela::light_list::shade_light_range");
-}
-
-#[test]
-fn shade_light_list_matches_twin() {
-    common::sweep("candela::light_list::shade_light_list");
-}
-
 fn coral() -> Material {
     Material::new(
         Vec3::new(1.0, 0.5, 0.31),

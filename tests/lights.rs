@@ -17,11 +17,6 @@ use candela::{Error, Material, accuracy, reference};
 use glam::{Mat4, Vec3};
 use std::mem::{offset_of, size_of};
 
-#[test]
-fn shade_lights_matches_twin() {
-    common::sweep("candela::lights::shade_lights");
-}
-
 // --- layouts -------------------------------------------------------------------------------
 
 const LAYOUT_SHADER: &str = "#import candela::directional::DirectionalLight

@@ -10,21 +10,6 @@ use candela::variant::NumericRange;
 use glam::{DMat3, DVec3, Mat3, Vec3};
 use rand::{Rng, SeedableRng};
 
-#[test]
-fn normal_matrix_matches_twin() {
-    common::sweep("candela::normal::normal_matrix");
-}
-
-#[test]
-fn transform_normal_matches_twin() {
-    common::sweep("candela::normal::transform_normal");
-}
-
-#[test]
-fn world_normal_matches_twin() {
-    common::sweep("candela::normal::world_normal");
-}
-
 /// Random `R1 diag(s) R2` with scales up to 1e3 either way, half of them mirrored.
 fn model(rng: &mut rand::rngs::StdRng) -> Mat3 {
     let axis = |rng: &mut rand::rngs::StdRng| {

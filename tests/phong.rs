@@ -6,16 +6,6 @@ mod common;
 use candela::reference::{self, Light, Material};
 use glam::DVec3;
 
-#[test]
-fn shade_matches_twin() {
-    common::sweep("candela::phong::shade");
-}
-
-#[test]
-fn direct_light_matches_twin() {
-    common::sweep("candela::phong::direct_light");
-}
-
 fn coral() -> (Material, Light) {
     let stage = candela::stages::basic_lighting(
         candela::stages::CORAL,

@@ -6,16 +6,6 @@ mod common;
 use candela::reference::{self, Light, Material, PointLight};
 use glam::{DVec3, DVec4};
 
-#[test]
-fn point_incidence_matches_twin() {
-    common::sweep("candela::point::point_incidence");
-}
-
-#[test]
-fn point_light_matches_twin() {
-    common::sweep("candela::point::point_light");
-}
-
 fn lamp(attenuation: DVec3, range: f64) -> PointLight {
     PointLight {
         position: DVec3::new(1.2, 1.0, 2.0),

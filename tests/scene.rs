@@ -54,11 +54,6 @@ fn wave_bytes_match_naga_layout() {
 }
 
 #[test]
-fn lit_matches_twin() {
-    common::sweep("candela::scene::lit");
-}
-
-#[test]
 fn the_cpu_normal_matrix_is_the_inverse_transpose_in_direction_and_finite_when_singular() {
     let m = Mat4::from_scale(Vec3::new(2.0, 0.5, 4.0)) * Mat4::from_rotation_z(0.3);
     let model = Model::new(m);

@@ -7,26 +7,6 @@ use candela::reference::{blinn_phong, phong, specular_power};
 use glam::DVec3;
 
 #[test]
-fn specular_power_matches_twin() {
-    common::sweep("candela::specular::specular_power");
-}
-
-#[test]
-fn phong_matches_twin() {
-    common::sweep("candela::specular::phong");
-}
-
-#[test]
-fn blinn_phong_matches_twin() {
-    common::sweep("candela::specular::blinn_phong");
-}
-
-#[test]
-fn specular_matches_twin() {
-    common::sweep("candela::specular::specular");
-}
-
-#[test]
 fn degenerate_exponents_and_bases_have_documented_values() {
     // pow(0, 0) is undefined in WGSL: the base 0 gives 0 for every exponent.
     assert_eq!(specular_power(0.0, 0.0), 0.0);

@@ -6,21 +6,6 @@ mod common;
 use candela::reference::{self, PointLight, SpotLight};
 use glam::DVec3;
 
-#[test]
-fn spot_cone_matches_twin() {
-    common::sweep("candela::spot::spot_cone");
-}
-
-#[test]
-fn spot_incidence_matches_twin() {
-    common::sweep("candela::spot::spot_incidence");
-}
-
-#[test]
-fn spot_light_matches_twin() {
-    common::sweep("candela::spot::spot_light");
-}
-
 fn cos(deg: f64) -> f64 {
     deg.to_radians().cos()
 }

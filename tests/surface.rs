@@ -10,41 +10,6 @@ use glam::{DVec2, DVec3, Vec2};
 use rand::{Rng, SeedableRng};
 
 #[test]
-fn wrap_angle_matches_twin() {
-    common::sweep("candela::surface::wrap_angle");
-}
-
-#[test]
-fn ripple_matches_twin() {
-    common::sweep("candela::surface::ripple");
-}
-
-#[test]
-fn polar_matches_twin() {
-    common::sweep("candela::surface::polar");
-}
-
-#[test]
-fn ripple_normal_unnormalized_matches_twin() {
-    common::sweep("candela::surface::ripple_normal_unnormalized");
-}
-
-#[test]
-fn ripple_normal_matches_twin() {
-    common::sweep("candela::surface::ripple_normal");
-}
-
-#[test]
-fn height_field_normal_matches_twin() {
-    common::sweep("candela::surface::height_field_normal");
-}
-
-#[test]
-fn parametric_normal_matches_twin() {
-    common::sweep("candela::surface::parametric_normal");
-}
-
-#[test]
 fn twin_ripple_is_the_lectures_surface() {
     let mut rng = rand::rngs::StdRng::seed_from_u64(3);
     for _ in 0..10_000 {

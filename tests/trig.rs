@@ -10,16 +10,6 @@ use candela::variant::NumericRange;
 use candela::verify::{self, Case, Measure};
 use candela::{ShaderDefValue, Shaders, defs, reference};
 
-#[test]
-fn sine_matches_twin() {
-    common::sweep("candela::trig::sine");
-}
-
-#[test]
-fn cosine_matches_twin() {
-    common::sweep("candela::trig::cosine");
-}
-
 /// The f32 value of each `const` of a WGSL module, by name.
 fn constants(source: &str) -> Vec<(String, f32)> {
     let source = source.replace("#define_import_path candela::trig", "");
@@ -83,7 +73,7 @@ fn under_accurate_trig(
         .unwrap();
     Case {
         call: case.call.with_defs(accurate_trig()),
-        check,
+        check: Box::new(check),
         ..case
     }
 }

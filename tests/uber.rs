@@ -5,11 +5,6 @@
 mod common;
 
 #[test]
-fn shade_uber_matches_twin() {
-    common::sweep("candela::uber::shade_uber");
-}
-
-#[test]
 fn flags_switch_terms_off_in_the_twin() {
     use candela::reference::{self, Light, Material};
     use glam::DVec3;

@@ -8,23 +8,6 @@ use candela::gpu::{ArgType, Call};
 use candela::variant::NumericRange;
 
 #[test]
-fn frexp_scale_matches_twin() {
-    let report = common::sweep("candela::vector::frexp_scale");
-    // The scaling is exact: only flushed subnormal components may differ.
-    assert!(report.max_error <= f64::from(f32::MIN_POSITIVE));
-}
-
-#[test]
-fn normalize_or_matches_twin() {
-    common::sweep("candela::vector::normalize_or");
-}
-
-#[test]
-fn normalize_or_zero_matches_twin() {
-    common::sweep("candela::vector::normalize_or_zero");
-}
-
-#[test]
 fn full_range_normalize_works_where_naive_normalize_overflows_or_underflows() {
     let call = Call::new(
         "candela::vector::normalize_or_zero",

@@ -22,49 +22,14 @@
 //! the bound covers both outcomes. The bound is a property of WGSL, not of one driver: a test that
 //! checks a GPU against the f64 twin with it passes on any conforming implementation.
 
-mod ambient;
-mod attenuation;
 mod bounded;
-mod color;
-mod diffuse;
-mod directional;
-mod light;
-mod light_list;
-mod lights;
-mod normal;
-mod order;
-mod phong;
-mod point;
-mod scene;
-mod specular;
-mod spot;
-mod surface;
-mod trig;
-mod uber;
-mod vector;
+pub(crate) mod order;
 
-pub use ambient::ambient;
-pub use attenuation::{attenuation, inverse_square, range_window};
 pub use bounded::{BVec3, Bounded, FLUSH, U, ULP, gamma, sum};
-pub use color::reflected;
-pub use diffuse::lambert;
-pub use directional::{directional_incidence, directional_light};
-pub use light::shade_from;
-pub use light_list::{
-    packed_incidence, packed_light, shade_light_list, shade_light_range, shade_light_range_for,
-};
-pub use lights::{shade_lights, shade_lights_for};
-pub use normal::{normal_matrix, transform_normal, world_normal};
-pub use phong::{direct_light, shade, shade_blinn_phong};
-pub use point::{point_incidence, point_light};
-pub use scene::{lit, lit_view_space};
-pub use specular::{blinn_phong, phong, specular, specular_power};
-pub use spot::{spot_cone, spot_incidence, spot_light};
-pub use surface::{
-    height_field_normal, parametric_normal, polar, ripple, ripple_normal,
-    ripple_normal_unnormalized, ripple_normal_unnormalized_with, ripple_normal_with, ripple_with,
-    wrap_angle,
-};
-pub use trig::{SIN_COS_ERROR, Trig, cosine, sine};
-pub use uber::shade_uber;
-pub use vector::{direction_to, frexp_scale, normalize_or, normalize_or_zero};
+
+macro_rules! bounds {
+    ($m:ident) => {
+        pub use crate::functions::$m::bound::*;
+    };
+}
+each_module_with_bounds!(bounds);

@@ -78,16 +78,6 @@ pub fn model_matrix(rng: &mut StdRng) -> Mat3 {
     (rotation(rng) * DMat3::from_diagonal(scale) * rotation(rng)).as_mat3()
 }
 
-/// Appends a vector's components.
-pub fn push3(out: &mut Vec<f32>, v: Vec3) {
-    out.extend_from_slice(&v.to_array());
-}
-
-/// Appends a matrix's columns.
-pub fn push_mat(out: &mut Vec<f32>, m: Mat3) {
-    out.extend_from_slice(&m.to_cols_array());
-}
-
 /// Magnitudes of the stress inputs: zero, subnormal, the smallest normal, and 1e-20 to 1e20.
 pub const STRESS_SCALES: [f32; 11] = [
     0.0,

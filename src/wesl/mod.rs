@@ -38,13 +38,14 @@ use crate::{Composed, Error};
 
 pub use convert::convert;
 
-macro_rules! submodule {
-    ($name:literal) => {
-        &CodegenModule {
-            name: $name,
-            source: include_str!(concat!("../../wesl/candela/", $name, ".wesl")),
+/// Each module's committed `wesl/candela/<name>.wesl`, for every module the build script found.
+macro_rules! submodules {
+    ($($name:ident),*) => {
+        &[$(&CodegenModule {
+            name: stringify!($name),
+            source: include_str!(concat!("../../wesl/candela/", stringify!($name), ".wesl")),
             submodules: &[],
-        }
+        }),*]
     };
 }
 
@@ -56,27 +57,7 @@ pub static PACKAGE: CodegenPkg = CodegenPkg {
     root: &CodegenModule {
         name: "candela",
         source: "",
-        submodules: &[
-            submodule!("vector"),
-            submodule!("color"),
-            submodule!("ambient"),
-            submodule!("diffuse"),
-            submodule!("specular"),
-            submodule!("normal"),
-            submodule!("material"),
-            submodule!("phong"),
-            submodule!("trig"),
-            submodule!("surface"),
-            submodule!("scene"),
-            submodule!("uber"),
-            submodule!("attenuation"),
-            submodule!("light"),
-            submodule!("directional"),
-            submodule!("point"),
-            submodule!("spot"),
-            submodule!("lights"),
-            submodule!("light_list"),
-        ],
+        submodules: with_module_names!(submodules),
     },
     dependencies: &[],
 };

@@ -2,9 +2,10 @@
 #![allow(dead_code)]
 
 use candela::gpu::Gpu;
-use candela::verify::{self, Report};
+use candela::verify;
 
-/// Random samples per function in the tests (edge cases come on top).
+/// Random samples per function in the tests that sweep a variant of a case (edge cases come on
+/// top).
 pub const SAMPLES: usize = 100_000;
 
 /// The process's GPU. Without an adapter the test fails with the message that says how to
@@ -23,49 +24,6 @@ pub fn call(function: &str) -> candela::gpu::Call {
         .find(|c| c.name() == function)
         .unwrap_or_else(|| panic!("no verify case for {function}"))
         .call
-}
-
-/// Runs the verify case of `function` (100k random inputs plus its edge cases) on each numeric
-/// path and asserts that every result is finite and within the bound from WGSL's accuracy
-/// rules. Returns the ordinary (default) path's report.
-pub fn sweep(function: &str) -> Report {
-    let cases = verify::cases();
-    let case = cases
-        .iter()
-        .find(|c| c.name() == function)
-        .unwrap_or_else(|| panic!("no verify case for {function}"));
-    let seed = function.bytes().map(u64::from).sum();
-    let reports = verify::run_case(gpu(), case, SAMPLES, seed).expect("the kernel runs");
-    for report in &reports {
-        check_report(function, case, report);
-    }
-    reports.into_iter().next().expect("at least one path")
-}
-
-fn check_report(function: &str, case: &verify::Case, report: &Report) {
-    eprintln!(
-        "{function} ({}) on {}: {} samples + {} edge cases, max error {:.3e}, worst error/bound {:.3} (rule: {})",
-        report.range.map_or("both paths", |r| r.label()),
-        gpu().describe(),
-        report.samples,
-        report.edge_cases,
-        report.max_error,
-        report.worst_ratio,
-        case.rule
-    );
-    assert_eq!(
-        report.non_finite, 0,
-        "{function} gave NaN or Inf: {:?}",
-        report.first_failure
-    );
-    assert!(
-        report.passed(),
-        "{function}: {} failures, first: {:?}",
-        report.failures,
-        report.first_failure
-    );
-    assert_eq!(report.samples, SAMPLES);
-    assert!(report.edge_cases > 0);
 }
 
 /// Runs `function` once per element of `inputs` and returns the packed results.

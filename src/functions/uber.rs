@@ -1,0 +1,155 @@
+//! `candela::uber` (`wgsl/uber.wgsl`) on the Rust side: the f64 twin of each of its functions
+//! ([`twin`]), the error bound WGSL's rules give it ([`bound`]) and its GPU cases.
+
+pub mod twin {
+use glam::DVec3;
+
+use crate::reference::{Light, Material, shade_for};
+use crate::variant::{SpecularModel, Variant};
+
+/// The ambient term's flag of `candela::uber`.
+pub const UBER_AMBIENT: u32 = 1;
+/// The diffuse term's flag.
+pub const UBER_DIFFUSE: u32 = 2;
+/// The specular term's flag.
+pub const UBER_SPECULAR: u32 = 4;
+/// Blinn-Phong's lobe instead of Phong's.
+pub const UBER_BLINN_PHONG: u32 = 8;
+
+/// `shade` with each term whose flag is clear set to zero, and Blinn-Phong's lobe under
+/// [`UBER_BLINN_PHONG`]: [`shade_for`] of the variant the flags switch on
+/// ([`Variant::uber_flags`] is the inverse). Twin of `candela::uber::shade_uber`.
+pub fn shade_uber(
+    material: Material,
+    light: Light,
+    normal: DVec3,
+    frag_pos: DVec3,
+    view_pos: DVec3,
+    flags: u32,
+) -> DVec3 {
+    let specular = (flags & UBER_SPECULAR != 0).then_some(if flags & UBER_BLINN_PHONG != 0 {
+        SpecularModel::BlinnPhong
+    } else {
+        SpecularModel::Phong
+    });
+    let variant = Variant {
+        ambient: flags & UBER_AMBIENT != 0,
+        diffuse: flags & UBER_DIFFUSE != 0,
+        specular,
+        ..Variant::COMPLETE
+    };
+    shade_for(&variant, material, light, normal, frag_pos, view_pos)
+}
+
+/// The material with the colours of the terms whose flags are clear set to zero: the complete
+/// model then computes exactly what the switched-off shader does.
+pub fn uber_material(mut material: Material, flags: u32) -> Material {
+    if flags & UBER_AMBIENT == 0 {
+        material.ambient = DVec3::ZERO;
+    }
+    if flags & UBER_DIFFUSE == 0 {
+        material.diffuse = DVec3::ZERO;
+    }
+    if flags & UBER_SPECULAR == 0 {
+        material.specular = DVec3::ZERO;
+    }
+    material
+}
+
+}
+
+pub mod bound {
+use glam::Vec3;
+
+use crate::accuracy::BVec3;
+use crate::functions::phong::bound::shade_with;
+use crate::reference::{self, UBER_BLINN_PHONG};
+use crate::variant::NumericRange;
+use crate::{Light, Material};
+
+/// `shade_uber(..., flags)`: the complete model's bound with the switched-off terms' colours set
+/// to zero (their products are then exactly zero, as the skipped branches are).
+pub fn shade_uber(
+    material: &Material,
+    light: &Light,
+    normal: Vec3,
+    frag_pos: Vec3,
+    view_pos: Vec3,
+    flags: u32,
+    range: NumericRange,
+) -> BVec3 {
+    let material = Material::from(reference::uber_material((*material).into(), flags));
+    shade_with(
+        flags & UBER_BLINN_PHONG != 0,
+        &material,
+        light,
+        normal,
+        frag_pos,
+        view_pos,
+        range,
+    )
+}
+
+}
+
+#[cfg(feature = "gpu")]
+pub(crate) mod cases {
+//! `candela::uber`: shade_uber.
+
+use rand::Rng;
+
+use glam::Vec3;
+
+use crate::functions::phong::cases::{scene_edges, scene_sample, shade_args, stress_scenes};
+use crate::verify::cases::three;
+use crate::{Light, Material};
+
+/// shade_uber's arguments: shade's and the flags.
+type UberArgs = (Material, Light, Vec3, Vec3, Vec3, u32);
+
+/// shade's arguments (a scene) with `flags`.
+fn with_flags(scene: &crate::functions::phong::cases::Scene, flags: u32) -> UberArgs {
+    let (m, l, n, p, v) = shade_args(scene);
+    (m, l, n, p, v, flags)
+}
+use crate::verify::{Case, Declaration};
+use crate::{accuracy, reference};
+
+pub(crate) fn cases() -> Vec<Case> {
+    vec![Declaration {
+        function: "candela::uber::shade_uber",
+        domain: "as for shade, flags 0..16",
+        rule: "as for shade, with the switched-off terms' colours zero",
+        sample: |rng, _| {
+            let scene = scene_sample(rng);
+            with_flags(&scene, rng.random_range(0..16))
+        },
+        edges: || {
+            scene_edges()
+                .iter()
+                .flat_map(|s| {
+                    [0u32, 7, 15, 12].map(|f| with_flags(s, f))
+                })
+                .collect()
+        },
+        stress: stress_uber,
+        check: |(m, l, n, p, v, flags), g, range| {
+            let (n64, p64, v64) = (n.as_dvec3(), p.as_dvec3(), v.as_dvec3());
+            three(
+                g,
+                reference::shade_uber(m.into(), l.into(), n64, p64, v64, flags),
+                accuracy::shade_uber(&m, &l, n, p, v, flags, range),
+            )
+        },
+    }.case()]
+}
+
+fn stress_uber() -> Vec<UberArgs> {
+    stress_scenes()
+        .iter()
+        .enumerate()
+        .map(|(i, s)| with_flags(s, (i % 16) as u32))
+        .collect()
+}
+
+}
