@@ -31,11 +31,10 @@
 //! # Ok::<(), candela::Error>(())
 //! ```
 
-use std::fmt;
-
 use glam::Vec3;
 
 use crate::Error;
+pub use crate::defs::{LightCounts, LightKind};
 use crate::layout::{DirectionalLight, LightList, Lights, PackedLight, PointLight, SpotLight};
 use crate::reference::{MAX_COEFFICIENT, MAX_RANGE};
 
@@ -179,28 +178,6 @@ impl Falloff {
             ));
         }
         Ok(())
-    }
-}
-
-/// The kinds of light.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum LightKind {
-    /// A direction, no position, no fade (`candela::directional`).
-    Directional,
-    /// A position, light in every direction, a falloff (`candela::point`).
-    Point,
-    /// A point light inside a cone (`candela::spot`).
-    Spot,
-}
-
-impl LightKind {
-    /// `directional`, `point` or `spot`.
-    pub fn name(self) -> &'static str {
-        match self {
-            LightKind::Directional => "directional",
-            LightKind::Point => "point",
-            LightKind::Spot => "spot",
-        }
     }
 }
 
@@ -430,51 +407,6 @@ impl LightSource {
             specular: point.specular,
             ..SpotLight::default()
         }
-    }
-}
-
-/// How many lights of each kind a specialised shader is composed for.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct LightCounts {
-    /// Directional lights.
-    pub directional: u32,
-    /// Point lights.
-    pub point: u32,
-    /// Spotlights.
-    pub spot: u32,
-}
-
-impl LightCounts {
-    /// One light of each kind: `candela::lights` without defs.
-    pub const ONE_EACH: LightCounts = LightCounts {
-        directional: 1,
-        point: 1,
-        spot: 1,
-    };
-
-    /// Every light.
-    pub fn total(&self) -> u32 {
-        self.directional + self.point + self.spot
-    }
-
-    /// The count of `kind`.
-    pub fn of(&self, kind: LightKind) -> u32 {
-        match kind {
-            LightKind::Directional => self.directional,
-            LightKind::Point => self.point,
-            LightKind::Spot => self.spot,
-        }
-    }
-}
-
-impl fmt::Display for LightCounts {
-    /// `2 directional, 0 point, 1 spot`.
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{} directional, {} point, {} spot",
-            self.directional, self.point, self.spot
-        )
     }
 }
 

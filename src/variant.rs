@@ -17,6 +17,9 @@ use std::fmt;
 use glam::{DMat3, DVec3, Mat4, Vec3};
 use naga_oil::compose::ShaderDefValue;
 
+pub use crate::defs::{
+    Lobe, NormalTransform, NumericRange, ORDINARY_COORDINATE, ORDINARY_SCALES, Shading, Terms,
+};
 use crate::lights::{LightCounts, LightKind, LightSource, SceneLights};
 use crate::{Light, Material, defs};
 
@@ -58,79 +61,6 @@ impl Pipeline {
     }
 }
 
-/// The specular lobe.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum SpecularModel {
-    /// Phong's, `pow(max(dot(v, reflect(-l, n)), 0), s)`: the lecture's.
-    Phong,
-    /// Blinn-Phong's, `pow(max(dot(n, normalize(l + v)), 0), s)`.
-    BlinnPhong,
-}
-
-/// Where the lighting is computed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Shading {
-    /// Per fragment: Phong shading.
-    PerFragment,
-    /// Per vertex, the colour interpolated: Gouraud shading.
-    PerVertex,
-}
-
-/// How normals reach world space.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum NormalTransform {
-    /// Not at all: the model matrix is a translation (or the identity).
-    None,
-    /// `M n`: the model matrix is a rotation times a uniform scale.
-    Rigid,
-    /// `N n` with N computed on the CPU in f64 and sent as a uniform (the lecture's advice).
-    CpuMatrix,
-    /// `normal_matrix(M) n` in the shader: the cofactor, for any M, nothing from the CPU.
-    Cofactor,
-}
-
-/// The numeric path: the range of magnitudes over which the guards keep every result within its
-/// bound. Both paths are finite for every finite input.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum NumericRange {
-    /// The default: vectors with components below 2^63 and lengths of 2^-50 or more (or 0),
-    /// model scales from 2^-20 to 2^20; `v * inverseSqrt(max(dot(v, v), 2^-126))` after a clamp.
-    /// Every scene anyone draws: coordinates below 2^60 ([`ORDINARY_COORDINATE`]), distinct
-    /// points more than 2^-49 apart.
-    Ordinary,
-    /// `CANDELA_FULL_RANGE`: a power-of-two scaling before each normalize and in the normal
-    /// matrix, exact from 2^-126 to the largest f32.
-    Full,
-}
-
-impl NumericRange {
-    /// Both paths, the default first.
-    pub const ALL: [NumericRange; 2] = [NumericRange::Ordinary, NumericRange::Full];
-
-    /// The path's shader defs: none for the ordinary path, `CANDELA_FULL_RANGE` for the full one.
-    pub fn defs(self) -> Vec<(String, ShaderDefValue)> {
-        match self {
-            NumericRange::Ordinary => Vec::new(),
-            NumericRange::Full => vec![(defs::FULL_RANGE.to_string(), ShaderDefValue::Bool(true))],
-        }
-    }
-
-    /// `ordinary` or `full range`.
-    pub fn label(self) -> &'static str {
-        match self {
-            NumericRange::Ordinary => "ordinary",
-            NumericRange::Full => "full range",
-        }
-    }
-}
-
-/// The largest coordinate magnitude of the ordinary numeric path, 2^60: positions, lights and
-/// the camera below it keep every difference that gets normalized inside that path's domain.
-pub const ORDINARY_COORDINATE: f32 = 1.152_921_5e18;
-/// The ordinary path's range of model scales (the nonzero singular values of the model matrix's
-/// upper 3 x 3): 2^-20 to 2^20.
-pub const ORDINARY_SCALES: (f64, f64) = (1.0 / 1_048_576.0, 1_048_576.0);
-
 /// How a scene's lights reach the shader: what a shader importing `candela::lights` or
 /// `candela::light_list` is composed for. The lecture's pipelines (one
 /// `candela::material::Light`) do not read it.
@@ -164,7 +94,7 @@ pub struct Variant {
     /// The diffuse term.
     pub diffuse: bool,
     /// The specular term and its lobe, or none.
-    pub specular: Option<SpecularModel>,
+    pub specular: Option<Lobe>,
     /// Per fragment or per vertex.
     pub shading: Shading,
     /// How normals reach world space.
@@ -206,7 +136,7 @@ impl Variant {
     pub const COMPLETE: Variant = Variant {
         ambient: true,
         diffuse: true,
-        specular: Some(SpecularModel::Phong),
+        specular: Some(Lobe::Phong),
         shading: Shading::PerFragment,
         normals: NormalTransform::Cofactor,
         animated: true,
@@ -298,8 +228,7 @@ impl Variant {
             }
             match v.specular {
                 None => names.push(defs::NO_SPECULAR),
-                Some(SpecularModel::BlinnPhong) => names.push(defs::BLINN_PHONG),
-                Some(SpecularModel::Phong) => {}
+                Some(lobe) => names.extend(lobe.def()),
             }
             if v.shading == Shading::PerVertex {
                 names.push(defs::PER_VERTEX);
@@ -322,11 +251,7 @@ impl Variant {
 
     /// Every distinct variant of `pipeline`, canonical, in a stable order.
     pub fn all(pipeline: Pipeline) -> Vec<Variant> {
-        let speculars = [
-            None,
-            Some(SpecularModel::Phong),
-            Some(SpecularModel::BlinnPhong),
-        ];
+        let speculars = [None, Some(Lobe::Phong), Some(Lobe::BlinnPhong)];
         let shadings = [Shading::PerFragment, Shading::PerVertex];
         let normals = [
             NormalTransform::None,
@@ -534,8 +459,7 @@ impl Variant {
         }
         match self.specular {
             None => names.push(defs::NO_SPECULAR),
-            Some(SpecularModel::BlinnPhong) => names.push(defs::BLINN_PHONG),
-            Some(SpecularModel::Phong) => {}
+            Some(lobe) => names.extend(lobe.def()),
         }
         if self.range == NumericRange::Full {
             names.push(defs::FULL_RANGE);
@@ -577,10 +501,8 @@ impl Variant {
         if self.diffuse {
             terms.push("diffuse");
         }
-        match self.specular {
-            Some(SpecularModel::Phong) => terms.push("phong"),
-            Some(SpecularModel::BlinnPhong) => terms.push("blinn"),
-            None => {}
+        if let Some(lobe) = self.specular {
+            terms.push(lobe.name());
         }
         if terms.is_empty() {
             terms.push("unlit");
@@ -650,20 +572,17 @@ impl Variant {
 
     /// The flags of `candela::uber::shade_uber` that switch on this variant's terms.
     pub fn uber_flags(&self) -> u32 {
-        use crate::reference::{UBER_AMBIENT, UBER_BLINN_PHONG, UBER_DIFFUSE, UBER_SPECULAR};
-        let mut flags = 0;
-        if self.ambient {
-            flags |= UBER_AMBIENT;
+        self.terms().uber_flags()
+    }
+
+    /// The terms the variant computes: what its shaders' term and lobe defs leave in, and what
+    /// the twins of its shaders take (`reference::shade_with(variant.terms(), ...)`).
+    pub fn terms(&self) -> Terms {
+        Terms {
+            ambient: self.ambient,
+            diffuse: self.diffuse,
+            specular: self.specular,
         }
-        if self.diffuse {
-            flags |= UBER_DIFFUSE;
-        }
-        match self.specular {
-            Some(SpecularModel::Phong) => flags |= UBER_SPECULAR,
-            Some(SpecularModel::BlinnPhong) => flags |= UBER_SPECULAR | UBER_BLINN_PHONG,
-            None => {}
-        }
-        flags
     }
 
     /// A name such as `lit.ambient+diffuse+phong.per_fragment.cofactor`, unique per pipeline.
@@ -679,10 +598,8 @@ impl Variant {
         if v.diffuse {
             terms.push("diffuse");
         }
-        match v.specular {
-            Some(SpecularModel::Phong) => terms.push("phong"),
-            Some(SpecularModel::BlinnPhong) => terms.push("blinn"),
-            None => {}
+        if let Some(lobe) = v.specular {
+            terms.push(lobe.name());
         }
         if terms.is_empty() {
             terms.push("unlit");

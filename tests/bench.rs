@@ -160,7 +160,7 @@ fn as_accurate(group: &str, a: &str, b: &str) {
 
 #[test]
 fn the_kernels_written_by_hand_compute_what_candela_does() {
-    // The twin of each is its scene's, shade_for(variant): a missing term or guard shows as an
+    // The twin of each is its scene's, shade_with(variant.terms()): a missing term or guard shows as an
     // error far beyond the specialised kernel's.
     for (specialised, hand) in [
         ("full", "hand-full"),

@@ -11,7 +11,7 @@ use candela::gpu::{ArgType, Binding, Call};
 use candela::layout::{self, Lights};
 use candela::lights::{Falloff, Intensities, LightCounts, LightSource, SceneLights};
 use candela::pipelines::PipelineShaders;
-use candela::variant::{LightLayout, ListBuffer, NumericRange, SceneData, SpecularModel, Variant};
+use candela::variant::{LightLayout, ListBuffer, Lobe, NumericRange, SceneData, Variant};
 use candela::verify::Measure;
 use candela::{Error, Material, accuracy, reference};
 use glam::{Mat4, Vec3};
@@ -349,7 +349,7 @@ fn the_variant_takes_the_scenes_counts_and_compiles_no_other_kind() {
         })
     );
     // Every term stays: the sources bring ambient, diffuse and specular light.
-    assert!(v.ambient && v.diffuse && v.specular == Some(SpecularModel::Phong));
+    assert!(v.ambient && v.diffuse && v.specular == Some(Lobe::Phong));
     let names: Vec<String> = v.light_defs().into_iter().map(|(n, _)| n).collect();
     assert_eq!(
         names,
@@ -588,9 +588,9 @@ fn the_term_defs_reach_the_light_loops_on_the_gpu() {
     let points = points();
     let counts = scene.counts();
     for (ambient, diffuse, specular) in [
-        (true, true, Some(SpecularModel::BlinnPhong)),
+        (true, true, Some(Lobe::BlinnPhong)),
         (true, true, None),
-        (false, true, Some(SpecularModel::Phong)),
+        (false, true, Some(Lobe::Phong)),
         (true, false, None),
     ] {
         let variant = Variant {
@@ -603,16 +603,16 @@ fn the_term_defs_reach_the_light_loops_on_the_gpu() {
         let (_, out) = run_specialised(&variant, &scene, &points);
         let lights = scene.specialised();
         for (i, (n, frag, eye)) in points.iter().enumerate() {
-            let twin = reference::shade_lights_for(
-                &variant,
+            let twin = reference::shade_lights_with(
+                variant.terms(),
                 coral().into(),
                 n.as_dvec3(),
                 frag.as_dvec3(),
                 eye.as_dvec3(),
                 &(&lights).into(),
             );
-            let bound = accuracy::shade_lights_for(
-                &variant,
+            let bound = accuracy::shade_lights_with(
+                variant.terms(),
                 &coral(),
                 *n,
                 *frag,

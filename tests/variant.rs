@@ -11,7 +11,7 @@ use candela::lights::{Falloff, Intensities, LightSource, SceneLights};
 use candela::pipelines::PipelineShaders;
 use candela::render::Renderer;
 use candela::variant::{
-    NormalTransform, NumericRange, Pipeline, SceneData, Shading, SpecularModel, Variant,
+    Lobe, NormalTransform, NumericRange, Pipeline, SceneData, Shading, Variant,
 };
 use candela::{Light, Material, defs, reference};
 use glam::{DMat3, DVec3, Mat3, Mat4, Vec3};
@@ -122,7 +122,7 @@ fn dropped_terms_leave_no_trace_in_the_ir() {
                 &fs
             };
             assert_eq!(c.math_count("Pow"), 1, "{name}");
-            let blinn = v.specular == Some(SpecularModel::BlinnPhong);
+            let blinn = v.specular == Some(Lobe::BlinnPhong);
             assert_eq!(c.reaches("::blinn_phong"), blinn, "{name}");
             assert_eq!(c.reaches("::specular::phong"), !blinn, "{name}");
             assert_eq!(c.math_count("Reflect"), usize::from(!blinn), "{name}");
@@ -287,7 +287,7 @@ fn the_variant_follows_the_scene_data() {
     );
     assert_eq!(
         (v.specular, v.normals, v.animated),
-        (Some(SpecularModel::Phong), NormalTransform::None, false)
+        (Some(Lobe::Phong), NormalTransform::None, false)
     );
     let v = Variant::for_scene(
         Variant::COMPLETE,
@@ -491,8 +491,8 @@ fn each_term_combination_matches_the_twin_and_the_uber_shader() {
         let uber = common::run(&uber_call, &uber_inputs);
         for (i, a) in inputs.chunks(floats).enumerate() {
             let (m, l, n, p, e) = shade_args(&shade_call(Vec::new()), a);
-            let twin = reference::shade_for(
-                &v,
+            let twin = reference::shade_with(
+                v.terms(),
                 m.into(),
                 l.into(),
                 n.as_dvec3(),

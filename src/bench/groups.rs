@@ -11,7 +11,7 @@ use super::stats::Unit;
 use crate::layout::Model;
 use crate::material_table::TABLE;
 use crate::reference;
-use crate::variant::{SpecularModel, Variant};
+use crate::variant::{Lobe, Variant};
 use crate::{Light, defs};
 
 /// `wgsl/bench/shading.wgsl`.
@@ -389,7 +389,7 @@ const NO_SPECULAR: Variant = Variant {
 
 /// The complete model with Blinn-Phong's lobe.
 const BLINN_PHONG: Variant = Variant {
-    specular: Some(SpecularModel::BlinnPhong),
+    specular: Some(Lobe::BlinnPhong),
     ..Variant::COMPLETE
 };
 
@@ -442,8 +442,8 @@ pub(crate) fn term_defs(variant: Variant) -> Vec<&'static str> {
     }
     match variant.specular {
         None => out.push(defs::NO_SPECULAR),
-        Some(SpecularModel::BlinnPhong) => out.push(defs::BLINN_PHONG),
-        Some(SpecularModel::Phong) => {}
+        Some(Lobe::BlinnPhong) => out.push(defs::BLINN_PHONG),
+        Some(Lobe::Phong) => {}
     }
     out
 }
@@ -1075,8 +1075,8 @@ pub(crate) fn exact(truth: Truth, setting: &Setting, input: Input, inputs: &[f32
     };
     let shade = |c: &[f32], variant: &Variant, material: reference::Material| {
         let (normal, position) = surface(c);
-        reference::shade_for(
-            variant,
+        reference::shade_with(
+            variant.terms(),
             material,
             setting.light,
             normal,

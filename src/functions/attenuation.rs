@@ -120,7 +120,7 @@ use rand::rngs::StdRng;
 use glam::{Vec3, vec3};
 
 use crate::verify::cases::one_scaled;
-use crate::variant::NumericRange;
+use crate::defs::NumericRange;
 use crate::verify::{Case, Declaration};
 use crate::verify::sample::{LEARNOPENGL_FALLOFF, falloff, log_uniform, stress_falloffs, uniform};
 use crate::{accuracy, reference};

@@ -4,8 +4,9 @@
 pub mod twin {
 use glam::{DVec3, DVec4};
 
-use crate::functions::light::twin::{Lobe, shade_from_with};
-use crate::reference::{Material, normalize_or_zero, phong};
+use crate::defs::Lobe;
+use crate::functions::light::twin::shade_from_with;
+use crate::reference::{Material, normalize_or_zero};
 
 /// Twin of the WGSL `candela::directional::DirectionalLight`, in f64. See
 /// [`crate::layout::DirectionalLight`].
@@ -40,7 +41,7 @@ pub fn directional_light(
     normal: DVec3,
     view_dir: DVec3,
 ) -> DVec3 {
-    directional_light_with(phong, material, light, normal, view_dir)
+    directional_light_with(Lobe::Phong, material, light, normal, view_dir)
 }
 
 pub(crate) fn directional_light_with(
@@ -62,9 +63,43 @@ pub(crate) fn directional_light_with(
         )
 }
 
+/// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
+/// exact one way, rounding each member to the nearest f32 the other.
+mod from_layout {
+    use crate::layout::*;
+    use crate::layout::{to_f32, to_f64};
+    use crate::reference;
+
+impl From<DirectionalLight> for reference::DirectionalLight {
+    fn from(l: DirectionalLight) -> Self {
+        Self {
+            direction: to_f64(l.direction),
+            ambient: to_f64(l.ambient),
+            diffuse: to_f64(l.diffuse),
+            specular: to_f64(l.specular),
+        }
+    }
+}
+
+impl From<reference::DirectionalLight> for DirectionalLight {
+    /// Rounds each member to the nearest f32.
+    fn from(l: reference::DirectionalLight) -> Self {
+        Self {
+            direction: to_f32(l.direction),
+            ambient: to_f32(l.ambient),
+            diffuse: to_f32(l.diffuse),
+            specular: to_f32(l.specular),
+            ..Self::default()
+        }
+    }
+}
+
+}
+
 }
 
 pub mod bound {
+use crate::defs::Lobe;
 use glam::Vec3;
 
 use crate::functions::light::bound::shade_from_bounded;
@@ -72,7 +107,7 @@ use crate::functions::vector::bound::normalize_zero_bounded;
 use crate::accuracy::{BVec3, Bounded};
 use crate::Material;
 use crate::layout::DirectionalLight;
-use crate::variant::NumericRange;
+use crate::defs::NumericRange;
 
 /// `directional_incidence(light)`: normalize's rule for `-direction`; the strength 1 is exact.
 /// As `[x, y, z, w]`.
@@ -102,7 +137,7 @@ pub fn directional_light(
     range: NumericRange,
 ) -> BVec3 {
     directional_light_bounded(
-        false,
+        Lobe::Phong,
         material,
         light,
         BVec3::input(normal),
@@ -112,7 +147,7 @@ pub fn directional_light(
 }
 
 pub(crate) fn directional_light_bounded(
-    blinn: bool,
+    lobe: Lobe,
     material: &Material,
     light: &DirectionalLight,
     normal: BVec3,
@@ -122,7 +157,7 @@ pub(crate) fn directional_light_bounded(
     let (dir, w) = directional_incidence_bounded(light, range);
     let intensities =
         [light.ambient, light.diffuse, light.specular].map(|v| BVec3::input(v.into()));
-    shade_from_bounded(blinn, material, intensities, normal, dir, view_dir, range).scale(w)
+    shade_from_bounded(lobe, material, intensities, normal, dir, view_dir, range).scale(w)
 }
 
 }

@@ -4,7 +4,8 @@
 pub mod twin {
 use glam::DVec3;
 
-use crate::reference::{Material, lambert, phong};
+use crate::defs::Lobe;
+use crate::reference::{Material, lambert};
 
 /// `light_ambient * m.ambient + light_diffuse * diff * m.diffuse + light_specular * spec *
 /// m.specular` with `diff = lambert(n, l)` and `spec = phong(n, l, v, m.shininess)` where
@@ -20,11 +21,8 @@ pub fn shade_from(
     view_dir: DVec3,
 ) -> DVec3 {
     let intensities = [light_ambient, light_diffuse, light_specular];
-    shade_from_with(phong, material, intensities, normal, light_dir, view_dir)
+    shade_from_with(Lobe::Phong, material, intensities, normal, light_dir, view_dir)
 }
-
-/// A specular lobe: Phong's or Blinn-Phong's.
-pub(crate) type Lobe = fn(DVec3, DVec3, DVec3, f64) -> f64;
 
 /// [`shade_from`] with the given lobe, the intensities as (ambient, diffuse, specular).
 pub(crate) fn shade_from_with(
@@ -37,7 +35,7 @@ pub(crate) fn shade_from_with(
 ) -> DVec3 {
     let diff = lambert(normal, light_dir);
     let spec = if diff > 0.0 {
-        lobe(normal, light_dir, view_dir, material.shininess)
+        lobe.twin(normal, light_dir, view_dir, material.shininess)
     } else {
         0.0
     };
@@ -49,13 +47,13 @@ pub(crate) fn shade_from_with(
 }
 
 pub mod bound {
+use crate::defs::Lobe;
 use glam::Vec3;
 
 use crate::functions::diffuse::bound::lambert_bounded;
-use crate::functions::specular::bound::{blinn_phong_bounded, phong_bounded};
 use crate::accuracy::{BVec3, Bounded, sum};
 use crate::Material;
-use crate::variant::NumericRange;
+use crate::defs::NumericRange;
 
 /// `shade_from(material, a, d, s, n, l, v)`: Lambert, the lobe (dropped where `diff == 0`, which
 /// may go either way where the cosine is within its error of 0, unless n or l is exactly 0), the intensity products, and
@@ -74,7 +72,7 @@ pub fn shade_from(
 ) -> BVec3 {
     let intensities = [light_ambient, light_diffuse, light_specular].map(BVec3::input);
     shade_from_bounded(
-        false,
+        Lobe::Phong,
         material,
         intensities,
         BVec3::input(normal),
@@ -85,10 +83,10 @@ pub fn shade_from(
 }
 
 /// [`shade_from`] for computed directions and intensities given as (ambient, diffuse,
-/// specular); `blinn` picks Blinn-Phong's lobe (`CANDELA_BLINN_PHONG`). Terms a variant leaves
+/// specular); `lobe` picks Blinn-Phong's lobe (`CANDELA_BLINN_PHONG`). Terms a variant leaves
 /// out are passed as a material with that colour zero.
 pub(crate) fn shade_from_bounded(
-    blinn: bool,
+    lobe: Lobe,
     material: &Material,
     [ambient, diffuse, specular]: [BVec3; 3],
     normal: BVec3,
@@ -99,15 +97,9 @@ pub(crate) fn shade_from_bounded(
     let colour = |v: [f32; 3]| BVec3::input(Vec3::from(v));
     let cosine = normal.dot(light_dir);
     let diff = lambert_bounded(normal, light_dir);
-    let lobe = || {
-        if blinn {
-            blinn_phong_bounded(normal, light_dir, view_dir, material.shininess, range)
-        } else {
-            phong_bounded(normal, light_dir, view_dir, material.shininess)
-        }
-    };
+    let specular_of = || lobe.bounded(normal, light_dir, view_dir, material.shininess, range);
     let spec = if cosine.value > 0.0 {
-        lobe()
+        specular_of()
     } else {
         Bounded::exact(0.0)
     };
@@ -116,7 +108,7 @@ pub(crate) fn shade_from_bounded(
     let zero = |v: &BVec3| v.0.iter().all(|c| c.value == 0.0 && c.error == 0.0);
     let certain = zero(&normal) || zero(&light_dir);
     let spec = if cosine.sign_uncertain() && !certain {
-        spec.with_error(lobe().hi().abs())
+        spec.with_error(specular_of().hi().abs())
     } else {
         spec
     };

@@ -4,20 +4,16 @@
 pub mod twin {
 use glam::{DVec3, DVec4};
 
-use crate::functions::light::twin::{Lobe, shade_from_with};
-use crate::functions::lights::twin::for_variant;
+use crate::defs::Lobe;
+use crate::functions::light::twin::shade_from_with;
 use crate::reference::{
     DirectionalLight, Material, PointLight, SpotLight, directional_incidence, normalize_or_zero,
     point_incidence, spot_incidence,
 };
-use crate::variant::Variant;
+use crate::defs::Terms;
 
 /// `PackedLight.kind` of a directional light (`LIGHT_DIRECTIONAL` in `candela::light_list`).
-pub const LIGHT_DIRECTIONAL: u32 = 0;
-/// `PackedLight.kind` of a point light.
-pub const LIGHT_POINT: u32 = 1;
-/// `PackedLight.kind` of a spotlight.
-pub const LIGHT_SPOT: u32 = 2;
+pub use crate::defs::{LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT};
 
 /// Twin of the WGSL `candela::light_list::PackedLight`, in f64. See
 /// [`crate::layout::PackedLight`].
@@ -97,7 +93,7 @@ pub fn packed_light(
     frag_pos: DVec3,
     view_dir: DVec3,
 ) -> DVec3 {
-    packed_light_with(crate::reference::phong, material, light, normal, frag_pos, view_dir)
+    packed_light_with(Lobe::Phong, material, light, normal, frag_pos, view_dir)
 }
 
 fn packed_light_with(
@@ -143,8 +139,8 @@ pub fn shade_light_range(
     count: u32,
     list: &LightList,
 ) -> DVec3 {
-    shade_light_range_for(
-        &Variant::COMPLETE,
+    shade_light_range_with(
+        Terms::COMPLETE,
         material,
         normal,
         frag_pos,
@@ -155,10 +151,10 @@ pub fn shade_light_range(
     )
 }
 
-/// `candela::light_list::shade_light_range` as composed with `variant`'s term defs.
+/// `candela::light_list::shade_light_range` as composed for `terms` (a variant's term defs).
 #[allow(clippy::too_many_arguments)]
-pub fn shade_light_range_for(
-    variant: &Variant,
+pub fn shade_light_range_with(
+    terms: Terms,
     material: Material,
     normal: DVec3,
     frag_pos: DVec3,
@@ -167,7 +163,7 @@ pub fn shade_light_range_for(
     count: u32,
     list: &LightList,
 ) -> DVec3 {
-    let (lobe, material) = for_variant(variant, material);
+    let (lobe, material) = terms.apply(material);
     let norm = normalize_or_zero(normal);
     let view_dir = normalize_or_zero(view_pos - frag_pos);
     let begin = (first as usize).min(list.lights.len());
@@ -191,13 +187,67 @@ pub fn shade_light_list(
     shade_light_range(material, normal, frag_pos, view_pos, 0, u32::MAX, list)
 }
 
+/// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
+/// exact one way, rounding each member to the nearest f32 the other.
+mod from_layout {
+    use crate::layout::*;
+    use crate::layout::{to_f32, to_f64};
+    use crate::reference;
+
+impl From<PackedLight> for reference::PackedLight {
+    fn from(l: PackedLight) -> Self {
+        Self {
+            position: to_f64(l.position),
+            range: f64::from(l.range),
+            direction: to_f64(l.direction),
+            cos_inner: f64::from(l.cos_inner),
+            attenuation: to_f64(l.attenuation),
+            cos_outer: f64::from(l.cos_outer),
+            ambient: to_f64(l.ambient),
+            kind: l.kind,
+            diffuse: to_f64(l.diffuse),
+            specular: to_f64(l.specular),
+        }
+    }
+}
+
+impl From<reference::PackedLight> for PackedLight {
+    /// Rounds each member to the nearest f32.
+    fn from(l: reference::PackedLight) -> Self {
+        Self {
+            position: to_f32(l.position),
+            range: l.range as f32,
+            direction: to_f32(l.direction),
+            cos_inner: l.cos_inner as f32,
+            attenuation: to_f32(l.attenuation),
+            cos_outer: l.cos_outer as f32,
+            ambient: to_f32(l.ambient),
+            kind: l.kind,
+            diffuse: to_f32(l.diffuse),
+            specular: to_f32(l.specular),
+            ..Self::default()
+        }
+    }
+}
+
+impl From<&LightList> for reference::LightList {
+    fn from(l: &LightList) -> Self {
+        Self {
+            ambient: glam::Vec3::from(l.ambient).as_dvec3(),
+            lights: l.lights.iter().map(|&x| x.into()).collect(),
+        }
+    }
+}
+
+}
+
 }
 
 pub mod bound {
 use glam::Vec3;
 
 use crate::functions::directional::bound::{directional_incidence_bounded, directional_light_bounded};
-use crate::functions::lights::bound::{for_variant, sum_terms};
+use crate::functions::lights::bound::{sum_terms, with_terms};
 use crate::functions::point::bound::{point_incidence_bounded, point_light_bounded};
 use crate::functions::spot::bound::{spot_incidence_bounded, spot_light_bounded};
 use crate::functions::vector::bound::{direction_to_bounded, normalize_zero_bounded};
@@ -205,8 +255,8 @@ use crate::accuracy::{BVec3, Bounded};
 use crate::Material;
 use crate::layout::{LightList, PackedLight};
 use crate::reference::{LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT};
-use crate::variant::NumericRange;
-use crate::variant::Variant;
+use crate::defs::NumericRange;
+use crate::defs::{Lobe, Terms};
 
 /// `packed_incidence(light, frag)`: the kind's own bound ([`crate::accuracy::directional_incidence`],
 /// [`crate::accuracy::point_incidence`], [`crate::accuracy::spot_incidence`]); exactly 0 for an unknown kind. As
@@ -234,7 +284,7 @@ pub fn packed_light(
     range: NumericRange,
 ) -> BVec3 {
     packed_light_bounded(
-        false,
+        Lobe::Phong,
         material,
         light,
         BVec3::input(normal),
@@ -245,7 +295,7 @@ pub fn packed_light(
 }
 
 pub(crate) fn packed_light_bounded(
-    blinn: bool,
+    lobe: Lobe,
     material: &Material,
     light: &PackedLight,
     normal: BVec3,
@@ -255,7 +305,7 @@ pub(crate) fn packed_light_bounded(
 ) -> BVec3 {
     match light.kind {
         LIGHT_DIRECTIONAL => directional_light_bounded(
-            blinn,
+            lobe,
             material,
             &light.directional(),
             normal,
@@ -263,7 +313,7 @@ pub(crate) fn packed_light_bounded(
             range,
         ),
         LIGHT_POINT => point_light_bounded(
-            blinn,
+            lobe,
             material,
             &light.point(),
             normal,
@@ -272,7 +322,7 @@ pub(crate) fn packed_light_bounded(
             range,
         ),
         LIGHT_SPOT => spot_light_bounded(
-            blinn,
+            lobe,
             material,
             &light.spot(),
             normal,
@@ -299,16 +349,15 @@ pub fn shade_light_range(
     list: &LightList,
     range: NumericRange,
 ) -> BVec3 {
-    shade_light_range_with(
-        false, material, normal, frag_pos, view_pos, first, count, list, range,
+    shade_light_range_lobe(
+        Lobe::Phong, material, normal, frag_pos, view_pos, first, count, list, range,
     )
 }
 
-/// [`shade_light_range`] as composed with `variant`'s term defs (see
-/// [`crate::accuracy::shade_lights_for`]).
+/// [`shade_light_range`] as composed for `terms` (see [`crate::accuracy::shade_lights_with`]).
 #[allow(clippy::too_many_arguments)]
-pub fn shade_light_range_for(
-    variant: &Variant,
+pub fn shade_light_range_with(
+    terms: Terms,
     material: &Material,
     normal: Vec3,
     frag_pos: Vec3,
@@ -318,15 +367,15 @@ pub fn shade_light_range_for(
     list: &LightList,
     range: NumericRange,
 ) -> BVec3 {
-    let (blinn, material) = for_variant(variant, material);
-    shade_light_range_with(
-        blinn, &material, normal, frag_pos, view_pos, first, count, list, range,
+    let (lobe, material) = with_terms(terms, material);
+    shade_light_range_lobe(
+        lobe, &material, normal, frag_pos, view_pos, first, count, list, range,
     )
 }
 
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn shade_light_range_with(
-    blinn: bool,
+pub(crate) fn shade_light_range_lobe(
+    lobe: Lobe,
     material: &Material,
     normal: Vec3,
     frag_pos: Vec3,
@@ -346,7 +395,7 @@ pub(crate) fn shade_light_range_with(
     let mut terms = vec![colour(list.ambient).zip(colour(material.ambient), |a, b| a * b)];
     for light in &list.lights[begin..end] {
         terms.push(packed_light_bounded(
-            blinn, material, light, norm, frag, view_dir, range,
+            lobe, material, light, norm, frag, view_dir, range,
         ));
     }
     sum_terms(&terms)

@@ -5,13 +5,12 @@ pub mod twin {
 use glam::DVec3;
 
 use crate::functions::directional::twin::directional_light_with;
-use crate::functions::light::twin::Lobe;
 use crate::functions::point::twin::point_light_with;
 use crate::functions::spot::twin::spot_light_with;
 use crate::reference::{
-    DirectionalLight, Material, PointLight, SpotLight, blinn_phong, normalize_or_zero, phong,
+    DirectionalLight, Material, PointLight, SpotLight, normalize_or_zero,
 };
-use crate::variant::{SpecularModel, Variant};
+use crate::defs::Terms;
 
 /// Twin of the WGSL `candela::lights::Lights` for the counts it holds, in f64. See
 /// [`crate::layout::Lights`].
@@ -38,8 +37,8 @@ pub fn shade_lights(
     view_pos: DVec3,
     lights: &Lights,
 ) -> DVec3 {
-    shade_lights_for(
-        &Variant::COMPLETE,
+    shade_lights_with(
+        Terms::COMPLETE,
         material,
         normal,
         frag_pos,
@@ -48,18 +47,17 @@ pub fn shade_lights(
     )
 }
 
-/// `candela::lights::shade_lights` as composed with `variant`'s term defs
-/// ([`Variant::light_defs`]): each term the variant leaves out is zero, the lobe is the
-/// variant's.
-pub fn shade_lights_for(
-    variant: &Variant,
+/// `candela::lights::shade_lights` as composed for `terms` (a variant's term defs,
+/// [`crate::variant::Variant::light_defs`]): each term left out is zero, the lobe is the terms'.
+pub fn shade_lights_with(
+    terms: Terms,
     material: Material,
     normal: DVec3,
     frag_pos: DVec3,
     view_pos: DVec3,
     lights: &Lights,
 ) -> DVec3 {
-    let (lobe, material) = for_variant(variant, material);
+    let (lobe, material) = terms.apply(material);
     let norm = normalize_or_zero(normal);
     let view_dir = normalize_or_zero(view_pos - frag_pos);
     let mut color = lights.ambient * material.ambient;
@@ -75,24 +73,24 @@ pub fn shade_lights_for(
     color
 }
 
-/// The lobe of `variant` and the material with the colours of the terms it leaves out zero:
-/// the complete model then computes what the specialised shader does.
-pub(crate) fn for_variant(variant: &Variant, mut material: Material) -> (Lobe, Material) {
-    if !variant.ambient {
-        material.ambient = DVec3::ZERO;
-    }
-    if !variant.diffuse {
-        material.diffuse = DVec3::ZERO;
-    }
-    let lobe: Lobe = match variant.specular {
-        None => {
-            material.specular = DVec3::ZERO;
-            phong
+
+/// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
+/// exact one way, rounding each member to the nearest f32 the other.
+mod from_layout {
+    use crate::layout::*;
+    use crate::reference;
+
+impl From<&Lights> for reference::Lights {
+    fn from(l: &Lights) -> Self {
+        Self {
+            ambient: glam::Vec3::from(l.ambient).as_dvec3(),
+            directional: l.directional.iter().map(|&x| x.into()).collect(),
+            point: l.point.iter().map(|&x| x.into()).collect(),
+            spot: l.spot.iter().map(|&x| x.into()).collect(),
         }
-        Some(SpecularModel::Phong) => phong,
-        Some(SpecularModel::BlinnPhong) => blinn_phong,
-    };
-    (lobe, material)
+    }
+}
+
 }
 
 }
@@ -107,8 +105,8 @@ use crate::functions::vector::bound::{direction_to_bounded, normalize_zero_bound
 use crate::accuracy::{BVec3, sum};
 use crate::Material;
 use crate::layout::Lights;
-use crate::variant::NumericRange;
-use crate::variant::{SpecularModel, Variant};
+use crate::defs::NumericRange;
+use crate::defs::{Lobe, Terms};
 
 /// `shade_lights(material, n, frag, view)` over the uniform `lights`, composed for `lights`' counts: the normal and
 /// the view direction by candela::vector::direction_to's rule, once; each light's bound
@@ -122,13 +120,13 @@ pub fn shade_lights(
     lights: &Lights,
     range: NumericRange,
 ) -> BVec3 {
-    shade_lights_with(false, material, normal, frag_pos, view_pos, lights, range)
+    shade_lights_lobe(Lobe::Phong, material, normal, frag_pos, view_pos, lights, range)
 }
 
-/// [`shade_lights`] with Blinn-Phong's lobe where `blinn` (terms a variant leaves out are
+/// [`shade_lights`] with Blinn-Phong's lobe where `lobe` (terms a variant leaves out are
 /// passed as a material with that colour zero).
-pub(crate) fn shade_lights_with(
-    blinn: bool,
+pub(crate) fn shade_lights_lobe(
+    lobe: Lobe,
     material: &Material,
     normal: Vec3,
     frag_pos: Vec3,
@@ -143,17 +141,17 @@ pub(crate) fn shade_lights_with(
     let mut terms = vec![colour(lights.ambient).zip(colour(material.ambient), |a, b| a * b)];
     for light in &lights.directional {
         terms.push(directional_light_bounded(
-            blinn, material, light, norm, view_dir, range,
+            lobe, material, light, norm, view_dir, range,
         ));
     }
     for light in &lights.point {
         terms.push(point_light_bounded(
-            blinn, material, light, norm, frag, view_dir, range,
+            lobe, material, light, norm, frag, view_dir, range,
         ));
     }
     for light in &lights.spot {
         terms.push(spot_light_bounded(
-            blinn, material, light, norm, frag, view_dir, range,
+            lobe, material, light, norm, frag, view_dir, range,
         ));
     }
     sum_terms(&terms)
@@ -167,11 +165,10 @@ pub(crate) fn sum_terms(terms: &[BVec3]) -> BVec3 {
     }))
 }
 
-/// [`shade_lights`] as composed with `variant`'s term defs ([`Variant::light_defs`]): the terms
-/// it leaves out as zero colours (their products are then exactly zero, as the code that is not
-/// compiled), its lobe.
-pub fn shade_lights_for(
-    variant: &Variant,
+/// [`shade_lights`] as composed for `terms` (a variant's term defs): the terms left out as zero
+/// colours (their products are then exactly zero, as the code that is not compiled), its lobe.
+pub fn shade_lights_with(
+    terms: Terms,
     material: &Material,
     normal: Vec3,
     frag_pos: Vec3,
@@ -179,27 +176,24 @@ pub fn shade_lights_for(
     lights: &Lights,
     range: NumericRange,
 ) -> BVec3 {
-    let (blinn, material) = for_variant(variant, material);
-    shade_lights_with(blinn, &material, normal, frag_pos, view_pos, lights, range)
+    let (lobe, material) = with_terms(terms, material);
+    shade_lights_lobe(lobe, &material, normal, frag_pos, view_pos, lights, range)
 }
 
-/// Whether `variant` takes Blinn-Phong's lobe, and the material with the colours of the terms it
-/// leaves out zero.
-pub(crate) fn for_variant(variant: &Variant, material: &Material) -> (bool, Material) {
+/// The lobe `terms` shade with, and the material with the colours of the terms they leave out
+/// zero.
+pub(crate) fn with_terms(terms: Terms, material: &Material) -> (Lobe, Material) {
     let mut material = *material;
-    if !variant.ambient {
+    if !terms.ambient {
         material.ambient = [0.0; 3];
     }
-    if !variant.diffuse {
+    if !terms.diffuse {
         material.diffuse = [0.0; 3];
     }
-    if variant.specular.is_none() {
+    if terms.specular.is_none() {
         material.specular = [0.0; 3];
     }
-    (
-        variant.specular == Some(SpecularModel::BlinnPhong),
-        material,
-    )
+    (terms.specular.unwrap_or(Lobe::Phong), material)
 }
 
 }

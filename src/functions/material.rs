@@ -31,4 +31,62 @@ pub struct Light {
     pub specular: DVec3,
 }
 
+/// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
+/// exact one way, rounding each member to the nearest f32 the other.
+mod from_layout {
+    use crate::layout::*;
+    use crate::layout::{to_f32, to_f64};
+    use crate::reference;
+
+impl From<Material> for reference::Material {
+    fn from(m: Material) -> Self {
+        Self {
+            ambient: to_f64(m.ambient),
+            diffuse: to_f64(m.diffuse),
+            specular: to_f64(m.specular),
+            shininess: f64::from(m.shininess),
+        }
+    }
 }
+
+impl From<reference::Material> for Material {
+    /// Rounds each member to the nearest f32.
+    fn from(m: reference::Material) -> Self {
+        Self {
+            ambient: to_f32(m.ambient),
+            diffuse: to_f32(m.diffuse),
+            specular: to_f32(m.specular),
+            shininess: m.shininess as f32,
+            ..Self::default()
+        }
+    }
+}
+
+impl From<Light> for reference::Light {
+    fn from(l: Light) -> Self {
+        Self {
+            position: to_f64(l.position),
+            ambient: to_f64(l.ambient),
+            diffuse: to_f64(l.diffuse),
+            specular: to_f64(l.specular),
+        }
+    }
+}
+
+impl From<reference::Light> for Light {
+    /// Rounds each member to the nearest f32.
+    fn from(l: reference::Light) -> Self {
+        Self {
+            position: to_f32(l.position),
+            ambient: to_f32(l.ambient),
+            diffuse: to_f32(l.diffuse),
+            specular: to_f32(l.specular),
+            ..Self::default()
+        }
+    }
+}
+
+}
+
+}
+

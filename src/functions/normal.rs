@@ -6,7 +6,7 @@ use glam::{DMat3, DVec3};
 
 use crate::reference::normalize_or_zero;
 use crate::functions::vector::twin::power_of_two_scale;
-use crate::variant::NormalTransform;
+use crate::defs::NormalTransform;
 
 /// `sign(det M) cof(M) = |det M| (M^-1)^T`, with the cofactor matrix
 /// `cof(M) = [m1 x m2, m2 x m0, m0 x m1]` (columns) and sign(0) = +1: the ordinary path's
@@ -64,6 +64,29 @@ pub fn world_normal(
     }
 }
 
+// The layout's constructor sits with the twin it computes the normal matrix with, so the
+// layouts depend on nothing above them.
+impl crate::layout::Model {
+    /// A model matrix and its normal matrix, computed in f64 on the CPU as
+    /// [`normal_matrix`] (`|det M| (M^-1)^T`, finite for singular M) and rounded to f32.
+    /// The scale of the normal matrix does not matter (shaders normalize), so it is divided by its
+    /// largest entry to stay in f32's range.
+    pub fn new(model: glam::Mat4) -> Self {
+        let n = normal_matrix(glam::DMat3::from_mat4(model.as_dmat4()));
+        let largest = n.to_cols_array().iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        let n = if largest > 0.0 {
+            n * (1.0 / largest)
+        } else {
+            n
+        };
+        let column = |c: glam::DVec3| [c.x as f32, c.y as f32, c.z as f32, 0.0];
+        Self {
+            model: model.to_cols_array_2d(),
+            normal_matrix: [column(n.x_axis), column(n.y_axis), column(n.z_axis)],
+        }
+    }
+}
+
 }
 
 pub mod bound {
@@ -72,7 +95,7 @@ use glam::{Mat3, Vec3};
 use crate::functions::vector::bound::normalize_zero_bounded;
 use crate::accuracy::{BVec3, Bounded, FLUSH, sum};
 use crate::reference::power_of_two_scale;
-use crate::variant::{NormalTransform, NumericRange};
+use crate::defs::{NormalTransform, NumericRange};
 
 /// The ordinary path's clamp of the model matrix's entries in `candela::normal`, 2^40.
 const MODEL_CLAMP: f64 = 1_099_511_627_776.0;
@@ -175,7 +198,7 @@ pub(crate) mod cases {
 use glam::{Mat3, Vec3};
 
 use crate::verify::cases::three;
-use crate::variant::{NormalTransform, NumericRange};
+use crate::defs::{NormalTransform, NumericRange};
 use crate::verify::sample::{model_matrix, stress_directions, stress_matrices, unit};
 use crate::verify::{Case, Declaration, Measure};
 use crate::{accuracy, reference};

@@ -4,8 +4,8 @@
 pub mod twin {
 use glam::DVec3;
 
-use crate::reference::{Light, Material, blinn_phong, lambert, normalize_or_zero, phong};
-use crate::variant::{SpecularModel, Variant};
+use crate::reference::{Light, Material, lambert, normalize_or_zero};
+use crate::defs::{Lobe, Terms};
 
 /// The lecture's final model:
 /// `light.ambient * material.ambient + light.diffuse * diff * material.diffuse
@@ -30,7 +30,7 @@ pub fn direct_light(
     frag_pos: DVec3,
     view_pos: DVec3,
 ) -> DVec3 {
-    direct_light_with(phong, material, light, normal, frag_pos, view_pos)
+    direct_light_lobe(Lobe::Phong, material, light, normal, frag_pos, view_pos)
 }
 
 /// [`shade`] with Blinn-Phong's specular term: the twin of `candela::phong::shade` under
@@ -42,48 +42,34 @@ pub fn shade_blinn_phong(
     frag_pos: DVec3,
     view_pos: DVec3,
 ) -> DVec3 {
-    let blinn = Variant {
-        specular: Some(SpecularModel::BlinnPhong),
-        ..Variant::COMPLETE
+    let blinn = Terms {
+        specular: Some(Lobe::BlinnPhong),
+        ..Terms::COMPLETE
     };
-    shade_for(&blinn, material, light, normal, frag_pos, view_pos)
+    shade_with(blinn, material, light, normal, frag_pos, view_pos)
 }
 
-/// `candela::phong::shade` as a specialised pipeline composes it for `variant`
-/// ([`Variant::defs`]): each term the variant leaves out is zero, and the specular lobe is the
-/// variant's (Phong's or Blinn-Phong's). With [`Variant::COMPLETE`] this is [`shade`]. The one
-/// twin of every specialised variant, used by the render probe, the variant tests and the
-/// benchmark alike. Where the variant shades per vertex, evaluate it at the vertices and
-/// interpolate the colour.
-pub fn shade_for(
-    variant: &Variant,
+/// `candela::phong::shade` as a shader composes it for `terms` (the term and lobe defs of
+/// [`crate::variant::Variant::defs`], or the uber-shader's flags): each term left out is zero,
+/// and the specular lobe is the terms' (Phong's or Blinn-Phong's). With [`Terms::COMPLETE`] this
+/// is [`shade`]. The one twin of every specialised variant, used by the render probe, the variant
+/// tests and the benchmark alike (`variant.terms()`). Where a variant shades per vertex,
+/// evaluate it at the vertices and interpolate the colour.
+pub fn shade_with(
+    terms: Terms,
     material: Material,
     light: Light,
     normal: DVec3,
     frag_pos: DVec3,
     view_pos: DVec3,
 ) -> DVec3 {
-    let mut material = material;
-    if !variant.ambient {
-        material.ambient = DVec3::ZERO;
-    }
-    if !variant.diffuse {
-        material.diffuse = DVec3::ZERO;
-    }
-    let lobe: fn(DVec3, DVec3, DVec3, f64) -> f64 = match variant.specular {
-        None => {
-            material.specular = DVec3::ZERO;
-            phong
-        }
-        Some(SpecularModel::Phong) => phong,
-        Some(SpecularModel::BlinnPhong) => blinn_phong,
-    };
+    let (lobe, material) = terms.apply(material);
     light.ambient * material.ambient
-        + direct_light_with(lobe, material, light, normal, frag_pos, view_pos)
+        + direct_light_lobe(lobe, material, light, normal, frag_pos, view_pos)
 }
 
-fn direct_light_with(
-    specular: fn(DVec3, DVec3, DVec3, f64) -> f64,
+fn direct_light_lobe(
+    lobe: Lobe,
     material: Material,
     light: Light,
     normal: DVec3,
@@ -95,11 +81,28 @@ fn direct_light_with(
     let view_dir = normalize_or_zero(view_pos - frag_pos);
     let diff = lambert(norm, light_dir);
     let spec = if diff > 0.0 {
-        specular(norm, light_dir, view_dir, material.shininess)
+        lobe.twin(norm, light_dir, view_dir, material.shininess)
     } else {
         0.0
     };
     light.diffuse * (diff * material.diffuse) + light.specular * (spec * material.specular)
+}
+
+impl Terms {
+    /// The lobe these terms shade with and `material` with the colours of the terms they leave
+    /// out zero: the complete model then computes what the specialised shader does.
+    pub fn apply(self, mut material: Material) -> (Lobe, Material) {
+        if !self.ambient {
+            material.ambient = DVec3::ZERO;
+        }
+        if !self.diffuse {
+            material.diffuse = DVec3::ZERO;
+        }
+        if self.specular.is_none() {
+            material.specular = DVec3::ZERO;
+        }
+        (self.specular.unwrap_or(Lobe::Phong), material)
+    }
 }
 
 }
@@ -108,10 +111,10 @@ pub mod bound {
 use glam::Vec3;
 
 use crate::functions::diffuse::bound::lambert_bounded;
-use crate::functions::specular::bound::{blinn_phong_bounded, phong_bounded};
+use crate::defs::Lobe;
 use crate::functions::vector::bound::{direction_to_bounded, normalize_zero_bounded};
 use crate::accuracy::{BVec3, Bounded, sum};
-use crate::variant::NumericRange;
+use crate::defs::NumericRange;
 use crate::{Light, Material};
 
 /// `shade(material, light, normal, frag_pos, view_pos)`: the three normalized directions, Lambert,
@@ -125,7 +128,7 @@ pub fn shade(
     view_pos: Vec3,
     range: NumericRange,
 ) -> BVec3 {
-    shade_with(false, material, light, normal, frag_pos, view_pos, range)
+    shade_lobe(Lobe::Phong, material, light, normal, frag_pos, view_pos, range)
 }
 
 /// [`shade`] under `CANDELA_BLINN_PHONG`.
@@ -137,7 +140,7 @@ pub fn shade_blinn_phong(
     view_pos: Vec3,
     range: NumericRange,
 ) -> BVec3 {
-    shade_with(true, material, light, normal, frag_pos, view_pos, range)
+    shade_lobe(Lobe::BlinnPhong, material, light, normal, frag_pos, view_pos, range)
 }
 
 /// `direct_light(...)`: [`shade`] without the ambient term.
@@ -149,14 +152,14 @@ pub fn direct_light(
     view_pos: Vec3,
     range: NumericRange,
 ) -> BVec3 {
-    let terms = terms(false, material, light, normal, frag_pos, view_pos, range);
+    let terms = terms(Lobe::Phong, material, light, normal, frag_pos, view_pos, range);
     BVec3(std::array::from_fn(|i| {
         sum(&[terms[1].0[i], terms[2].0[i]])
     }))
 }
 
-pub(crate) fn shade_with(
-    blinn: bool,
+pub(crate) fn shade_lobe(
+    lobe: Lobe,
     material: &Material,
     light: &Light,
     normal: Vec3,
@@ -165,7 +168,7 @@ pub(crate) fn shade_with(
     range: NumericRange,
 ) -> BVec3 {
     let [ambient, diffuse, specular] =
-        terms(blinn, material, light, normal, frag_pos, view_pos, range);
+        terms(lobe, material, light, normal, frag_pos, view_pos, range);
     BVec3(std::array::from_fn(|i| {
         sum(&[ambient.0[i], diffuse.0[i], specular.0[i]])
     }))
@@ -173,7 +176,7 @@ pub(crate) fn shade_with(
 
 /// The ambient, diffuse and specular terms with their bounds.
 fn terms(
-    blinn: bool,
+    lobe: Lobe,
     material: &Material,
     light: &Light,
     normal: Vec3,
@@ -187,7 +190,7 @@ fn terms(
         frag_pos: BVec3::input(frag_pos),
         view_pos: BVec3::input(view_pos),
     };
-    terms_bounded(blinn, material, light, &geometry, range)
+    terms_bounded(lobe, material, light, &geometry, range)
 }
 
 /// The points and the normal `shade` sees, each with its own bound (computed upstream, as in
@@ -199,9 +202,9 @@ pub(crate) struct Geometry {
     pub view_pos: BVec3,
 }
 
-/// The three terms for computed geometry; `blinn` picks the lobe.
+/// The three terms for computed geometry; `lobe` picks the lobe.
 pub(crate) fn terms_bounded(
-    blinn: bool,
+    lobe: Lobe,
     material: &Material,
     light: &Light,
     g: &Geometry,
@@ -213,20 +216,14 @@ pub(crate) fn terms_bounded(
     let view_dir = direction_to_bounded(g.view_pos, g.frag_pos, range);
     let cosine = norm.dot(light_dir);
     let diff = lambert_bounded(norm, light_dir);
-    let lobe = || {
-        if blinn {
-            blinn_phong_bounded(norm, light_dir, view_dir, material.shininess, range)
-        } else {
-            phong_bounded(norm, light_dir, view_dir, material.shininess)
-        }
-    };
+    let specular_of = || lobe.bounded(norm, light_dir, view_dir, material.shininess, range);
     let spec = if cosine.value > 0.0 {
-        lobe()
+        specular_of()
     } else {
         Bounded::exact(0.0)
     };
     let spec = if cosine.sign_uncertain() {
-        spec.with_error(lobe().hi().abs())
+        spec.with_error(specular_of().hi().abs())
     } else {
         spec
     };

@@ -4,8 +4,9 @@
 pub mod twin {
 use glam::{DVec3, DVec4};
 
-use crate::functions::light::twin::{Lobe, shade_from_with};
-use crate::reference::{Material, attenuation, normalize_or_zero, phong, range_window};
+use crate::defs::Lobe;
+use crate::functions::light::twin::shade_from_with;
+use crate::reference::{Material, attenuation, normalize_or_zero, range_window};
 
 /// Twin of the WGSL `candela::point::PointLight`, in f64. See [`crate::layout::PointLight`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -48,7 +49,7 @@ pub fn point_light(
     frag_pos: DVec3,
     view_dir: DVec3,
 ) -> DVec3 {
-    point_light_with(phong, material, light, normal, frag_pos, view_dir)
+    point_light_with(Lobe::Phong, material, light, normal, frag_pos, view_dir)
 }
 
 pub(crate) fn point_light_with(
@@ -71,9 +72,47 @@ pub(crate) fn point_light_with(
         )
 }
 
+/// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
+/// exact one way, rounding each member to the nearest f32 the other.
+mod from_layout {
+    use crate::layout::*;
+    use crate::layout::{to_f32, to_f64};
+    use crate::reference;
+
+impl From<PointLight> for reference::PointLight {
+    fn from(l: PointLight) -> Self {
+        Self {
+            position: to_f64(l.position),
+            range: f64::from(l.range),
+            attenuation: to_f64(l.attenuation),
+            ambient: to_f64(l.ambient),
+            diffuse: to_f64(l.diffuse),
+            specular: to_f64(l.specular),
+        }
+    }
+}
+
+impl From<reference::PointLight> for PointLight {
+    /// Rounds each member to the nearest f32.
+    fn from(l: reference::PointLight) -> Self {
+        Self {
+            position: to_f32(l.position),
+            range: l.range as f32,
+            attenuation: to_f32(l.attenuation),
+            ambient: to_f32(l.ambient),
+            diffuse: to_f32(l.diffuse),
+            specular: to_f32(l.specular),
+            ..Self::default()
+        }
+    }
+}
+
+}
+
 }
 
 pub mod bound {
+use crate::defs::Lobe;
 use glam::Vec3;
 
 use crate::functions::attenuation::bound::{attenuation_bounded, range_window_bounded};
@@ -83,7 +122,7 @@ use crate::accuracy::{BVec3, Bounded, U, ULP, gamma};
 use crate::Material;
 use crate::layout::PointLight;
 use crate::reference::MAX_DISTANCE;
-use crate::variant::NumericRange;
+use crate::defs::NumericRange;
 
 /// `point_incidence(light, frag)`: the halved difference (exact halving, a rounded
 /// subtraction), normalize's rule, `d = 2 dot(c, normalize(c))` (normalize's rule, γ(3)), then
@@ -153,7 +192,7 @@ pub fn point_light(
     range: NumericRange,
 ) -> BVec3 {
     point_light_bounded(
-        false,
+        Lobe::Phong,
         material,
         light,
         BVec3::input(normal),
@@ -164,7 +203,7 @@ pub fn point_light(
 }
 
 pub(crate) fn point_light_bounded(
-    blinn: bool,
+    lobe: Lobe,
     material: &Material,
     light: &PointLight,
     normal: BVec3,
@@ -175,7 +214,7 @@ pub(crate) fn point_light_bounded(
     let (dir, w) = point_incidence_bounded(light, frag_pos, range);
     let intensities =
         [light.ambient, light.diffuse, light.specular].map(|v| BVec3::input(v.into()));
-    shade_from_bounded(blinn, material, intensities, normal, dir, view_dir, range).scale(w)
+    shade_from_bounded(lobe, material, intensities, normal, dir, view_dir, range).scale(w)
 }
 
 }

@@ -35,10 +35,10 @@ pub fn lit(
 pub mod bound {
 use glam::{Mat4, Vec3, Vec4};
 
-use crate::functions::phong::bound::{Geometry, shade_with, terms_bounded};
+use crate::functions::phong::bound::{Geometry, shade_lobe, terms_bounded};
 use crate::accuracy::{BVec3, Bounded, sum};
 use crate::layout::Camera;
-use crate::variant::NumericRange;
+use crate::defs::NumericRange;
 use crate::{Light, Material};
 
 /// `lit(...)` without defs: [`crate::accuracy::shade`] with the camera's position.
@@ -50,8 +50,7 @@ pub fn lit(
     world_normal: Vec3,
     range: NumericRange,
 ) -> BVec3 {
-    shade_with(
-        false,
+    shade_lobe(crate::defs::Lobe::Phong,
         material,
         light,
         world_normal,
@@ -88,7 +87,7 @@ pub fn lit_view_space(
         frag_pos: transform(world_pos, 1.0),
         view_pos: BVec3::exact(glam::DVec3::ZERO),
     };
-    let [a, d, s] = terms_bounded(false, material, light, &geometry, range);
+    let [a, d, s] = terms_bounded(crate::defs::Lobe::Phong, material, light, &geometry, range);
     let world = lit(material, light, camera, world_pos, world_normal, range);
     BVec3(std::array::from_fn(|i| {
         let bound = sum(&[a.0[i], d.0[i], s.0[i]]);

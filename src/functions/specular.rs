@@ -38,6 +38,16 @@ pub fn specular(normal: DVec3, light_dir: DVec3, view_dir: DVec3, shininess: f64
     phong(normal, light_dir, view_dir, shininess)
 }
 
+impl crate::defs::Lobe {
+    /// The lobe's twin: [`phong`] or [`blinn_phong`] of `(n, l, v, shininess)`.
+    pub fn twin(self, normal: DVec3, light_dir: DVec3, view_dir: DVec3, shininess: f64) -> f64 {
+        match self {
+            crate::defs::Lobe::Phong => phong(normal, light_dir, view_dir, shininess),
+            crate::defs::Lobe::BlinnPhong => blinn_phong(normal, light_dir, view_dir, shininess),
+        }
+    }
+}
+
 }
 
 pub mod bound {
@@ -46,7 +56,7 @@ use glam::Vec3;
 use crate::functions::vector::bound::normalize_zero_bounded;
 use crate::accuracy::{BVec3, Bounded, U, ULP};
 use crate::reference;
-use crate::variant::NumericRange;
+use crate::defs::NumericRange;
 
 /// `specular_power(cos_angle, shininess) = min(pow(saturate(x), max(s, 0)), 1)`, 0 where x <= 0.
 ///
@@ -133,6 +143,37 @@ pub(crate) fn blinn_phong_bounded(
 /// `specular(n, l, v, s)` without defs: [`phong`].
 pub fn specular(normal: Vec3, light_dir: Vec3, view_dir: Vec3, shininess: f32) -> Bounded {
     phong(normal, light_dir, view_dir, shininess)
+}
+
+impl crate::defs::Lobe {
+    /// The lobe's bound: [`phong`] or [`blinn_phong`] of `(n, l, v, shininess)` on `range`'s
+    /// path.
+    pub fn bound(
+        self,
+        normal: Vec3,
+        light_dir: Vec3,
+        view_dir: Vec3,
+        shininess: f32,
+        range: NumericRange,
+    ) -> Bounded {
+        let input = BVec3::input;
+        self.bounded(input(normal), input(light_dir), input(view_dir), shininess, range)
+    }
+
+    /// [`Lobe::bound`](crate::defs::Lobe::bound) of directions that carry their own bounds.
+    pub(crate) fn bounded(
+        self,
+        n: BVec3,
+        l: BVec3,
+        v: BVec3,
+        shininess: f32,
+        range: NumericRange,
+    ) -> Bounded {
+        match self {
+            crate::defs::Lobe::Phong => phong_bounded(n, l, v, shininess),
+            crate::defs::Lobe::BlinnPhong => blinn_phong_bounded(n, l, v, shininess, range),
+        }
+    }
 }
 
 }

@@ -4,8 +4,9 @@
 pub mod twin {
 use glam::{DVec3, DVec4};
 
-use crate::functions::light::twin::{Lobe, shade_from_with};
-use crate::reference::{MIN_NORMAL, Material, PointLight, normalize_or_zero, phong, point_incidence};
+use crate::defs::Lobe;
+use crate::functions::light::twin::shade_from_with;
+use crate::reference::{MIN_NORMAL, Material, PointLight, normalize_or_zero, point_incidence};
 
 /// Twin of the WGSL `candela::spot::SpotLight`, in f64. See [`crate::layout::SpotLight`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -82,7 +83,7 @@ pub fn spot_light(
     frag_pos: DVec3,
     view_dir: DVec3,
 ) -> DVec3 {
-    spot_light_with(phong, material, light, normal, frag_pos, view_dir)
+    spot_light_with(Lobe::Phong, material, light, normal, frag_pos, view_dir)
 }
 
 pub(crate) fn spot_light_with(
@@ -105,9 +106,53 @@ pub(crate) fn spot_light_with(
         )
 }
 
+/// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
+/// exact one way, rounding each member to the nearest f32 the other.
+mod from_layout {
+    use crate::layout::*;
+    use crate::layout::{to_f32, to_f64};
+    use crate::reference;
+
+impl From<SpotLight> for reference::SpotLight {
+    fn from(l: SpotLight) -> Self {
+        Self {
+            position: to_f64(l.position),
+            range: f64::from(l.range),
+            direction: to_f64(l.direction),
+            cos_inner: f64::from(l.cos_inner),
+            attenuation: to_f64(l.attenuation),
+            cos_outer: f64::from(l.cos_outer),
+            ambient: to_f64(l.ambient),
+            diffuse: to_f64(l.diffuse),
+            specular: to_f64(l.specular),
+        }
+    }
+}
+
+impl From<reference::SpotLight> for SpotLight {
+    /// Rounds each member to the nearest f32.
+    fn from(l: reference::SpotLight) -> Self {
+        Self {
+            position: to_f32(l.position),
+            range: l.range as f32,
+            direction: to_f32(l.direction),
+            cos_inner: l.cos_inner as f32,
+            attenuation: to_f32(l.attenuation),
+            cos_outer: l.cos_outer as f32,
+            ambient: to_f32(l.ambient),
+            diffuse: to_f32(l.diffuse),
+            specular: to_f32(l.specular),
+            ..Self::default()
+        }
+    }
+}
+
+}
+
 }
 
 pub mod bound {
+use crate::defs::Lobe;
 use glam::Vec3;
 
 use crate::functions::light::bound::shade_from_bounded;
@@ -118,7 +163,7 @@ use crate::accuracy::{BVec3, Bounded};
 use crate::Material;
 use crate::layout::{PointLight, SpotLight};
 use crate::reference::MIN_NORMAL;
-use crate::variant::NumericRange;
+use crate::defs::NumericRange;
 
 /// `spot_cone(theta, phi, gamma)`: `epsilon = phi - gamma` and `theta - gamma` rounded, the
 /// clamps exact, the quotient 2.5 ULP, `t t (3 - 2 t)` step by step (at most 1 off, as the
@@ -203,7 +248,7 @@ pub fn spot_light(
     range: NumericRange,
 ) -> BVec3 {
     spot_light_bounded(
-        false,
+        Lobe::Phong,
         material,
         light,
         BVec3::input(normal),
@@ -214,7 +259,7 @@ pub fn spot_light(
 }
 
 pub(crate) fn spot_light_bounded(
-    blinn: bool,
+    lobe: Lobe,
     material: &Material,
     light: &SpotLight,
     normal: BVec3,
@@ -225,7 +270,7 @@ pub(crate) fn spot_light_bounded(
     let (dir, w) = spot_incidence_bounded(light, frag_pos, range);
     let intensities =
         [light.ambient, light.diffuse, light.specular].map(|v| BVec3::input(v.into()));
-    shade_from_bounded(blinn, material, intensities, normal, dir, view_dir, range).scale(w)
+    shade_from_bounded(lobe, material, intensities, normal, dir, view_dir, range).scale(w)
 }
 
 }

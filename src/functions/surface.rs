@@ -69,7 +69,7 @@ use glam::{Vec2, Vec3};
 use crate::functions::vector::bound::{normalize_bounded, normalize_zero_bounded, scaled_bounded};
 use crate::accuracy::{BVec3, Bounded, Trig, U};
 use crate::reference::{self, MIN_NORMAL};
-use crate::variant::NumericRange;
+use crate::defs::NumericRange;
 
 /// The f32 just below pi, the clamp of `wrap_angle`.
 const PI_BELOW: f64 = 3.141_592_502_593_994;
@@ -255,7 +255,7 @@ use rand::Rng;
 use rand::rngs::StdRng;
 
 use crate::verify::cases::{NORMALIZE, three, wide_vector, wide_vector_between};
-use crate::variant::NumericRange;
+use crate::defs::NumericRange;
 use crate::verify::sample::{
     STRESS_SCALES, STRESS_TIMES, log_uniform, stress_ripple_points, stress_vectors, uniform,
 };

@@ -4,21 +4,13 @@
 pub mod twin {
 use glam::DVec3;
 
-use crate::reference::{Light, Material, shade_for};
-use crate::variant::{SpecularModel, Variant};
-
-/// The ambient term's flag of `candela::uber`.
-pub const UBER_AMBIENT: u32 = 1;
-/// The diffuse term's flag.
-pub const UBER_DIFFUSE: u32 = 2;
-/// The specular term's flag.
-pub const UBER_SPECULAR: u32 = 4;
-/// Blinn-Phong's lobe instead of Phong's.
-pub const UBER_BLINN_PHONG: u32 = 8;
+use crate::defs::Terms;
+pub use crate::defs::{UBER_AMBIENT, UBER_BLINN_PHONG, UBER_DIFFUSE, UBER_SPECULAR};
+use crate::reference::{Light, Material, shade_with};
 
 /// `shade` with each term whose flag is clear set to zero, and Blinn-Phong's lobe under
-/// [`UBER_BLINN_PHONG`]: [`shade_for`] of the variant the flags switch on
-/// ([`Variant::uber_flags`] is the inverse). Twin of `candela::uber::shade_uber`.
+/// [`UBER_BLINN_PHONG`]: [`shade_with`] of the terms the flags switch on
+/// ([`Terms::from_uber_flags`]; [`Terms::uber_flags`] is the inverse). Twin of `candela::uber::shade_uber`.
 pub fn shade_uber(
     material: Material,
     light: Light,
@@ -27,33 +19,14 @@ pub fn shade_uber(
     view_pos: DVec3,
     flags: u32,
 ) -> DVec3 {
-    let specular = (flags & UBER_SPECULAR != 0).then_some(if flags & UBER_BLINN_PHONG != 0 {
-        SpecularModel::BlinnPhong
-    } else {
-        SpecularModel::Phong
-    });
-    let variant = Variant {
-        ambient: flags & UBER_AMBIENT != 0,
-        diffuse: flags & UBER_DIFFUSE != 0,
-        specular,
-        ..Variant::COMPLETE
-    };
-    shade_for(&variant, material, light, normal, frag_pos, view_pos)
+    let terms = Terms::from_uber_flags(flags);
+    shade_with(terms, material, light, normal, frag_pos, view_pos)
 }
 
 /// The material with the colours of the terms whose flags are clear set to zero: the complete
 /// model then computes exactly what the switched-off shader does.
-pub fn uber_material(mut material: Material, flags: u32) -> Material {
-    if flags & UBER_AMBIENT == 0 {
-        material.ambient = DVec3::ZERO;
-    }
-    if flags & UBER_DIFFUSE == 0 {
-        material.diffuse = DVec3::ZERO;
-    }
-    if flags & UBER_SPECULAR == 0 {
-        material.specular = DVec3::ZERO;
-    }
-    material
+pub fn uber_material(material: Material, flags: u32) -> Material {
+    Terms::from_uber_flags(flags).apply(material).1
 }
 
 }
@@ -62,9 +35,10 @@ pub mod bound {
 use glam::Vec3;
 
 use crate::accuracy::BVec3;
-use crate::functions::phong::bound::shade_with;
-use crate::reference::{self, UBER_BLINN_PHONG};
-use crate::variant::NumericRange;
+use crate::defs::Terms;
+use crate::functions::phong::bound::shade_lobe;
+use crate::reference;
+use crate::defs::NumericRange;
 use crate::{Light, Material};
 
 /// `shade_uber(..., flags)`: the complete model's bound with the switched-off terms' colours set
@@ -79,8 +53,9 @@ pub fn shade_uber(
     range: NumericRange,
 ) -> BVec3 {
     let material = Material::from(reference::uber_material((*material).into(), flags));
-    shade_with(
-        flags & UBER_BLINN_PHONG != 0,
+    let lobe = Terms::from_uber_flags(flags).specular.unwrap_or(crate::defs::Lobe::Phong);
+    shade_lobe(
+        lobe,
         &material,
         light,
         normal,

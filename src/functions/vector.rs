@@ -57,7 +57,7 @@ use glam::{DVec3, Vec3};
 
 use crate::accuracy::{BVec3, Bounded, FLUSH, U, ULP, gamma};
 use crate::reference::{self, MIN_NORMAL};
-use crate::variant::NumericRange;
+use crate::defs::NumericRange;
 
 /// The ordinary path's clamp of `candela::vector`, 2^63.
 pub(crate) const ORDINARY_CLAMP: f64 = 9_223_372_036_854_775_808.0;
@@ -212,7 +212,7 @@ pub(crate) mod cases {
 use glam::{Vec3, vec3};
 
 use crate::verify::cases::{NORMALIZE, three, vector_in, wide_vector};
-use crate::variant::NumericRange;
+use crate::defs::NumericRange;
 use crate::verify::{Case, Declaration};
 use crate::verify::sample::{ORDINARY_EDGES, point, stress_vectors, unit};
 use crate::{accuracy, reference};

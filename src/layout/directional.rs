@@ -1,9 +1,5 @@
 //! `candela::directional::DirectionalLight` as uniform-buffer bytes.
 
-use crate::reference;
-
-use super::{to_f32, to_f64};
-
 /// The WGSL `candela::directional::DirectionalLight` as it sits in a uniform or storage buffer:
 /// `direction` at byte 0, `ambient` at 16, `diffuse` at 32, `specular` at 48; 64 bytes.
 ///
@@ -28,28 +24,4 @@ pub struct DirectionalLight {
     pub specular: [f32; 3],
     /// vec3's 16-byte alignment (the struct's size is a multiple of 16).
     pub _pad3: f32,
-}
-
-impl From<DirectionalLight> for reference::DirectionalLight {
-    fn from(l: DirectionalLight) -> Self {
-        Self {
-            direction: to_f64(l.direction),
-            ambient: to_f64(l.ambient),
-            diffuse: to_f64(l.diffuse),
-            specular: to_f64(l.specular),
-        }
-    }
-}
-
-impl From<reference::DirectionalLight> for DirectionalLight {
-    /// Rounds each member to the nearest f32.
-    fn from(l: reference::DirectionalLight) -> Self {
-        Self {
-            direction: to_f32(l.direction),
-            ambient: to_f32(l.ambient),
-            diffuse: to_f32(l.diffuse),
-            specular: to_f32(l.specular),
-            ..Self::default()
-        }
-    }
 }

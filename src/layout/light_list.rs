@@ -1,14 +1,14 @@
 //! `candela::light_list`'s `PackedLight` and `LightList` as buffer bytes.
 
-use super::{DirectionalLight, PointLight, SpotLight, to_f32, to_f64};
-use crate::{Error, reference};
+use super::{DirectionalLight, PointLight, SpotLight};
+use crate::Error;
 
 /// The WGSL `candela::light_list::PackedLight`, a light of any kind in one layout: `position` at
 /// byte 0, `range` at 12, `direction` at 16, `cos_inner` at 28, `attenuation` at 32, `cos_outer`
 /// at 44, `ambient` at 48, `kind` at 60, `diffuse` at 64, `specular` at 80; 96 bytes.
 ///
-/// `kind` is [`reference::LIGHT_DIRECTIONAL`], [`reference::LIGHT_POINT`] or
-/// [`reference::LIGHT_SPOT`]; the members a kind does not read are 0 when built with `From`.
+/// `kind` is [`crate::defs::LIGHT_DIRECTIONAL`], [`reference::LIGHT_POINT`] or
+/// [`crate::defs::LIGHT_SPOT`]; the members a kind does not read are 0 when built with `From`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct PackedLight {
@@ -43,7 +43,7 @@ impl From<DirectionalLight> for PackedLight {
         Self {
             direction: l.direction,
             ambient: l.ambient,
-            kind: reference::LIGHT_DIRECTIONAL,
+            kind: crate::defs::LIGHT_DIRECTIONAL,
             diffuse: l.diffuse,
             specular: l.specular,
             ..Self::default()
@@ -58,7 +58,7 @@ impl From<PointLight> for PackedLight {
             range: l.range,
             attenuation: l.attenuation,
             ambient: l.ambient,
-            kind: reference::LIGHT_POINT,
+            kind: crate::defs::LIGHT_POINT,
             diffuse: l.diffuse,
             specular: l.specular,
             ..Self::default()
@@ -76,7 +76,7 @@ impl From<SpotLight> for PackedLight {
             attenuation: l.attenuation,
             cos_outer: l.cos_outer,
             ambient: l.ambient,
-            kind: reference::LIGHT_SPOT,
+            kind: crate::defs::LIGHT_SPOT,
             diffuse: l.diffuse,
             specular: l.specular,
             ..Self::default()
@@ -122,42 +122,6 @@ impl PackedLight {
             diffuse: self.diffuse,
             specular: self.specular,
             ..DirectionalLight::default()
-        }
-    }
-}
-
-impl From<PackedLight> for reference::PackedLight {
-    fn from(l: PackedLight) -> Self {
-        Self {
-            position: to_f64(l.position),
-            range: f64::from(l.range),
-            direction: to_f64(l.direction),
-            cos_inner: f64::from(l.cos_inner),
-            attenuation: to_f64(l.attenuation),
-            cos_outer: f64::from(l.cos_outer),
-            ambient: to_f64(l.ambient),
-            kind: l.kind,
-            diffuse: to_f64(l.diffuse),
-            specular: to_f64(l.specular),
-        }
-    }
-}
-
-impl From<reference::PackedLight> for PackedLight {
-    /// Rounds each member to the nearest f32.
-    fn from(l: reference::PackedLight) -> Self {
-        Self {
-            position: to_f32(l.position),
-            range: l.range as f32,
-            direction: to_f32(l.direction),
-            cos_inner: l.cos_inner as f32,
-            attenuation: to_f32(l.attenuation),
-            cos_outer: l.cos_outer as f32,
-            ambient: to_f32(l.ambient),
-            kind: l.kind,
-            diffuse: to_f32(l.diffuse),
-            specular: to_f32(l.specular),
-            ..Self::default()
         }
     }
 }
@@ -251,14 +215,5 @@ impl LightList {
             ambient: header.ambient,
             lights: bytemuck::pod_collect_to_vec(&bytes[16..16 + 96 * n]),
         })
-    }
-}
-
-impl From<&LightList> for reference::LightList {
-    fn from(l: &LightList) -> Self {
-        Self {
-            ambient: glam::Vec3::from(l.ambient).as_dvec3(),
-            lights: l.lights.iter().map(|&x| x.into()).collect(),
-        }
     }
 }

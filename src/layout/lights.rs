@@ -2,7 +2,7 @@
 
 use super::{DirectionalLight, PointLight, SpotLight};
 use crate::Error;
-use crate::lights::LightCounts;
+use crate::defs::LightCounts;
 
 /// The WGSL `candela::lights::Lights` as it sits in a uniform buffer, for the counts it is
 /// composed with ([`Lights::counts`], which [`crate::variant::Variant::for_scene`] derives and
@@ -80,16 +80,5 @@ impl Lights {
             point,
             spot,
         })
-    }
-}
-
-impl From<&Lights> for crate::reference::Lights {
-    fn from(l: &Lights) -> Self {
-        Self {
-            ambient: glam::Vec3::from(l.ambient).as_dvec3(),
-            directional: l.directional.iter().map(|&x| x.into()).collect(),
-            point: l.point.iter().map(|&x| x.into()).collect(),
-            spot: l.spot.iter().map(|&x| x.into()).collect(),
-        }
     }
 }

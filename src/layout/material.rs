@@ -2,8 +2,6 @@
 
 use glam::Vec3;
 
-use crate::reference;
-
 /// The WGSL `candela::material::Material` as it sits in a uniform or storage buffer:
 /// `ambient` at byte 0, `diffuse` at 16, `specular` at 32, `shininess` at 44 (it packs into the
 /// fourth slot of `specular`); 48 bytes. Upload with `bytemuck::bytes_of`.
@@ -68,62 +66,6 @@ impl Light {
             ambient: ambient.into(),
             diffuse: diffuse.into(),
             specular: specular.into(),
-            ..Self::default()
-        }
-    }
-}
-
-fn to_f64(v: [f32; 3]) -> glam::DVec3 {
-    Vec3::from(v).as_dvec3()
-}
-
-fn to_f32(v: glam::DVec3) -> [f32; 3] {
-    v.as_vec3().into()
-}
-
-impl From<Material> for reference::Material {
-    fn from(m: Material) -> Self {
-        Self {
-            ambient: to_f64(m.ambient),
-            diffuse: to_f64(m.diffuse),
-            specular: to_f64(m.specular),
-            shininess: f64::from(m.shininess),
-        }
-    }
-}
-
-impl From<reference::Material> for Material {
-    /// Rounds each member to the nearest f32.
-    fn from(m: reference::Material) -> Self {
-        Self {
-            ambient: to_f32(m.ambient),
-            diffuse: to_f32(m.diffuse),
-            specular: to_f32(m.specular),
-            shininess: m.shininess as f32,
-            ..Self::default()
-        }
-    }
-}
-
-impl From<Light> for reference::Light {
-    fn from(l: Light) -> Self {
-        Self {
-            position: to_f64(l.position),
-            ambient: to_f64(l.ambient),
-            diffuse: to_f64(l.diffuse),
-            specular: to_f64(l.specular),
-        }
-    }
-}
-
-impl From<reference::Light> for Light {
-    /// Rounds each member to the nearest f32.
-    fn from(l: reference::Light) -> Self {
-        Self {
-            position: to_f32(l.position),
-            ambient: to_f32(l.ambient),
-            diffuse: to_f32(l.diffuse),
-            specular: to_f32(l.specular),
             ..Self::default()
         }
     }

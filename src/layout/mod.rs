@@ -20,10 +20,10 @@ pub use point::PointLight;
 pub use scene::{Camera, Model, Wave, phase, phase_angle};
 pub use spot::SpotLight;
 
-fn to_f64(v: [f32; 3]) -> glam::DVec3 {
+pub(crate) fn to_f64(v: [f32; 3]) -> glam::DVec3 {
     glam::Vec3::from(v).as_dvec3()
 }
 
-fn to_f32(v: glam::DVec3) -> [f32; 3] {
+pub(crate) fn to_f32(v: glam::DVec3) -> [f32; 3] {
     v.as_vec3().into()
 }

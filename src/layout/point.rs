@@ -1,9 +1,5 @@
 //! `candela::point::PointLight` as uniform-buffer bytes.
 
-use crate::reference;
-
-use super::{to_f32, to_f64};
-
 /// The WGSL `candela::point::PointLight` as it sits in a uniform or storage buffer: `position`
 /// at byte 0, `range` at 12, `attenuation` at 16, `ambient` at 32, `diffuse` at 48, `specular`
 /// at 64; 80 bytes.
@@ -33,32 +29,4 @@ pub struct PointLight {
     pub specular: [f32; 3],
     /// vec3's 16-byte alignment (the struct's size is a multiple of 16).
     pub _pad3: f32,
-}
-
-impl From<PointLight> for reference::PointLight {
-    fn from(l: PointLight) -> Self {
-        Self {
-            position: to_f64(l.position),
-            range: f64::from(l.range),
-            attenuation: to_f64(l.attenuation),
-            ambient: to_f64(l.ambient),
-            diffuse: to_f64(l.diffuse),
-            specular: to_f64(l.specular),
-        }
-    }
-}
-
-impl From<reference::PointLight> for PointLight {
-    /// Rounds each member to the nearest f32.
-    fn from(l: reference::PointLight) -> Self {
-        Self {
-            position: to_f32(l.position),
-            range: l.range as f32,
-            attenuation: to_f32(l.attenuation),
-            ambient: to_f32(l.ambient),
-            diffuse: to_f32(l.diffuse),
-            specular: to_f32(l.specular),
-            ..Self::default()
-        }
-    }
 }

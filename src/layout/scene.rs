@@ -2,9 +2,7 @@
 
 use std::f64::consts::{PI, TAU};
 
-use glam::{DMat3, DVec3, Mat3, Mat4, Vec3};
-
-use crate::reference;
+use glam::{Mat3, Mat4, Vec3};
 
 /// The WGSL `candela::scene::Camera`: `view_proj` at byte 0, `view` at 64, `position` at 128;
 /// 144 bytes.
@@ -58,27 +56,6 @@ impl Camera {
         self.view_proj = view_proj.to_cols_array_2d();
         self.view = view.to_cols_array_2d();
         self
-    }
-}
-
-impl Model {
-    /// A model matrix and its normal matrix, computed in f64 on the CPU as
-    /// [`reference::normal_matrix`] (`|det M| (M^-1)^T`, finite for singular M) and rounded to f32.
-    /// The scale of the normal matrix does not matter (shaders normalize), so it is divided by its
-    /// largest entry to stay in f32's range.
-    pub fn new(model: Mat4) -> Self {
-        let n = reference::normal_matrix(DMat3::from_mat4(model.as_dmat4()));
-        let largest = n.to_cols_array().iter().fold(0.0f64, |m, x| m.max(x.abs()));
-        let n = if largest > 0.0 {
-            n * (1.0 / largest)
-        } else {
-            n
-        };
-        let column = |c: DVec3| [c.x as f32, c.y as f32, c.z as f32, 0.0];
-        Self {
-            model: model.to_cols_array_2d(),
-            normal_matrix: [column(n.x_axis), column(n.y_axis), column(n.z_axis)],
-        }
     }
 }
 

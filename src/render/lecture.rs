@@ -5,7 +5,7 @@ use glam::{DVec3, Mat4, Vec3};
 
 use super::camera::OrbitCamera;
 use crate::lights::SceneLights;
-use crate::variant::{NormalTransform, Pipeline, SceneData, Shading, SpecularModel, Variant};
+use crate::variant::{Lobe, NormalTransform, Pipeline, SceneData, Shading, Variant};
 use crate::{Light, Material, material_table, stages};
 
 /// Which mesh an object draws (the renderer keeps one GPU copy of each).
@@ -231,7 +231,7 @@ pub fn basic_lighting(p: &BasicLighting) -> Scene {
     let base = Variant {
         ambient: p.ambient,
         diffuse: p.diffuse,
-        specular: p.specular.then_some(SpecularModel::Phong),
+        specular: p.specular.then_some(Lobe::Phong),
         ..Variant::COMPLETE
     };
     let model = Mat4::IDENTITY;
@@ -349,11 +349,7 @@ pub fn materials(blinn: bool) -> Scene {
         Vec3::ONE,
         Vec3::ONE,
     );
-    let lobe = if blinn {
-        SpecularModel::BlinnPhong
-    } else {
-        SpecularModel::Phong
-    };
+    let lobe = if blinn { Lobe::BlinnPhong } else { Lobe::Phong };
     let objects = material_table::TABLE
         .iter()
         .enumerate()

@@ -240,8 +240,8 @@ impl<'a> Probe<'a> {
     fn shade(&self, object: &Object, variant: &Variant, position: DVec3, normal: DVec3) -> DVec3 {
         let material = object.material.into();
         match (object.lighting, &self.sources) {
-            (Lighting::Lecture, _) => reference::shade_for(
-                variant,
+            (Lighting::Lecture, _) => reference::shade_with(
+                variant.terms(),
                 material,
                 self.scene.light.into(),
                 normal,
@@ -249,11 +249,16 @@ impl<'a> Probe<'a> {
                 self.eye,
             ),
             (Lighting::Sources, Some((lights, list))) => match variant.lights {
-                LightLayout::Specialised(_) => reference::shade_lights_for(
-                    variant, material, normal, position, self.eye, lights,
+                LightLayout::Specialised(_) => reference::shade_lights_with(
+                    variant.terms(),
+                    material,
+                    normal,
+                    position,
+                    self.eye,
+                    lights,
                 ),
-                LightLayout::Dynamic(_) => reference::shade_light_range_for(
-                    variant,
+                LightLayout::Dynamic(_) => reference::shade_light_range_with(
+                    variant.terms(),
                     material,
                     normal,
                     position,
