@@ -95,6 +95,43 @@ below from the code, and one section per adapter it has been run on.\n\n\
     doc
 }
 
+/// `existing` with its contract table written again from `cases` and every adapter's section
+/// kept as it is: what `docs/accuracy.md` should be when no adapter has run since the cases
+/// changed. A test compares it with the file, so a stale contract table fails.
+pub fn refresh(cases: &[Case], existing: &str) -> String {
+    let (adapter, current) = sections(existing).pop().unwrap_or_default();
+    document(cases, existing, &adapter, &current)
+}
+
+/// The rows an adapter's section must have for `cases`: each function with the path it runs on,
+/// in the sweep's order (`paths` gives, for each case, the paths its report rows name).
+pub fn expected_rows(cases: &[Case], mut paths: impl FnMut(&Case) -> Vec<String>) -> Vec<String> {
+    let mut rows = Vec::new();
+    for case in cases {
+        for path in paths(case) {
+            rows.push(format!("| `{}` | {path} |", case.name()));
+        }
+    }
+    rows
+}
+
+/// The start of every measured row of `section` (`| `function` | path |`).
+pub fn measured_rows(section: &str) -> Vec<String> {
+    section
+        .lines()
+        .filter(|l| l.starts_with("| `candela::"))
+        .map(|l| {
+            let cells: Vec<&str> = l.split(" | ").collect();
+            format!("{} | {} |", cells[0], cells.get(1).copied().unwrap_or(""))
+        })
+        .collect()
+}
+
+/// Every adapter section of `text`, by adapter name.
+pub fn adapter_sections(text: &str) -> Vec<(String, String)> {
+    sections(text)
+}
+
 /// The adapter sections of a document, by adapter name.
 fn sections(text: &str) -> Vec<(String, String)> {
     let mut out = Vec::new();
