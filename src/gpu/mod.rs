@@ -20,22 +20,31 @@ pub use arg_type::ArgType;
 pub use device::Gpu;
 pub use kernel::{Binding, Call, Composer, Kernel};
 
-/// Invocations per workgroup of every compute kernel candela builds (`@workgroup_size(64)`).
-pub(crate) const WORKGROUP: u32 = 64;
+/// Invocations per workgroup of every compute kernel candela builds (`@workgroup_size(64)`); a
+/// kernel of your own that declares the same size can be dispatched with [`dispatch_size`].
+pub const WORKGROUP: u32 = 64;
 /// The most workgroups WebGPU allows in one dimension of a dispatch.
-pub(crate) const MAX_GROUPS_PER_DIM: u32 = 65_535;
+pub const MAX_GROUPS_PER_DIM: u32 = 65_535;
 
-/// Workgroups in x and y that cover `invocations` (at least one): a 2-D dispatch past 65535
-/// workgroups. A kernel finds its element as `id.x + id.y * x * WORKGROUP` and skips the ids past
-/// the end.
-pub(crate) fn dispatch_size(invocations: u32) -> (u32, u32) {
+/// Workgroups in x and y that cover `invocations` (at least one) of a kernel with
+/// `@workgroup_size(64)` ([`WORKGROUP`]): a 2-D dispatch past 65535 workgroups. A kernel finds its
+/// element as `id.x + id.y * x * WORKGROUP` and skips the ids past the end.
+///
+/// ```
+/// use candela::gpu::{MAX_GROUPS_PER_DIM, WORKGROUP, dispatch_size};
+/// assert_eq!(dispatch_size(0), (1, 1));
+/// assert_eq!(dispatch_size(WORKGROUP + 1), (2, 1));
+/// assert_eq!(dispatch_size(WORKGROUP * (MAX_GROUPS_PER_DIM + 1)), (MAX_GROUPS_PER_DIM, 2));
+/// ```
+pub fn dispatch_size(invocations: u32) -> (u32, u32) {
     let groups = invocations.div_ceil(WORKGROUP).max(1);
     let x = groups.min(MAX_GROUPS_PER_DIM);
     (x, groups.div_ceil(x))
 }
 
-/// A bind group of `layout` with `buffers` bound whole at bindings 0, 1, 2, ...
-pub(crate) fn bind_buffers(
+/// A bind group of `layout` with `buffers` bound whole at bindings 0, 1, 2, ..., as candela's
+/// kernels and renderers bind their uniforms and storage buffers.
+pub fn bind_buffers(
     device: &wgpu::Device,
     layout: &wgpu::BindGroupLayout,
     label: &str,
