@@ -25,11 +25,13 @@
 //! | feature | adds |
 //! |---|---|
 //! | `gpu` | `candela::gpu`, which runs any WGSL function once per input element on a GPU (wgpu 30), so you can test your own shaders the same way, and `candela::verify`, candela's own GPU-against-twin sweep |
-//! | `render` | `candela::render`: the lecture's scenes, a renderer and its CPU probe (the example viewers) |
-//! | `bench` | `candela::bench`: run time against error for every variant, with its plot |
 //! | `lang` | `candela::lang`: a composed shader in GLSL, SPIR-V, MSL or HLSL, through naga's back ends |
 //! | `wesl` | `candela::wesl`: the modules as a WESL package for the `wesl` compiler, the converter that generates it, and kernels composed by wesl in `candela::gpu` |
-//! | `cli` | the `candela` program (with `bench`, `lang` and `wesl`) |
+//!
+//! The programs built on the library are crates of their own in its repository, so that the
+//! library compiles none of their dependencies: `candela-render` (the lecture's scenes, their
+//! renderer and CPU probe, and the example viewers), `candela-bench` (run time against error for
+//! every variant, with its plot) and `candela-cli` (the `candela` program).
 //!
 //! ```
 //! let mut shaders = candela::Shaders::new()?;
@@ -53,9 +55,6 @@
 #![warn(missing_docs)]
 
 pub mod accuracy;
-pub mod baselines;
-#[cfg(feature = "bench")]
-pub mod bench;
 mod compose;
 pub mod cost;
 pub mod defs;
@@ -70,8 +69,6 @@ pub mod material_table;
 mod modules;
 pub mod pipelines;
 pub mod reference;
-#[cfg(feature = "render")]
-pub mod render;
 pub mod stages;
 pub mod variant;
 #[cfg(feature = "gpu")]

@@ -5,13 +5,12 @@
 //! centre's ray is intersected with the face's plane, and `candela::reference::shade` lights that
 //! point. A face is flat, so its world position interpolates exactly and its normal is constant;
 //! what is left is f32 shading against f64 and the target's 8-bit sRGB rounding, within 2/255
-//! per channel after the encode, as in `tests/render.rs`.
+//! per channel after the encode, as in `render/tests/render.rs`.
 
 mod common;
 
 use std::process::Command;
 
-use candela::render::probe::srgb_encode;
 use glam::{DMat4, DVec3, DVec4, Vec3};
 
 // The example's scene (examples/hello_candela.rs).
@@ -23,6 +22,17 @@ const CLEAR: f64 = 0.1;
 
 const W: u32 = 320;
 const H: u32 = 240;
+
+/// The sRGB transfer function, as the example's `Rgba8UnormSrgb` target applies it: the test
+/// depends on candela and the example alone, as the example does.
+fn srgb_encode(linear: f64) -> f64 {
+    let c = linear.clamp(0.0, 1.0);
+    if c <= 0.003_130_8 {
+        12.92 * c
+    } else {
+        1.055 * c.powf(1.0 / 2.4) - 0.055
+    }
+}
 
 fn srgb(linear: DVec3) -> [u8; 3] {
     [linear.x, linear.y, linear.z].map(|c| (srgb_encode(c) * 255.0).round() as u8)

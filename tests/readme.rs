@@ -36,34 +36,6 @@ fn ci_runs_the_readmes_commands() {
 }
 
 #[test]
-fn the_benchmark_block_is_the_committed_runs_and_names_its_adapter() {
-    let (begin, end) = (candela::bench::README_BEGIN, candela::bench::README_END);
-    let block = README
-        .split_once(begin)
-        .and_then(|(_, rest)| rest.split_once(end))
-        .map(|(block, _)| block)
-        .expect("the README has the benchmark block");
-    assert!(block.contains("On **llvmpipe"), "{block}");
-    let full = include_str!("../docs/bench/llvmpipe-vulkan.md");
-    assert!(full.contains("# candela benchmarks: llvmpipe"));
-    // The targets come from the same run as the committed tables.
-    let targets: Vec<&str> = block
-        .lines()
-        .filter(|l| l.starts_with("| "))
-        .take(10)
-        .collect();
-    assert!(targets.len() == 10 && targets[0].starts_with("| target |"));
-    for line in targets {
-        assert!(
-            full.contains(line),
-            "{line} is not in docs/bench/llvmpipe-vulkan.md"
-        );
-    }
-    assert!(block.contains("](docs/bench/llvmpipe-vulkan.png)"));
-    assert!(std::path::Path::new("docs/bench/llvmpipe-vulkan.png").is_file());
-}
-
-#[test]
 fn the_variant_costs_are_todays_and_the_readme_quotes_them() {
     use candela::variant::{Pipeline, Variant};
     let doc = include_str!("../docs/variants.md");

@@ -1,7 +1,7 @@
-//! Specialised pipeline shaders (`src/variant.rs`, `wgsl/pipelines/`): every variant composes,
-//! validates and builds a render pipeline; naga's IR shows that dropped terms are gone; the
-//! variants' colours and normals on the GPU agree with the f64 twin; the uber-shader gives the
-//! same colours as the specialised variants.
+//! Specialised pipeline shaders (`src/variant.rs`, `wgsl/pipelines/`): every variant composes
+//! and validates (and builds a render pipeline: `render/tests/render.rs`); naga's IR shows that
+//! dropped terms are gone; the variants' colours and normals on the GPU agree with the f64 twin;
+//! the uber-shader gives the same colours as the specialised variants.
 
 mod common;
 
@@ -9,7 +9,6 @@ use candela::cost::{self, Cost};
 use candela::gpu::{ArgType, Call};
 use candela::lights::{Falloff, Intensities, LightSource, SceneLights};
 use candela::pipelines::PipelineShaders;
-use candela::render::Renderer;
 use candela::variant::{
     NormalTransform, NumericRange, Pipeline, SceneData, Shading, SpecularModel, Variant,
 };
@@ -49,18 +48,6 @@ fn the_enumeration_is_complete_and_canonical() {
     for (p, v) in &all {
         assert_eq!(v.canonical(*p), *v);
     }
-}
-
-#[test]
-fn every_variant_composes_validates_and_builds_a_render_pipeline() {
-    let gpu = common::gpu();
-    let mut renderer = Renderer::new(gpu.device(), candela::render::OFFSCREEN_FORMAT).unwrap();
-    for (pipeline, variant) in all_variants() {
-        renderer
-            .prepare(gpu.device(), pipeline, variant)
-            .unwrap_or_else(|e| panic!("{}: {e}", variant.name(pipeline)));
-    }
-    assert_eq!(renderer.pipelines_built(), all_variants().len());
 }
 
 #[test]

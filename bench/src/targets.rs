@@ -1,0 +1,530 @@
+//! The targets the benchmarks are held to, as medians of per-round ratios measured in one run on
+//! one adapter. Each has a limit it must meet and, where one is set, a goal beyond it.
+
+use super::markdown::sci;
+use super::stats::Spread;
+use super::{Limit, Report, Role};
+
+/// candela's default complete kernel (ripple, normal, Phong) at most this much slower than the
+/// tutorial's hand-written shader.
+pub const COMPLETE_OVER_TUTORIAL: f64 = 1.10;
+/// The goal for the same ratio.
+pub const COMPLETE_OVER_TUTORIAL_GOAL: f64 = 1.03;
+/// `shade` alone at most this much slower than the lecture's Phong written by hand.
+pub const SHADE_OVER_HAND_WRITTEN: f64 = 1.05;
+/// The goal for the same ratio.
+pub const SHADE_OVER_HAND_WRITTEN_GOAL: f64 = 1.03;
+/// The full-range path (`CANDELA_FULL_RANGE`) at most this much slower than the tutorial.
+pub const FULL_RANGE_OVER_TUTORIAL: f64 = 1.25;
+/// Every specialised variant at most this much slower than the kernel written by hand for its
+/// scene.
+pub const SPECIALISED_OVER_HAND_WRITTEN: f64 = 1.03;
+
+/// One target and how the run did.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Target {
+    /// What is held to what.
+    pub name: String,
+    /// The limit, and the goal where there is one, e.g. `<= 1.10x (goal 1.03x)`.
+    pub goal: String,
+    /// The measured value, e.g. `1.08x (IQR 1.05-1.12)`, or `not measured`.
+    pub measured: String,
+    /// Whether the limit was met (`false` where it could not be measured).
+    pub met: bool,
+    /// Whether the goal beyond the limit was met too (`None` where there is no such goal).
+    pub goal_met: Option<bool>,
+    /// Why not, where the limit (or the goal) was missed.
+    pub why: Option<String>,
+}
+
+/// Every target, evaluated on `report`.
+pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
+    let mut targets = Vec::new();
+    // a's time over b's, round by round.
+    let ratio = |group: &str, a: &str, b: &str| -> Option<Spread> {
+        let g = report.group(group)?;
+        Some(g.row(a)?.ratio_to(g.row(b)?))
+    };
+    let x = |group: &str, a: &str, b: &str| ratio(group, a, b).map(|r| r.median);
+    let fig = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.2}x"));
+    let limit_note = |group: &str| match report.group(group).and_then(|g| g.limit()) {
+        Some(Limit::Arithmetic { over_bandwidth }) => format!(
+            "this adapter is bound by arithmetic (the lecture's formulas take {over_bandwidth:.1}x \
+             the bandwidth floor), so every added operation shows"
+        ),
+        Some(Limit::Memory { over_bandwidth }) => format!(
+            "this adapter is bound by memory (the lecture's formulas take {over_bandwidth:.1}x the \
+             bandwidth floor), so the added operations should hide under the loads; what shows is \
+             latency"
+        ),
+        None => String::new(),
+    };
+    let by_hand = || " (the same formulas: what composition costs)".to_string();
+
+    let r = ratio("specular", "pow", "tutorial");
+    targets.push(target(
+        "candela's complete kernel (ripple, normal, Phong) against the hand-written tutorial"
+            .into(),
+        COMPLETE_OVER_TUTORIAL,
+        Some(COMPLETE_OVER_TUTORIAL_GOAL),
+        r,
+        || {
+            let tutorial = report
+                .group("specular")
+                .and_then(|g| g.row("tutorial"))
+                .and_then(|r| r.errors)
+                .map_or("-".into(), |e| sci(e.max));
+            format!(
+                "the composed kernel takes {} its own composed text compiled as one file, so \
+                 naga_oil's module is not the cost; it takes {} candela's formulas for the scene \
+                 inlined by hand{}. The formulas themselves: inlined by hand they take {} the \
+                 tutorial; the stable ripple normal alone takes {} the lecture's, the phase {} \
+                 the f32 time, shade alone {} the lecture's Phong by hand; {}. The tutorial pays \
+                 in error: {tutorial} at most, from the 0/0 of its normal at the origin and its \
+                 f32 time",
+                fig(x("specular", "one-file", "pow").map(|v| 1.0 / v)),
+                fig(x("specialisation", "full", "hand-full")),
+                by_hand(),
+                fig(x("specialisation", "hand-full", "tutorial")),
+                fig(x("ripple", "analytic", "lecture")),
+                fig(x("time", "phase", "f32-time")),
+                fig(x("shade", "shade", "lecture")),
+                limit_note("specular"),
+            )
+        },
+    ));
+
+    let r = ratio("shade", "shade", "lecture");
+    targets.push(target(
+        "shade alone against the lecture's Phong by hand".into(),
+        SHADE_OVER_HAND_WRITTEN,
+        Some(SHADE_OVER_HAND_WRITTEN_GOAL),
+        r,
+        || {
+            format!(
+                "shade takes {} candela's formulas inlined by hand{}; those take {} the lecture's \
+                 Phong by hand, for their guards: a clamp of three components and a max before \
+                 each of three inverseSqrts, the halved position differences, pow's saturate, \
+                 max, min and select, and the select of the specular term where diff = 0; {}",
+                fig(x("shade", "shade", "hand")),
+                by_hand(),
+                fig(x("shade", "hand", "lecture")),
+                limit_note("shade"),
+            )
+        },
+    ));
+
+    for (group, default, floor, what) in [
+        (
+            "specular",
+            "pow",
+            "tutorial",
+            "complete kernel against the tutorial",
+        ),
+        (
+            "shade",
+            "shade",
+            "lecture",
+            "shade alone against the lecture's Phong by hand",
+        ),
+    ] {
+        let r = ratio(group, "full-range", floor);
+        targets.push(target(
+            format!("the full-range path (CANDELA_FULL_RANGE): {what}"),
+            FULL_RANGE_OVER_TUTORIAL,
+            None,
+            r,
+            || {
+                format!(
+                    "the full-range path takes {} the default: it scales each vector by a \
+                     power of two read off its largest component's exponent bits before it \
+                     normalizes (a max of three absolute values, integer operations and a select \
+                     each); the default takes {} the same floor; {}",
+                    fig(x(group, "full-range", default)),
+                    fig(x(group, default, floor)),
+                    limit_note(group),
+                )
+            },
+        ));
+    }
+
+    for (specialised, hand, label) in [
+        ("full", "hand-full", "every term"),
+        ("no-specular", "hand-no-specular", "no specular"),
+        ("blinn", "hand-blinn", "Blinn-Phong"),
+    ] {
+        let r = ratio("specialisation", specialised, hand);
+        targets.push(target(
+            format!("specialised ({label}) against the kernel written by hand for its scene"),
+            SPECIALISED_OVER_HAND_WRITTEN,
+            None,
+            r,
+            || {
+                format!(
+                    "the specialised kernel takes {} the kernel by hand for its scene{}; the \
+                     complete kernel compiled from its composed text as one file takes {} the \
+                     composed module",
+                    fig(x("specialisation", specialised, hand)),
+                    by_hand(),
+                    fig(x("specular", "one-file", "pow")),
+                )
+            },
+        ));
+    }
+
+    for group in report.groups.iter().filter(|g| g.front) {
+        let Some(row) = group.default_row() else {
+            continue;
+        };
+        let measured = match (&row.dominated_by, row.on_front) {
+            (_, Some(true)) => Some(("on the front".to_string(), true)),
+            (Some(by), _) => Some((format!("dominated by {by}"), false)),
+            _ => None,
+        };
+        targets.push(judged(
+            format!("{}: {} on the front", group.title, row.name),
+            "on the front".into(),
+            measured,
+            || {
+                let by = row.dominated_by.clone().unwrap_or_default();
+                let Some(other) = group.rows.iter().find(|r| r.name == by) else {
+                    return format!("{by} beats it");
+                };
+                let time = other.ratio_to(row).median;
+                let (mine, theirs) = (
+                    row.errors.map_or(f64::NAN, |e| e.max),
+                    other.errors.map_or(f64::NAN, |e| e.max),
+                );
+                let speed = if time < 1.0 {
+                    format!("{:.0}% faster", 100.0 * (1.0 - time))
+                } else {
+                    "as fast".to_string()
+                };
+                let accuracy = if theirs * super::pareto::ERROR_RESOLUTION < mine {
+                    format!("more accurate ({} against {})", sci(theirs), sci(mine))
+                } else {
+                    "as accurate".to_string()
+                };
+                let trig = by.contains("accurate sin/cos");
+                let remedy = if trig && report.predicated {
+                    "; this adapter is a CPU, whose sin and cos are software routines longer than \
+                     candela::trig's polynomial, while a GPU has them as hardware instructions: \
+                     the built-ins stay the default, and CANDELA_ACCURATE_TRIG is the choice on \
+                     software adapters"
+                } else if trig {
+                    "; CANDELA_ACCURATE_TRIG is the better choice on this adapter"
+                } else if by.contains("on length()") {
+                    "; length() is sqrt(dot), which WGSL inherits from 1 / inverseSqrt and so \
+                     leaves undetermined where the light is at the fragment (d = 0: the setting \
+                     with Kc = 0, where this adapter's sqrt happens to give 0), and its dot \
+                     overflows for a light 2^64 away: the guarded distance stays the default, as \
+                     accurate as WGSL promises on any adapter"
+                } else {
+                    ""
+                };
+                let floor = if other.role == Role::ArithmeticFloor {
+                    " (it is the group's arithmetic floor: the same formulas without guards, \
+                     which these inputs do not need)"
+                } else {
+                    ""
+                };
+                format!("{by} is {accuracy} and {speed} on this adapter{floor}{remedy}")
+            },
+        ));
+    }
+    targets
+}
+
+/// A ratio target: at most `limit`, with `goal` beyond it where given; `why` is asked where
+/// either is missed.
+fn target(
+    name: String,
+    limit: f64,
+    goal: Option<f64>,
+    ratio: Option<Spread>,
+    why: impl FnOnce() -> String,
+) -> Target {
+    let text = match goal {
+        Some(g) => format!("<= {limit:.2}x (goal {g:.2}x)"),
+        None => format!("<= {limit:.2}x"),
+    };
+    let Some(r) = ratio else {
+        return judged(name, text, None, why);
+    };
+    let (measured, met) = measured(r, |x| x <= limit);
+    let goal_met = goal.map(|g| r.median <= g);
+    let why = match (met, goal) {
+        (false, _) => Some(why()),
+        (true, Some(g)) if goal_met == Some(false) => Some(format!(
+            "within the limit, not yet the {g:.2}x goal: {}",
+            why()
+        )),
+        _ => None,
+    };
+    Target {
+        name,
+        goal: text,
+        measured,
+        met,
+        goal_met,
+        why,
+    }
+}
+
+/// `1.23x (IQR 1.18-1.30)`, whether the median meets the goal, and a warning where the
+/// interquartile range straddles the goal.
+fn measured(r: Spread, meets: impl Fn(f64) -> bool) -> (String, bool) {
+    let mut text = format!("{:.2}x (IQR {:.2}-{:.2})", r.median, r.low, r.high);
+    if meets(r.low) != meets(r.high) {
+        text.push_str(", inconclusive: the rounds straddle the limit");
+    }
+    (text, meets(r.median))
+}
+
+/// A target from its measurement (`None`: not measured), with `why` asked only if it was missed.
+fn judged(
+    name: String,
+    goal: String,
+    measured: Option<(String, bool)>,
+    why: impl FnOnce() -> String,
+) -> Target {
+    match measured {
+        Some((measured, met)) => Target {
+            name,
+            goal,
+            measured,
+            met,
+            goal_met: None,
+            why: (!met).then(why),
+        },
+        None => Target {
+            name,
+            goal,
+            measured: "not measured".into(),
+            met: false,
+            goal_met: None,
+            why: None,
+        },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::stats::{Errors, Unit};
+    use crate::{Clock, Config, Group, Row};
+
+    fn spread(x: f64) -> Spread {
+        Spread {
+            median: x,
+            low: x,
+            high: x,
+        }
+    }
+
+    fn row(key: &str, role: Role, seconds: f64) -> Row {
+        Row {
+            key: key.into(),
+            name: key.into(),
+            role,
+            about: String::new(),
+            time: spread(seconds),
+            rounds: vec![seconds; 5],
+            ratio: spread(f64::NAN),
+            floor_ratio: spread(f64::NAN),
+            arithmetic_ratio: spread(f64::NAN),
+            errors: role.has_errors().then_some(Errors {
+                max: 1e-6,
+                median: 1e-7,
+                non_finite: 0,
+            }),
+            per_setting: Vec::new(),
+            step: None,
+            on_front: None,
+            dominated_by: None,
+            build: 0.0,
+            light_count: None,
+        }
+    }
+
+    fn group(key: &str, rows: &[(&str, Role, f64)]) -> Group {
+        Group {
+            key: key.into(),
+            title: key.into(),
+            about: String::new(),
+            unit: Unit::Color,
+            front: false,
+            reps: 1,
+            elements: 1,
+            rows: rows.iter().map(|&(k, r, t)| row(k, r, t)).collect(),
+            comparisons: Vec::new(),
+        }
+    }
+
+    /// A report where every ratio target is met with room, `times` overriding rows' times by
+    /// `(group, row)`.
+    fn report(times: &[(&str, &str, f64)]) -> Report {
+        use Role::{Alternative as A, ArithmeticFloor as F, Default as D, Floor as B};
+        let mut groups = vec![
+            group(
+                "specular",
+                &[
+                    ("pow", D, 10.0),
+                    ("full-range", A, 11.0),
+                    ("one-file", A, 10.0),
+                    ("tutorial", F, 10.0),
+                    ("floor", B, 2.0),
+                ],
+            ),
+            group(
+                "specialisation",
+                &[
+                    ("full", D, 10.0),
+                    ("hand-full", A, 10.0),
+                    ("no-specular", A, 8.0),
+                    ("hand-no-specular", A, 8.0),
+                    ("blinn", A, 10.0),
+                    ("hand-blinn", A, 10.0),
+                    ("tutorial", F, 10.0),
+                    ("floor", B, 2.0),
+                ],
+            ),
+            group(
+                "shade",
+                &[
+                    ("shade", D, 5.0),
+                    ("full-range", A, 5.5),
+                    ("hand", A, 5.0),
+                    ("lecture", F, 5.0),
+                    ("floor", B, 2.0),
+                ],
+            ),
+            group(
+                "ripple",
+                &[("analytic", D, 4.0), ("lecture", F, 3.0), ("floor", B, 1.0)],
+            ),
+            group(
+                "time",
+                &[("phase", D, 4.0), ("f32-time", F, 3.0), ("floor", B, 1.0)],
+            ),
+        ];
+        for &(g, r, t) in times {
+            let row = groups
+                .iter_mut()
+                .find(|x| x.key == g)
+                .and_then(|x| x.rows.iter_mut().find(|x| x.key == r))
+                .unwrap();
+            row.rounds = vec![t; 5];
+            row.time = spread(t);
+        }
+        Report {
+            adapter: "test".into(),
+            name: "test".into(),
+            backend: "Vulkan".into(),
+            device_type: "Cpu".into(),
+            predicated: true,
+            elements: 1,
+            full_size: false,
+            clock: Clock::Wall,
+            clock_fallbacks: 0,
+            config: Config::quick(),
+            groups,
+            compose: None,
+            frames: Vec::new(),
+            targets: Vec::new(),
+        }
+    }
+
+    fn find<'a>(targets: &'a [Target], name: &str) -> &'a Target {
+        targets
+            .iter()
+            .find(|t| t.name.contains(name))
+            .unwrap_or_else(|| panic!("no target {name}"))
+    }
+
+    #[test]
+    fn targets_met_with_room_give_no_reasons() {
+        let targets = evaluate(&report(&[]));
+        assert_eq!(targets.len(), 7);
+        for t in &targets {
+            assert!(
+                t.met && t.goal_met != Some(false) && t.why.is_none(),
+                "{t:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn each_ratio_target_can_fail_and_says_why_with_the_run_s_figures() {
+        let cases = [
+            (
+                ("specular", "pow", 12.0),
+                "complete kernel (ripple",
+                "1.20x",
+            ),
+            (("shade", "shade", 6.0), "shade alone against", "1.20x"),
+            (
+                ("specular", "full-range", 13.0),
+                "CANDELA_FULL_RANGE): complete",
+                "1.30x",
+            ),
+            (
+                ("shade", "full-range", 7.0),
+                "CANDELA_FULL_RANGE): shade",
+                "1.40x",
+            ),
+            (
+                ("specialisation", "full", 10.5),
+                "specialised (every term)",
+                "1.05x",
+            ),
+            (
+                ("specialisation", "no-specular", 8.4),
+                "specialised (no specular)",
+                "1.05x",
+            ),
+            (
+                ("specialisation", "blinn", 11.0),
+                "specialised (Blinn",
+                "1.10x",
+            ),
+        ];
+        for ((group, key, time), name, figure) in cases {
+            let targets = evaluate(&report(&[(group, key, time)]));
+            let t = find(&targets, name);
+            assert!(!t.met, "{t:?}");
+            assert!(t.measured.starts_with(figure), "{t:?}");
+            let why = t.why.as_deref().unwrap_or_default();
+            // Computed from the run: it quotes a ratio, not canned text alone.
+            let quotes = why
+                .as_bytes()
+                .windows(2)
+                .any(|w| w[0].is_ascii_digit() && w[1] == b'x');
+            assert!(quotes, "{why}");
+            // Only this target fails.
+            let failed = targets.iter().filter(|t| !t.met).count();
+            assert_eq!(failed, 1, "{group}/{key}: {targets:?}");
+        }
+    }
+
+    #[test]
+    fn a_target_within_its_limit_but_short_of_its_goal_says_so() {
+        let targets = evaluate(&report(&[("specular", "pow", 10.6)]));
+        let t = find(&targets, "complete kernel (ripple");
+        assert!(t.met && t.goal_met == Some(false), "{t:?}");
+        let why = t.why.as_deref().unwrap();
+        assert!(
+            why.starts_with("within the limit, not yet the 1.03x goal"),
+            "{why}"
+        );
+    }
+
+    #[test]
+    fn a_missing_group_is_not_measured_and_not_met() {
+        let mut r = report(&[]);
+        r.groups.retain(|g| g.key != "shade");
+        let targets = evaluate(&r);
+        let t = find(&targets, "shade alone against");
+        assert_eq!((t.measured.as_str(), t.met), ("not measured", false));
+    }
+}
