@@ -57,8 +57,12 @@ pub use frames::FrameTime;
 pub use groups::Role;
 pub use groups::{FLOOR, HAND, MATERIAL, NORMALS, RIPPLE, SHADE, SHADING, TIME, TUTORIAL, VERTEX};
 pub use kernels::{Clock, LAYOUT, Params};
-pub use lights::{ATTENUATION, COUNTS as LIGHT_COUNTS, LIGHTS};
-pub use targets::Target;
+pub use lights::{
+    ATTENUATION, COUNTS as LIGHT_COUNTS, LIGHTS, MIX_COUNTS as LIGHT_MIX_COUNTS,
+    UNIFORM_COUNTS as LIGHT_UNIFORM_COUNTS,
+};
+pub use plot::SIZE as PLOT_SIZE;
+pub use targets::{RATIO_TARGETS, RatioTarget, Target};
 
 use candela::Error;
 use candela::gpu::Gpu;
@@ -434,6 +438,12 @@ pub fn file_stem(report: &Report) -> String {
         .map(String::from)
         .collect();
     words.join("-")
+}
+
+/// The key of every benchmark group, in the order [`run`] runs them and the report lists them
+/// (`specular`, ..., `lights`, `attenuation`): what [`Config::groups`] picks from.
+pub fn group_keys() -> Vec<&'static str> {
+    groups::groups().iter().map(|g| g.key).collect()
 }
 
 /// Runs every group, then the composition and frame-time measurements, on `gpu`.

@@ -26,9 +26,9 @@ pub const ATTENUATION: &str = include_str!("../wgsl/attenuation.wgsl");
 /// The light counts of the cost group.
 pub const COUNTS: [u32; 9] = [1, 2, 4, 8, 16, 32, 64, 128, 256];
 /// The counts the uniform-buffer list is timed at.
-const UNIFORM_COUNTS: [u32; 3] = [1, 16, 256];
+pub const UNIFORM_COUNTS: [u32; 3] = [1, 16, 256];
 /// The counts the mix of kinds is timed at.
-const MIX_COUNTS: [u32; 4] = [4, 16, 64, 256];
+pub const MIX_COUNTS: [u32; 4] = [4, 16, 64, 256];
 /// The uniform list's capacity (`CANDELA_LIGHT_LIST_CAPACITY`): the largest count, 24 KiB.
 const UNIFORM_CAPACITY: u32 = 256;
 /// The cost group's element count is the others' over this (at least [`LEAST_ELEMENTS`]): its

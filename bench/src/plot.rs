@@ -12,6 +12,8 @@ use super::markdown::sci;
 use super::{Group, Report, Role};
 use candela::Error;
 
+/// The plot's width and height in pixels (the SVG's in user units).
+pub const SIZE: (u32, u32) = (WIDTH, HEIGHT);
 const WIDTH: u32 = 1500;
 const HEIGHT: u32 = 1850;
 

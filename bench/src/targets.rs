@@ -37,15 +37,119 @@ pub struct Target {
     pub why: Option<String>,
 }
 
-/// Every target, evaluated on `report`.
-pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
-    let mut targets = Vec::new();
-    // a's time over b's, round by round.
-    let ratio = |group: &str, a: &str, b: &str| -> Option<Spread> {
-        let g = report.group(group)?;
-        Some(g.row(a)?.ratio_to(g.row(b)?))
-    };
-    let x = |group: &str, a: &str, b: &str| ratio(group, a, b).map(|r| r.median);
+/// A target on one ratio of a run: `a`'s time over `b`'s in `group`, round by round, at most
+/// `limit`, with `goal` beyond it where one is set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RatioTarget {
+    /// What is held to what, as the table names it.
+    pub name: &'static str,
+    /// The group's key.
+    pub group: &'static str,
+    /// The row held to the limit.
+    pub a: &'static str,
+    /// The row it is measured against.
+    pub b: &'static str,
+    /// The most `a` may take, in multiples of `b`'s time.
+    pub limit: f64,
+    /// The ratio aimed for beyond the limit, where there is one.
+    pub goal: Option<f64>,
+    /// Which figures explain a miss.
+    why: Why,
+}
+
+/// What a ratio target's reason quotes when it is missed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Why {
+    /// Composition, the formulas and the tutorial's error.
+    Complete,
+    /// The guards `shade` adds to the lecture's Phong.
+    Shade,
+    /// The power-of-two scaling of the full-range path.
+    FullRange,
+    /// The specialised kernel against its scene's kernel by hand.
+    Specialised,
+}
+
+/// Every ratio target, in the order of the table: the complete kernel and shade alone against
+/// the hand-written lighting, the full range in both, three specialised kernels against their
+/// hand-written ones. After them [`crate::run`]'s report holds one target per group whose
+/// variants share a time-error plane: candela's default on its front.
+pub const RATIO_TARGETS: [RatioTarget; 7] = [
+    RatioTarget {
+        name: "candela's complete kernel (ripple, normal, Phong) against the hand-written tutorial",
+        group: "specular",
+        a: "pow",
+        b: "tutorial",
+        limit: COMPLETE_OVER_TUTORIAL,
+        goal: Some(COMPLETE_OVER_TUTORIAL_GOAL),
+        why: Why::Complete,
+    },
+    RatioTarget {
+        name: "shade alone against the lecture's Phong by hand",
+        group: "shade",
+        a: "shade",
+        b: "lecture",
+        limit: SHADE_OVER_HAND_WRITTEN,
+        goal: Some(SHADE_OVER_HAND_WRITTEN_GOAL),
+        why: Why::Shade,
+    },
+    RatioTarget {
+        name: "the full-range path (CANDELA_FULL_RANGE): complete kernel against the tutorial",
+        group: "specular",
+        a: "full-range",
+        b: "tutorial",
+        limit: FULL_RANGE_OVER_TUTORIAL,
+        goal: None,
+        why: Why::FullRange,
+    },
+    RatioTarget {
+        name: "the full-range path (CANDELA_FULL_RANGE): shade alone against the lecture's Phong \
+               by hand",
+        group: "shade",
+        a: "full-range",
+        b: "lecture",
+        limit: FULL_RANGE_OVER_TUTORIAL,
+        goal: None,
+        why: Why::FullRange,
+    },
+    RatioTarget {
+        name: "specialised (every term) against the kernel written by hand for its scene",
+        group: "specialisation",
+        a: "full",
+        b: "hand-full",
+        limit: SPECIALISED_OVER_HAND_WRITTEN,
+        goal: None,
+        why: Why::Specialised,
+    },
+    RatioTarget {
+        name: "specialised (no specular) against the kernel written by hand for its scene",
+        group: "specialisation",
+        a: "no-specular",
+        b: "hand-no-specular",
+        limit: SPECIALISED_OVER_HAND_WRITTEN,
+        goal: None,
+        why: Why::Specialised,
+    },
+    RatioTarget {
+        name: "specialised (Blinn-Phong) against the kernel written by hand for its scene",
+        group: "specialisation",
+        a: "blinn",
+        b: "hand-blinn",
+        limit: SPECIALISED_OVER_HAND_WRITTEN,
+        goal: None,
+        why: Why::Specialised,
+    },
+];
+
+/// `a`'s time over `b`'s in `group`, round by round; `None` where the run lacks either.
+fn ratio(report: &Report, group: &str, a: &str, b: &str) -> Option<Spread> {
+    let g = report.group(group)?;
+    Some(g.row(a)?.ratio_to(g.row(b)?))
+}
+
+/// Why `t` was missed, with the run's figures.
+fn why_missed(report: &Report, t: &RatioTarget) -> String {
+    let x = |group: &str, a: &str, b: &str| ratio(report, group, a, b).map(|r| r.median);
     let fig = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.2}x"));
     let limit_note = |group: &str| match report.group(group).and_then(|g| g.limit()) {
         Some(Limit::Arithmetic { over_bandwidth }) => format!(
@@ -59,16 +163,9 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
         ),
         None => String::new(),
     };
-    let by_hand = || " (the same formulas: what composition costs)".to_string();
-
-    let r = ratio("specular", "pow", "tutorial");
-    targets.push(target(
-        "candela's complete kernel (ripple, normal, Phong) against the hand-written tutorial"
-            .into(),
-        COMPLETE_OVER_TUTORIAL,
-        Some(COMPLETE_OVER_TUTORIAL_GOAL),
-        r,
-        || {
+    let by_hand = " (the same formulas: what composition costs)";
+    match t.why {
+        Why::Complete => {
             let tutorial = report
                 .group("specular")
                 .and_then(|g| g.row("tutorial"))
@@ -77,100 +174,63 @@ pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
             format!(
                 "the composed kernel takes {} its own composed text compiled as one file, so \
                  naga_oil's module is not the cost; it takes {} candela's formulas for the scene \
-                 inlined by hand{}. The formulas themselves: inlined by hand they take {} the \
-                 tutorial; the stable ripple normal alone takes {} the lecture's, the phase {} \
+                 inlined by hand{by_hand}. The formulas themselves: inlined by hand they take {} \
+                 the tutorial; the stable ripple normal alone takes {} the lecture's, the phase {} \
                  the f32 time, shade alone {} the lecture's Phong by hand; {}. The tutorial pays \
                  in error: {tutorial} at most, from the 0/0 of its normal at the origin and its \
                  f32 time",
                 fig(x("specular", "one-file", "pow").map(|v| 1.0 / v)),
                 fig(x("specialisation", "full", "hand-full")),
-                by_hand(),
                 fig(x("specialisation", "hand-full", "tutorial")),
                 fig(x("ripple", "analytic", "lecture")),
                 fig(x("time", "phase", "f32-time")),
                 fig(x("shade", "shade", "lecture")),
                 limit_note("specular"),
             )
-        },
-    ));
-
-    let r = ratio("shade", "shade", "lecture");
-    targets.push(target(
-        "shade alone against the lecture's Phong by hand".into(),
-        SHADE_OVER_HAND_WRITTEN,
-        Some(SHADE_OVER_HAND_WRITTEN_GOAL),
-        r,
-        || {
+        }
+        Why::Shade => format!(
+            "shade takes {} candela's formulas inlined by hand{by_hand}; those take {} the \
+             lecture's Phong by hand, for their guards: a clamp of three components and a max \
+             before each of three inverseSqrts, the halved position differences, pow's saturate, \
+             max, min and select, and the select of the specular term where diff = 0; {}",
+            fig(x("shade", "shade", "hand")),
+            fig(x("shade", "hand", "lecture")),
+            limit_note("shade"),
+        ),
+        Why::FullRange => {
+            let default = report
+                .group(t.group)
+                .and_then(|g| g.default_row())
+                .map_or("", |r| r.key.as_str());
             format!(
-                "shade takes {} candela's formulas inlined by hand{}; those take {} the lecture's \
-                 Phong by hand, for their guards: a clamp of three components and a max before \
-                 each of three inverseSqrts, the halved position differences, pow's saturate, \
-                 max, min and select, and the select of the specular term where diff = 0; {}",
-                fig(x("shade", "shade", "hand")),
-                by_hand(),
-                fig(x("shade", "hand", "lecture")),
-                limit_note("shade"),
+                "the full-range path takes {} the default: it scales each vector by a power of \
+                 two read off its largest component's exponent bits before it normalizes (a max \
+                 of three absolute values, integer operations and a select each); the default \
+                 takes {} the same floor; {}",
+                fig(x(t.group, t.a, default)),
+                fig(x(t.group, default, t.b)),
+                limit_note(t.group),
             )
-        },
-    ));
-
-    for (group, default, floor, what) in [
-        (
-            "specular",
-            "pow",
-            "tutorial",
-            "complete kernel against the tutorial",
+        }
+        Why::Specialised => format!(
+            "the specialised kernel takes {} the kernel by hand for its scene{by_hand}; the \
+             complete kernel compiled from its composed text as one file takes {} the composed \
+             module",
+            fig(x(t.group, t.a, t.b)),
+            fig(x("specular", "one-file", "pow")),
         ),
-        (
-            "shade",
-            "shade",
-            "lecture",
-            "shade alone against the lecture's Phong by hand",
-        ),
-    ] {
-        let r = ratio(group, "full-range", floor);
-        targets.push(target(
-            format!("the full-range path (CANDELA_FULL_RANGE): {what}"),
-            FULL_RANGE_OVER_TUTORIAL,
-            None,
-            r,
-            || {
-                format!(
-                    "the full-range path takes {} the default: it scales each vector by a \
-                     power of two read off its largest component's exponent bits before it \
-                     normalizes (a max of three absolute values, integer operations and a select \
-                     each); the default takes {} the same floor; {}",
-                    fig(x(group, "full-range", default)),
-                    fig(x(group, default, floor)),
-                    limit_note(group),
-                )
-            },
-        ));
     }
+}
 
-    for (specialised, hand, label) in [
-        ("full", "hand-full", "every term"),
-        ("no-specular", "hand-no-specular", "no specular"),
-        ("blinn", "hand-blinn", "Blinn-Phong"),
-    ] {
-        let r = ratio("specialisation", specialised, hand);
-        targets.push(target(
-            format!("specialised ({label}) against the kernel written by hand for its scene"),
-            SPECIALISED_OVER_HAND_WRITTEN,
-            None,
-            r,
-            || {
-                format!(
-                    "the specialised kernel takes {} the kernel by hand for its scene{}; the \
-                     complete kernel compiled from its composed text as one file takes {} the \
-                     composed module",
-                    fig(x("specialisation", specialised, hand)),
-                    by_hand(),
-                    fig(x("specular", "one-file", "pow")),
-                )
-            },
-        ));
-    }
+/// Every target, evaluated on `report`: [`RATIO_TARGETS`], then each front's.
+pub(crate) fn evaluate(report: &Report) -> Vec<Target> {
+    let mut targets: Vec<Target> = RATIO_TARGETS
+        .iter()
+        .map(|t| {
+            let r = ratio(report, t.group, t.a, t.b);
+            target(t.name.into(), t.limit, t.goal, r, || why_missed(report, t))
+        })
+        .collect();
 
     for group in report.groups.iter().filter(|g| g.front) {
         let Some(row) = group.default_row() else {
@@ -445,7 +505,7 @@ mod tests {
     #[test]
     fn targets_met_with_room_give_no_reasons() {
         let targets = evaluate(&report(&[]));
-        assert_eq!(targets.len(), 7);
+        assert_eq!(targets.len(), RATIO_TARGETS.len());
         for t in &targets {
             assert!(
                 t.met && t.goal_met != Some(false) && t.why.is_none(),

@@ -51,21 +51,7 @@ fn setting_error(group: &str, row: &str, label: &str) -> f64 {
 fn every_variant_is_timed_and_every_lighting_result_compared_with_the_twin() {
     let report = report();
     let keys: Vec<&str> = report.groups.iter().map(|g| g.key.as_str()).collect();
-    assert_eq!(
-        keys,
-        [
-            "specular",
-            "specialisation",
-            "shade",
-            "vertex",
-            "materials",
-            "ripple",
-            "time",
-            "normals",
-            "lights",
-            "attenuation"
-        ]
-    );
+    assert_eq!(keys, bench::group_keys());
     for group in &report.groups {
         let count = |role: Role| group.rows.iter().filter(|r| r.role == role).count();
         // The light-count group has an arithmetic floor at each count.
@@ -267,9 +253,13 @@ fn the_front_and_the_targets_are_judged_from_the_rows() {
             }
         }
     }
-    // Complete kernel and shade alone against the hand-written lighting, the full range in both,
-    // three specialised kernels against their hand-written ones, five fronts.
-    assert_eq!(report.targets.len(), 12);
+    // The ratio targets, then one for each group whose variants share a front.
+    let fronts = report.groups.iter().filter(|g| g.front).count();
+    assert!(fronts > 0);
+    assert_eq!(report.targets.len(), bench::RATIO_TARGETS.len() + fronts);
+    for (t, ratio) in report.targets.iter().zip(&bench::RATIO_TARGETS) {
+        assert_eq!(t.name, ratio.name);
+    }
     for t in &report.targets {
         assert_ne!(t.measured, "not measured", "{t:?}");
         assert_eq!(
@@ -283,7 +273,8 @@ fn the_front_and_the_targets_are_judged_from_the_rows() {
         .iter()
         .map(|t| t.goal_met.is_some())
         .collect();
-    assert_eq!(goals.iter().filter(|&&g| g).count(), 2);
+    let with_goals = bench::RATIO_TARGETS.iter().filter(|t| t.goal.is_some());
+    assert_eq!(goals.iter().filter(|&&g| g).count(), with_goals.count());
 }
 
 #[test]
@@ -342,7 +333,15 @@ fn frame_times_and_composition_times_are_reported() {
         .iter()
         .map(|f| (f.grid, f.triangles))
         .collect();
-    assert_eq!(grids, [(8, 98), (16, 450)]);
+    // The triangles of the grid the renderer draws, at each of the run's sizes.
+    let drawn: Vec<(u32, u64)> = report
+        .config
+        .grids
+        .iter()
+        .map(|&n| (n, candela_render::mesh::grid(n).triangles().len() as u64))
+        .collect();
+    assert!(!drawn.is_empty());
+    assert_eq!(grids, drawn);
     for f in &report.frames {
         assert!(f.per_fragment.median > 0.0 && f.per_vertex.median > 0.0);
     }
@@ -392,7 +391,7 @@ fn the_table_and_the_plot_name_the_adapter_and_show_every_row() {
     let svg_text = std::fs::read_to_string(&svg).unwrap();
     assert!(svg_text.contains("<svg") && svg_text.contains("Specular power"));
     let image = image::open(&png).unwrap();
-    assert_eq!((image.width(), image.height()), (1500, 1850));
+    assert_eq!((image.width(), image.height()), bench::PLOT_SIZE);
     // Drawn on, not blank: the plot has dark text and coloured points on white.
     let rgb = image.to_rgb8();
     let dark = rgb
@@ -467,9 +466,12 @@ fn the_light_count_group_has_every_count_and_form_each_against_its_twin() {
     ] {
         assert_eq!(rows_at(series), bench::LIGHT_COUNTS, "{series}");
     }
-    assert_eq!(rows_at("dynamic (uniform)"), [1, 16, 256]);
-    assert_eq!(rows_at("specialised, mixed kinds"), [4, 16, 64, 256]);
-    assert_eq!(rows_at("dynamic (storage), mixed kinds"), [4, 16, 64, 256]);
+    assert_eq!(rows_at("dynamic (uniform)"), bench::LIGHT_UNIFORM_COUNTS);
+    assert_eq!(rows_at("specialised, mixed kinds"), bench::LIGHT_MIX_COUNTS);
+    assert_eq!(
+        rows_at("dynamic (storage), mixed kinds"),
+        bench::LIGHT_MIX_COUNTS
+    );
     assert_eq!(g.default_row().unwrap().key, "specialised-1");
     for &n in &bench::LIGHT_COUNTS {
         // candela's forms compute the same sum as their twins, to f32 rounding of colours
@@ -489,10 +491,10 @@ fn the_light_count_group_has_every_count_and_form_each_against_its_twin() {
         let specialised = row(g, &format!("specialised-{n}"));
         assert_eq!(specialised.arithmetic_ratio, specialised.ratio_to(lecture));
     }
-    for n in [1, 16, 256] {
+    for n in bench::LIGHT_UNIFORM_COUNTS {
         as_accurate("lights", &format!("uniform-{n}"), &format!("dynamic-{n}"));
     }
-    for n in [4, 16, 64, 256] {
+    for n in bench::LIGHT_MIX_COUNTS {
         as_accurate(
             "lights",
             &format!("mix-dynamic-{n}"),
@@ -520,13 +522,22 @@ fn the_light_tables_have_a_row_per_count_and_the_summary_shows_them_instead_of_e
         // Once in the times, once in the ratios.
         assert_eq!(md.matches(&format!("\n| {n} | ")).count(), 2, "{n}: {md}");
     }
-    // The uniform form is timed at three counts: a dash at the others.
+    // The uniform form and the mixes are timed at fewer counts: a dash at the others.
     let two = md
         .lines()
         .find(|l| l.starts_with("| 2 | "))
         .unwrap()
         .to_string();
-    assert_eq!(two.matches(" - |").count(), 3, "{two}");
+    let untimed = [
+        &bench::LIGHT_UNIFORM_COUNTS[..],
+        &bench::LIGHT_MIX_COUNTS,
+        &bench::LIGHT_MIX_COUNTS,
+    ]
+    .iter()
+    .filter(|counts| !counts.contains(&2))
+    .count();
+    assert!(untimed > 0);
+    assert_eq!(two.matches(" - |").count(), untimed, "{two}");
     let summary = report.summary();
     assert!(summary.contains(header), "{summary}");
     assert!(!summary.contains("| specialised, 256 lights |"));
