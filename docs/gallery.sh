@@ -5,7 +5,9 @@
 #   bash docs/gallery.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
-if [ "${GALLERY_PROFILE:-release}" = release ]; then cargo build --release --quiet --examples; fi
+if [ "${GALLERY_PROFILE:-release}" = release ]; then
+  cargo build --release --quiet -p candela-render --examples
+fi
 bin="${CARGO_TARGET_DIR:-target}/${GALLERY_PROFILE:-release}/examples"
 for example in colors basic_lighting normal_matrix gouraud_vs_phong materials light_colors waves \
   light_casters many_lights; do

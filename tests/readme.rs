@@ -32,7 +32,20 @@ fn ci_runs_the_readmes_commands() {
         ci.lines().any(|l| l.trim() == "cargo test"),
         "CI does not run `cargo test`"
     );
-    assert!(README.contains("cargo run --release --features cli -- verify"));
+    assert!(README.contains("cargo run --release -- verify"));
+    // Both commands reach every crate of the workspace from its root: the program, and every
+    // crate's tests.
+    let manifest = include_str!("../Cargo.toml");
+    let list = |key: &str| {
+        manifest
+            .lines()
+            .find_map(|l| l.strip_prefix(key))
+            .unwrap_or_else(|| panic!("Cargo.toml has no {key}"))
+            .to_string()
+    };
+    let members = list("members = ");
+    assert_eq!(list("default-members = "), members);
+    assert!(members.contains("\"cli\""), "{members}");
 }
 
 #[test]

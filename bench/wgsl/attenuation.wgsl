@@ -5,7 +5,7 @@
 // Binding beyond bench::layout's: 3 the point light (candela::point::PointLight), which carries
 // both forms' parameters: the lecture form's (Kc, Kl, Kq) in `attenuation`, the inverse square's
 // range in `range`.
-// Defs (src/bench/lights.rs names them):
+// Defs (bench/src/lights.rs names them):
 //   (none)                     candela::point::point_incidence with the lecture form: the light's
 //                              (Kc, Kl, Kq), no range
 //   BENCH_INVERSE_SQUARE       the same with the inverse square and the light's range:

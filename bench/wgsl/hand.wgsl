@@ -4,7 +4,7 @@
 // the difference is what composition and specialisation cost, not what the formulas cost.
 // The bindings and the uniform are the same bytes as bench::layout's.
 //
-// Defs (src/bench/groups.rs names them):
+// Defs (bench/src/groups.rs names them):
 //   BENCH_NO_SPECULAR    ambient + diffuse (CANDELA_NO_SPECULAR)
 //   BENCH_BLINN_PHONG    Blinn-Phong's lobe instead of Phong's (CANDELA_BLINN_PHONG)
 //   BENCH_SHADE_ALONE    the lighting alone: each element is (normal, frag_pos), no ripple

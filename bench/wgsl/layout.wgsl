@@ -2,7 +2,7 @@
 
 #import candela::material::{Material, Light}
 
-// What every benchmark kernel reads and writes (src/bench/kernels.rs mirrors it): the elements'
+// What every benchmark kernel reads and writes (bench/src/kernels.rs mirrors it): the elements'
 // inputs and results, packed f32s, and one uniform with the scene and the dispatch's shape.
 struct Params {
     material: Material,

@@ -2,7 +2,7 @@
 // handed (the ripple's unit normal and position, six floats). Output: its colour.
 //
 // Bindings beyond bench::layout's: 3 the lights, 4 the per-vertex program's vertex colours.
-// Defs (src/bench/lights.rs names them):
+// Defs (bench/src/lights.rs names them):
 //   (none)                candela::lights::shade_lights, its uniform at binding 3
 //                         (CANDELA_LIGHTS_GROUP = 0, CANDELA_LIGHTS_BINDING = 3), composed for
 //                         the scene's counts (CANDELA_*_LIGHTS, Variant::light_defs)

@@ -2,7 +2,7 @@
 // fragment stage computes it: the ripple's position and analytic normal, then Phong shading.
 // Input: the point (x, y). Output: its colour.
 //
-// Defs (src/bench/groups.rs names them):
+// Defs (bench/src/groups.rs names them):
 //   BENCH_UBER            candela::uber::shade_uber, the terms chosen by params.flags at run time
 //   BENCH_POWER           baselines::specular::shade, with the specular power that
 //                         BENCH_POWER_EXP2, BENCH_POWER_SQUARING or BENCH_POWER_SCHLICK picks

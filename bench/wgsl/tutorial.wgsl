@@ -5,7 +5,7 @@
 // the same loads and stores and one invocation an element. The bindings and the uniform are the
 // same bytes as bench::layout's.
 //
-// Defs (src/bench/groups.rs names them):
+// Defs (bench/src/groups.rs names them):
 //   BENCH_SHADE_ALONE  the lighting alone: each element is (normal, frag_pos)
 //   BENCH_VERTEX       the surface's vertex stage: the position and the normal cross(t1, t2),
 //                      not normalized (the fragment stage normalizes), no lighting

@@ -1,7 +1,7 @@
 #define_import_path baselines::naive
 
 // The textbook formulas candela replaces, kept as measured baselines: the tests show each failing
-// where candela's stable formulation does not (tests/baselines.rs), and the benchmarks time them.
+// where candela's stable formulation does not (bench/tests/baselines.rs), and the benchmarks time them.
 
 // The lecture's transpose(inverse(mat3(model))), with the inverse as cofactor / determinant (WGSL
 // has no inverse()): det = s^3 under- or overflows for uniform scales outside about

@@ -5,7 +5,7 @@
 #import candela::diffuse::lambert
 
 // Other ways to raise the specular lobe's cosine to the shininess, timed and measured against
-// candela::specular::specular_power (pow) by the benchmarks (src/bench). Each keeps pow's guards
+// candela::specular::specular_power (pow) by the benchmarks (bench/src). Each keeps pow's guards
 // (a cosine <= 0 gives 0, the result is at most 1, a shininess <= 0 counts as 0), so only the
 // power itself differs. BENCH_POWER_EXP2, BENCH_POWER_SQUARING or BENCH_POWER_SCHLICK picks one.
 
