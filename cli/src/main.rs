@@ -8,6 +8,8 @@ use std::time::Instant;
 
 use clap::{Parser, Subcommand};
 
+mod generate;
+
 #[derive(Parser)]
 #[command(
     name = "candela",
@@ -51,6 +53,14 @@ enum Command {
         /// Write to this file instead of stdout.
         #[arg(long, value_name = "FILE")]
         out: Option<std::path::PathBuf>,
+    },
+    /// Write again every file made from the code: the WESL package (wesl/candela/),
+    /// docs/variants.md, the contract table of docs/accuracy.md, the README's module table and
+    /// the composed-kernel snapshots. Measured figures come from `verify --write` and `bench`.
+    Generate {
+        /// Write nothing; list the stale files and fail if there are any.
+        #[arg(long)]
+        check: bool,
     },
     /// List every pipeline variant with its cost in naga IR, as a markdown table, and then the
     /// light pipeline's representative light layouts.
@@ -139,6 +149,7 @@ fn main() -> ExitCode {
             write,
             composer,
         } => verify(samples, seed, write.as_deref(), composer),
+        Command::Generate { check } => generate::run(check),
         Command::Variants { pipeline } => variants(pipeline.as_deref()),
         Command::Bench {
             out,
@@ -292,39 +303,8 @@ fn modules() {
 }
 
 fn variants(only: Option<&str>) -> Result<bool, candela::Error> {
-    use candela::variant::{Pipeline, Variant};
-    const LIGHTS: &str = "lights";
-    let pipelines: Vec<Pipeline> = match only {
-        None => Pipeline::ALL.to_vec(),
-        Some(LIGHTS) => Vec::new(),
-        Some(name) => match Pipeline::ALL.iter().find(|p| p.name() == name) {
-            Some(p) => vec![*p],
-            None => {
-                let mut known: Vec<&str> = Pipeline::ALL.iter().map(|p| p.name()).collect();
-                known.push(LIGHTS);
-                return Err(candela::Error::Input(format!(
-                    "unknown pipeline `{name}`; the pipelines are {}",
-                    known.join(", ")
-                )));
-            }
-        },
-    };
-    let mut shaders = candela::pipelines::PipelineShaders::new()?;
-    emit(candela::cost::TABLE_HEADER);
-    for pipeline in pipelines {
-        for variant in Variant::all(pipeline) {
-            let composed = shaders.get(pipeline, variant)?;
-            emit(candela::cost::table_row(&variant.name(pipeline), &composed));
-        }
-    }
-    if only.is_none() || only == Some(LIGHTS) {
-        for variant in Variant::light_variants() {
-            let composed = shaders.lights(variant)?;
-            emit(candela::cost::table_row(
-                &variant.canonical_lights().light_name(),
-                &composed,
-            ));
-        }
+    for line in generate::variants_table(only)? {
+        emit(line);
     }
     Ok(true)
 }
@@ -428,8 +408,8 @@ fn verify(
         case.call.composer = composer;
     }
     let mut reports = Vec::new();
-    for (i, case) in cases.iter().enumerate() {
-        for report in verify::run_case(&gpu, case, samples, seed.wrapping_add(i as u64))? {
+    for case in &cases {
+        for report in verify::run_case(&gpu, case, samples, case.seed(seed))? {
             out!("{}", report.table_row());
             if let Some(failure) = &report.first_failure {
                 out!("|  first failure: {failure} |||||||||");

@@ -39,7 +39,7 @@ pub fn section(adapter: &str, samples: usize, seed: u64, reports: &[Report]) -> 
     let mut text = format!("{BEGIN}{adapter} -->\n### {adapter}\n\n");
     let _ = writeln!(
         text,
-        "{samples} random samples per function (seed {seed}) plus its edge and stress cases.\n"
+        "{samples} random samples per function (seed {seed}, mixed with the function's name) plus its edge and stress cases.\n"
     );
     text.push_str(TABLE_HEADER);
     text.push('\n');
@@ -65,15 +65,15 @@ pub fn document(cases: &[Case], existing: &str, adapter: &str, current: &str) ->
     let mut doc = String::from(
         "# candela's accuracy contract\n\n\
 Every public WGSL function, its domain, and its error bound, derived from the accuracy WGSL\n\
-promises for each operation it performs (see `src/accuracy/`). The bound is checked per input,\n\
-on the GPU, against the f64 twin (`src/reference/`); a NaN or an infinity fails whatever the\n\
-bound. *Unresolved* counts random inputs whose bound is 1 or more: WGSL's rules leave those\n\
+promises for each operation it performs (each function's `bound` in `src/functions/<module>.rs`).\n\
+The bound is checked per input, on the GPU, against the f64 twin (its `twin`); a NaN or an\n\
+infinity fails whatever the bound. *Unresolved* counts random inputs whose bound is 1 or more: WGSL's rules leave those\n\
 results undetermined (a determinant whose sign f32 cannot resolve, a half vector that does not\n\
 exist), so they pass on being finite. Errors of `normal_matrix` and `world_normal` are relative\n\
 to the result's size, and so are those of the light functions where their result exceeds 1 (a\n\
 falloff reaches 2^40, and the colours it scales with it).\n\n\
-This file is written by `cargo run --release --features cli -- verify --write docs/accuracy.md`: the table\n\
-below from the code, and one section per adapter it has been run on.\n\n\
+This file is written by `cargo run --release -- verify --write docs/accuracy.md`: the table\n\
+below from the declarations, and one section per adapter it has been run on.\n\n\
 ## The contract\n\n\
 | function | domain | bound, from WGSL's rules |\n|---|---|---|\n",
     );
