@@ -2,7 +2,10 @@ use std::fmt;
 
 /// Everything that can go wrong in candela's API. No function of the library panics on bad input:
 /// each failure comes back as one of these, with a message that says what and where.
+///
+/// New kinds of failure may be added in any release: a `match` on it needs a `_` arm.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum Error {
     /// naga_oil could not add a module or compose a shader: a WGSL syntax, import or validation
     /// error. `message` is naga_oil's undecorated report, naming the file and line.
