@@ -1,10 +1,14 @@
 //! Turning a user's top-level WGSL, with candela imports and shader defs, into a validated module.
 
 use std::collections::{BTreeSet, HashMap, HashSet};
+use std::sync::LazyLock;
 
 use naga_oil::compose::comment_strip_iter::CommentReplaceExt;
-use naga_oil::compose::parse_imports::parse_imports;
-use naga_oil::compose::{Composer, NagaModuleDescriptor, ShaderDefValue, ShaderType};
+use naga_oil::compose::parse_imports::{parse_imports, substitute_identifiers};
+use naga_oil::compose::preprocess::Preprocessor;
+use naga_oil::compose::{
+    Composer, NagaModuleDescriptor, ShaderDefValue, ShaderType, get_preprocessor_data,
+};
 
 use crate::{Error, modules};
 
@@ -49,7 +53,34 @@ pub struct Shaders {
     composer: Composer,
     /// Sources of modules added through [`Shaders::add_module`], scanned for the defs they test.
     extra_sources: Vec<String>,
+    /// Each module's own items, by import path, found on first need: the names naga_oil lets a
+    /// shader import from it.
+    exports: HashMap<String, Exports>,
 }
+
+/// One module's items under each combination of the defs that can change them.
+struct Exports {
+    /// The defs tested by the module's source and the sources of the modules it imports.
+    tested: BTreeSet<String>,
+    /// Its items, sorted, under those of the defs that are set, sorted by name; `None` where
+    /// naga_oil cannot compose the module on its own with them.
+    by_defs: HashMap<Vec<(String, ShaderDefValue)>, Option<Vec<String>>>,
+}
+
+/// A module's item named in a shader, by an `#import` (`#import candela::phong::shade`) or by
+/// the code (`m::shade` after `#import candela::phong as m`), and the line, from 1.
+struct ItemRef {
+    line: usize,
+    module: String,
+    item: String,
+}
+
+/// naga_oil's preprocessor, shared: building its regexes costs milliseconds.
+static PREPROCESSOR: LazyLock<Preprocessor> = LazyLock::new(Preprocessor::default);
+
+/// What stands in for an import statement when finding which lines the defs compose: an
+/// ordinary line, which the preprocessor keeps where it is active and blanks where it is not.
+const IMPORT_MARKER: &str = "candela_import";
 
 impl Shaders {
     /// A composer with candela's modules registered.
@@ -59,19 +90,31 @@ impl Shaders {
         Ok(Self {
             composer,
             extra_sources: Vec::new(),
+            exports: HashMap::new(),
         })
     }
 
     /// The underlying composer, to add modules of your own or compose with naga_oil directly.
     pub fn composer(&mut self) -> &mut Composer {
+        // Modules may be added, replaced or removed through it.
+        self.exports.clear();
         &mut self.composer
     }
 
     /// Adds a composable module of your own (it must start with `#define_import_path`), so that
     /// shaders composed here can import it next to candela's. Its imports must name modules
     /// already registered, as in [`Shaders::compose`].
+    ///
+    /// An item it imports or uses that its module does not have is [`Error::UnknownImportItem`],
+    /// checked on the lines that compose without defs.
     pub fn add_module(&mut self, file_path: &str, source: &str) -> Result<(), Error> {
         self.check_imports(file_path, source)?;
+        let no_defs = HashMap::new();
+        if let Some(refs) = self.item_refs(source, &no_defs) {
+            self.check_items(file_path, refs.iter(), &no_defs)?;
+        }
+        // A module added again replaces the old one, and naga_oil drops the modules that import it.
+        self.exports.clear();
         let added = self
             .composer
             .add_composable_module(naga_oil::compose::ComposableModuleDescriptor {
@@ -95,6 +138,10 @@ impl Shaders {
     /// import and type errors come back as [`Error::Compose`] with naga_oil's file-and-line report.
     /// An `#import` of a module that is not registered is [`Error::UnknownImport`] even where
     /// nothing uses it (naga_oil would accept it): it is a typo or a module not added yet.
+    /// Likewise an item that a registered module does not have, imported (`#import
+    /// candela::phong::nope`, `#import candela::phong::{shade, nope}`) or used through its module
+    /// (`m::nope` after `#import candela::phong as m`), is [`Error::UnknownImportItem`] with the
+    /// module's items, on every line that the defs compose.
     ///
     /// ```
     /// let mut shaders = candela::Shaders::new()?;
@@ -116,19 +163,256 @@ impl Shaders {
                 known: known.into_iter().collect(),
             });
         }
-        let module = self
-            .composer
-            .make_naga_module(NagaModuleDescriptor {
-                source,
-                file_path,
-                shader_type: ShaderType::Wgsl,
-                shader_defs: defs.iter().cloned().collect::<HashMap<_, _>>(),
-                additional_imports: &[],
-            })
-            .map_err(|e| Error::Compose {
-                message: e.emit_to_string(&self.composer),
-            })?;
+        let defs: HashMap<String, ShaderDefValue> = defs.iter().cloned().collect();
+        let module = self.composer.make_naga_module(NagaModuleDescriptor {
+            source,
+            file_path,
+            shader_type: ShaderType::Wgsl,
+            shader_defs: defs.clone(),
+            additional_imports: &[],
+        });
+        let module = match module {
+            Ok(module) => module,
+            Err(e) => {
+                let message = e.emit_to_string(&self.composer);
+                // A missing item that the code uses is one cause of naga_oil's "no definition in
+                // scope": name it with the module's items rather than as an unknown identifier.
+                if let Some(refs) = self.item_refs(source, &defs) {
+                    self.check_items(file_path, refs.iter(), &defs)?;
+                }
+                return Err(Error::Compose { message });
+            }
+        };
+        self.check_unused_items(file_path, source, &module, &defs)?;
         validate(file_path, module)
+    }
+
+    /// After a compose that succeeded, refuses an imported item that its module does not have.
+    /// naga_oil looked up every item the code uses, or it would have failed, and those are in
+    /// `composed`; it never looks up an imported item that nothing uses. So only imported items
+    /// missing from `composed` are looked up, and only the lines of those that turn out missing
+    /// are preprocessed to see whether the defs compose them: a compose that imports nothing
+    /// amiss costs no more than reading its import lines.
+    fn check_unused_items(
+        &mut self,
+        file_path: &str,
+        source: &str,
+        composed: &naga::Module,
+        defs: &HashMap<String, ShaderDefValue>,
+    ) -> Result<(), Error> {
+        let (lines, statements) = import_statements(source);
+        let imported = self.imported_items(&lines, &statements, |_| true);
+        if imported.is_empty() {
+            return Ok(());
+        }
+        let present: HashSet<(String, String)> = module_items(composed)
+            .filter_map(Decorated::parse)
+            .filter_map(|d| Some((d.owner?, d.name.to_string())))
+            .collect();
+        let mut missing = Vec::new();
+        for r in imported {
+            if present.contains(&(r.module.clone(), r.item.clone())) {
+                continue;
+            }
+            if self
+                .exports(&r.module, defs)
+                .is_some_and(|items| !items.contains(&r.item))
+            {
+                missing.push(r);
+            }
+        }
+        if missing.is_empty() {
+            return Ok(());
+        }
+        let Some(active) = active_lines(source, &lines, &statements, defs) else {
+            return Ok(());
+        };
+        let active = missing.iter().filter(|r| active[r.line - 1]);
+        self.check_items(file_path, active, defs)
+    }
+
+    /// The items named by `#import`s of a registered module's item, in line order, from the
+    /// statements for which `keep` holds (given each statement's first line, from 0).
+    fn imported_items(
+        &self,
+        lines: &[String],
+        statements: &[(usize, usize)],
+        keep: impl Fn(usize) -> bool,
+    ) -> Vec<ItemRef> {
+        let mut refs = Vec::new();
+        for &(first, end) in statements.iter().filter(|s| keep(s.0)) {
+            let text = lines[first..end].join("\n") + "\n";
+            let mut imported = Default::default();
+            if parse_imports(&text, &mut imported).is_err() {
+                continue;
+            }
+            for path in imported.values().flatten() {
+                if let Some((module, item)) = path.rsplit_once("::")
+                    && self.composer.contains_module(module)
+                    && !self.is_module_or_prefix(path)
+                {
+                    refs.push(ItemRef {
+                        line: first + 1,
+                        module: module.to_string(),
+                        item: item.to_string(),
+                    });
+                }
+            }
+        }
+        refs
+    }
+
+    /// The item references of `source` on the lines that `defs` compose, in line order: each
+    /// item named by an `#import` of a registered module's item, and each item of a registered
+    /// module that the code names through an import (`m::nope`, or `nope` after `#import
+    /// a::b::nope`), resolved as naga_oil resolves names. `None` where naga_oil's preprocessor
+    /// cannot take `source` with these defs: naga_oil reports that when composing.
+    fn item_refs(
+        &self,
+        source: &str,
+        defs: &HashMap<String, ShaderDefValue>,
+    ) -> Option<Vec<ItemRef>> {
+        let (lines, statements) = import_statements(source);
+        let active = active_lines(source, &lines, &statements, defs)?;
+        let mut refs = self.imported_items(&lines, &statements, |first| active[first]);
+        let mut declared = Default::default();
+        let mut statements = statements.iter().peekable();
+        let mut i = 0;
+        while i < lines.len() {
+            if let Some(&&(first, end)) = statements.peek().filter(|s| s.0 == i) {
+                statements.next();
+                i = end;
+                // Into the names in scope for the lines after it, as naga_oil reads it.
+                if active[first] {
+                    let text = lines[first..end].join("\n") + "\n";
+                    let _ = parse_imports(&text, &mut declared);
+                }
+                continue;
+            }
+            // The names as naga_oil decorates them: each names its module and its item.
+            let resolved = active[i]
+                .then(|| {
+                    substitute_identifiers(&lines[i], 0, &declared, &mut Default::default(), true)
+                        .ok()
+                })
+                .flatten()
+                .unwrap_or_default();
+            for word in resolved.split(|c: char| !(c.is_alphanumeric() || c == '_')) {
+                let Some(d) = Decorated::parse(word) else {
+                    continue;
+                };
+                if let Some(module) = d.owner.filter(|m| self.composer.contains_module(m))
+                    && d.overrides.is_none()
+                {
+                    refs.push(ItemRef {
+                        line: i + 1,
+                        module,
+                        item: d.name.to_string(),
+                    });
+                }
+            }
+            i += 1;
+        }
+        refs.sort_by_key(|r| r.line);
+        Some(refs)
+    }
+
+    /// Whether `path` is a registered module or the start of one (`candela`).
+    fn is_module_or_prefix(&self, path: &str) -> bool {
+        self.composer.contains_module(path)
+            || self.composer.module_sets.keys().any(|m| {
+                m.strip_prefix(path)
+                    .is_some_and(|rest| rest.starts_with("::"))
+            })
+    }
+
+    /// Refuses the first of `refs` whose module, under `defs`, has no such item.
+    fn check_items<'a>(
+        &mut self,
+        file_path: &str,
+        refs: impl Iterator<Item = &'a ItemRef>,
+        defs: &HashMap<String, ShaderDefValue>,
+    ) -> Result<(), Error> {
+        for r in refs {
+            let Some(items) = self.exports(&r.module, defs) else {
+                continue;
+            };
+            if !items.contains(&r.item) {
+                return Err(Error::UnknownImportItem {
+                    file: file_path.to_string(),
+                    line: r.line,
+                    module: r.module.clone(),
+                    item: r.item.clone(),
+                    items: items.to_vec(),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The items `module` declares under `defs`, sorted: what naga_oil lets a shader import
+    /// from it. naga_oil keeps them to itself, so the module's source is composed here as a
+    /// top-level shader, where its own items keep their names and everything it imports is
+    /// decorated. `None` where that fails (a def it needs is not given, say).
+    fn exports(
+        &mut self,
+        module: &str,
+        defs: &HashMap<String, ShaderDefValue>,
+    ) -> Option<&[String]> {
+        let set = self.composer.module_sets.get(module)?;
+        if !self.exports.contains_key(module) {
+            let exports = Exports {
+                tested: self.defs_reaching(module),
+                by_defs: HashMap::new(),
+            };
+            self.exports.insert(module.to_string(), exports);
+        }
+        // Only the defs that the module and its imports test change what it declares.
+        let tested = &self.exports[module].tested;
+        let mut key: Vec<(String, ShaderDefValue)> = defs
+            .iter()
+            .chain(&set.shader_defs)
+            .filter(|(name, _)| tested.contains(*name))
+            .map(|(name, value)| (name.clone(), *value))
+            .collect();
+        key.sort_by(|a, b| a.0.cmp(&b.0));
+        if !self.exports[module].by_defs.contains_key(&key) {
+            let source = set.sanitized_source.clone();
+            let composed = self.composer.make_naga_module(NagaModuleDescriptor {
+                source: &source,
+                file_path: module,
+                shader_type: ShaderType::Wgsl,
+                shader_defs: key.iter().cloned().collect(),
+                additional_imports: &[],
+            });
+            let items = composed.ok().map(|m| own_items(&m));
+            let by_defs = &mut self.exports.get_mut(module)?.by_defs;
+            by_defs.insert(key.clone(), items);
+        }
+        self.exports[module].by_defs[&key].as_deref()
+    }
+
+    /// Every def tested by `module`'s source and the sources of the modules it imports.
+    fn defs_reaching(&self, module: &str) -> BTreeSet<String> {
+        let mut defs = BTreeSet::new();
+        let mut seen = HashSet::new();
+        let mut pending = vec![module.to_string()];
+        while let Some(name) = pending.pop() {
+            if !seen.insert(name.clone()) {
+                continue;
+            }
+            let Some(set) = self.composer.module_sets.get(&name) else {
+                continue;
+            };
+            collect_defs(&set.sanitized_source, &mut defs);
+            pending.extend(
+                get_preprocessor_data(&set.sanitized_source)
+                    .1
+                    .into_iter()
+                    .map(|import| import.import),
+            );
+        }
+        defs
     }
 
     /// Refuses an `#import` in `source` whose path is not a registered module, an item of one
@@ -137,37 +421,14 @@ impl Shaders {
     /// decide whether a misspelt module is noticed.
     fn check_imports(&self, file_path: &str, source: &str) -> Result<(), Error> {
         let registered = |path: &str| {
-            self.composer.contains_module(path)
+            self.is_module_or_prefix(path)
                 || path
                     .rsplit_once("::")
                     .is_some_and(|(module, _)| self.composer.contains_module(module))
-                || self.composer.module_sets.keys().any(|m| {
-                    m.strip_prefix(path)
-                        .is_some_and(|rest| rest.starts_with("::"))
-                })
         };
-        let mut lines = source.lines();
-        let lines: Vec<String> = lines.replace_comments().map(|l| l.into_owned()).collect();
-        let mut i = 0;
-        while i < lines.len() {
-            if !is_import(&lines[i]) {
-                i += 1;
-                continue;
-            }
-            // Like naga_oil, an import runs on over further lines while a brace is open.
-            let first = i;
-            let mut text = String::new();
-            let mut open = 0usize;
-            while i < lines.len() {
-                open += lines[i].matches('{').count();
-                open = open.saturating_sub(lines[i].matches('}').count());
-                text.push_str(&lines[i]);
-                text.push('\n');
-                i += 1;
-                if open == 0 {
-                    break;
-                }
-            }
+        let (lines, statements) = import_statements(source);
+        for (first, end) in statements {
+            let text = lines[first..end].join("\n") + "\n";
             let mut declared = Default::default();
             // A malformed import is naga_oil's to report, with its position.
             if parse_imports(&text, &mut declared).is_err() {
@@ -538,6 +799,92 @@ pub(crate) fn error_chain(e: &dyn std::error::Error) -> String {
         source = cause.source();
     }
     message
+}
+
+/// `source`'s lines with comments blanked, and each `#import` statement in them as the range
+/// of its lines: like naga_oil, a statement runs on over further lines while a brace is open.
+fn import_statements(source: &str) -> (Vec<String>, Vec<(usize, usize)>) {
+    let mut lines = source.lines();
+    let lines: Vec<String> = lines.replace_comments().map(|l| l.into_owned()).collect();
+    let mut statements = Vec::new();
+    let mut i = 0;
+    while i < lines.len() {
+        if !is_import(&lines[i]) {
+            i += 1;
+            continue;
+        }
+        let first = i;
+        let mut open = 0usize;
+        while i < lines.len() {
+            open += lines[i].matches('{').count();
+            open = open.saturating_sub(lines[i].matches('}').count());
+            i += 1;
+            if open == 0 {
+                break;
+            }
+        }
+        statements.push((first, i));
+    }
+    (lines, statements)
+}
+
+/// Which of `lines` (`source`'s, with `statements` its imports, from [`import_statements`])
+/// `defs` compose, as naga_oil's preprocessor decides: a marker stands in for each import
+/// statement, and the preprocessor keeps an active line and blanks the others. The defs are those
+/// given and the shader's own `#define`s, as naga_oil composes with them. `None` where the
+/// preprocessor refuses the source (an `#if` on a def not given, say).
+fn active_lines(
+    source: &str,
+    lines: &[String],
+    statements: &[(usize, usize)],
+    defs: &HashMap<String, ShaderDefValue>,
+) -> Option<Vec<bool>> {
+    let mut marked: Vec<&str> = lines.iter().map(String::as_str).collect();
+    for &(first, end) in statements {
+        marked[first] = IMPORT_MARKER;
+        for line in &mut marked[first + 1..end] {
+            *line = "";
+        }
+    }
+    let mut all_defs = defs.clone();
+    all_defs.extend(get_preprocessor_data(source).2);
+    let output = PREPROCESSOR
+        .preprocess(&marked.join("\n"), &all_defs)
+        .ok()?;
+    let mut active: Vec<bool> = output
+        .preprocessed_source
+        .lines()
+        .map(|l| !l.trim().is_empty())
+        .collect();
+    active.resize(lines.len(), false);
+    Some(active)
+}
+
+/// The names of a module's functions, named types, constants, overrides and module-scope
+/// variables.
+fn module_items(module: &naga::Module) -> impl Iterator<Item = &str> {
+    module
+        .functions
+        .iter()
+        .map(|(_, f)| &f.name)
+        .chain(module.types.iter().map(|(_, t)| &t.name))
+        .chain(module.constants.iter().map(|(_, c)| &c.name))
+        .chain(module.overrides.iter().map(|(_, o)| &o.name))
+        .chain(module.global_variables.iter().map(|(_, v)| &v.name))
+        .flatten()
+        .map(String::as_str)
+}
+
+/// The names of a module's own items, sorted: those naga_oil did not decorate with another
+/// module's path.
+fn own_items(module: &naga::Module) -> Vec<String> {
+    let mut items: Vec<String> = module_items(module)
+        .filter(|name| Decorated::parse(name).is_none() && !name.contains(DECORATION_PRE))
+        .map(str::to_string)
+        .collect();
+    items.sort();
+    items.dedup();
+    items
 }
 
 /// Whether a (comment-free) line starts an `#import`, as naga_oil recognises one.

@@ -63,6 +63,28 @@ pub enum Error {
         /// Every registered module's import path.
         known: Vec<String>,
     },
+    /// An `#import` of an item that its module does not have (`candela::phong::nope`), or a use of
+    /// one through an imported module (`m::nope` after `#import candela::phong as m`). naga_oil
+    /// accepts an unused one; candela refuses it, since it is a typo or an item of another module.
+    /// Only lines that the shader defs compose are checked, against the items the module has
+    /// under those defs.
+    #[error(
+        "{file}:{line}: `{module}` has no item `{item}` (its items: {})",
+        KnownList(items)
+    )]
+    UnknownImportItem {
+        /// The importing file's path, as given to the compose or add-module call.
+        file: String,
+        /// The line of the `#import` or of the use, from 1.
+        line: usize,
+        /// The module's import path (`candela::phong`).
+        module: String,
+        /// The item as written (`nope`).
+        item: String,
+        /// Every item the module declares under the shader defs in use, sorted: its functions,
+        /// structs, constants, overrides and module-scope variables.
+        items: Vec<String>,
+    },
     /// A naga_oil construct that has no WESL form, met by [`crate::wesl::convert`] (feature
     /// `wesl`): which file and line, and what to write instead.
     #[error("{file}:{line}: {message}")]

@@ -150,6 +150,187 @@ fn valid_imports_of_modules_items_and_prefixes_still_compose() {
     assert!(composed.wgsl.contains("fn lambert("), "{}", composed.wgsl);
 }
 
+struct UnknownItem {
+    line: usize,
+    module: String,
+    item: String,
+    items: Vec<String>,
+    message: String,
+}
+
+fn unknown_item(source: &str, defs: &[(String, ShaderDefValue)]) -> UnknownItem {
+    let e = Shaders::new()
+        .unwrap()
+        .compose("items.wgsl", &format!("{source}{ENTRY}"), defs)
+        .unwrap_err();
+    let message = e.to_string();
+    match e {
+        Error::UnknownImportItem {
+            file,
+            line,
+            module,
+            item,
+            items,
+        } => {
+            assert_eq!(file, "items.wgsl");
+            UnknownItem {
+                line,
+                module,
+                item,
+                items,
+                message,
+            }
+        }
+        other => panic!("{source}: {other:?}"),
+    }
+}
+
+#[test]
+fn an_unused_import_of_a_missing_item_is_refused_with_the_modules_items() {
+    let e = unknown_item("// the lighting\n#import candela::phong::nope\n", &[]);
+    assert_eq!(
+        (e.line, e.module.as_str(), e.item.as_str()),
+        (2, "candela::phong", "nope")
+    );
+    assert!(e.message.starts_with("items.wgsl:2: "), "{}", e.message);
+    assert!(
+        e.message.contains("`candela::phong` has no item `nope`") && e.message.contains("shade"),
+        "{}",
+        e.message
+    );
+    // The items listed are the module's own, sorted: every function and struct it declares
+    // (`candela modules` lists them), none that it imports from another module.
+    let phong = candela::find_module("phong").unwrap();
+    for item in candela::items(phong) {
+        assert!(
+            e.items.contains(&item.name),
+            "{} in {:?}",
+            item.name,
+            e.items
+        );
+    }
+    assert!(e.items.is_sorted(), "{:?}", e.items);
+    assert!(
+        !e.items
+            .iter()
+            .any(|i| i == "Material" || i.contains("naga_oil")),
+        "{:?}",
+        e.items
+    );
+
+    // Every form of import: a braced list, one over several lines, an item renamed.
+    let e = unknown_item("#import candela::phong::{shade, nope}\n", &[]);
+    assert_eq!((e.line, e.item.as_str()), (1, "nope"));
+    let e = unknown_item(
+        "\n#import candela::{\n    phong::shade,\n    diffuse::lambret,\n}\n",
+        &[],
+    );
+    assert_eq!(
+        (e.line, e.module.as_str(), e.item.as_str()),
+        (2, "candela::diffuse", "lambret")
+    );
+    assert!(e.items.iter().any(|i| i == "lambert"), "{:?}", e.items);
+    let e = unknown_item("#import candela::material::Lihgt as L\n", &[]);
+    assert_eq!(
+        (e.module.as_str(), e.item.as_str()),
+        ("candela::material", "Lihgt")
+    );
+    // Constants and module-scope variables are items too, so a typo in one is caught as well.
+    let e = unknown_item(
+        "#import candela::lights::{POINT_LIGHTS, lights, Ligths}\n",
+        &[],
+    );
+    assert_eq!(e.item, "Ligths");
+    assert!(e.items.iter().any(|i| i == "POINT_LIGHTS") && e.items.iter().any(|i| i == "lights"));
+}
+
+#[test]
+fn a_missing_item_used_through_its_module_is_refused_with_the_modules_items() {
+    // Through an alias, in the entry point or in a function nothing calls; through the full path.
+    let e = unknown_item(
+        "#import candela::phong as m\nfn f() -> f32 {\n    return m::nope();\n}\n",
+        &[],
+    );
+    assert_eq!(
+        (e.line, e.module.as_str(), e.item.as_str()),
+        (3, "candela::phong", "nope")
+    );
+    assert!(e.items.iter().any(|i| i == "shade"), "{:?}", e.items);
+    let e = unknown_item(
+        "#import candela\n\nfn f() -> vec3<f32> { return candela::vector::normalise_or_zero(vec3<f32>(1.0)); }\n",
+        &[],
+    );
+    assert_eq!(
+        (e.line, e.module.as_str(), e.item.as_str()),
+        (3, "candela::vector", "normalise_or_zero")
+    );
+    // An imported item in use: naga_oil's unknown identifier becomes the same error.
+    let e = unknown_item(
+        "#import candela::phong::nope\nfn f() -> f32 { return nope(); }\n",
+        &[],
+    );
+    assert_eq!((e.line, e.item.as_str()), (1, "nope"));
+    // The module alone, unused, is no error; nor is an alias whose items are all real.
+    let mut shaders = Shaders::new().unwrap();
+    for source in [
+        "#import candela::phong as m\n",
+        "#import candela::diffuse as d\nfn f() -> f32 { return d::lambert(vec3<f32>(0.0, 0.0, 1.0), vec3<f32>(0.0, 0.0, 1.0)); }\n",
+        "#import candela::phong::shade as s\n#import candela::lights::{Lights, POINT_LIGHTS, lights}\n",
+    ] {
+        shaders
+            .compose("items.wgsl", &format!("{source}{ENTRY}"), &[])
+            .unwrap_or_else(|e| panic!("{source}: {e}"));
+    }
+}
+
+#[test]
+fn missing_items_are_checked_on_the_lines_the_defs_compose() {
+    let source =
+        "#ifdef MINE\n#import candela::phong::nope\n#else\n#import candela::phong::shade\n#endif\n";
+    Shaders::new()
+        .unwrap()
+        .compose("items.wgsl", &format!("{source}{ENTRY}"), &[])
+        .unwrap();
+    let e = unknown_item(source, &[("MINE".into(), ShaderDefValue::Bool(true))]);
+    assert_eq!((e.line, e.item.as_str()), (2, "nope"));
+    // A module of the user's: its items, and an import of a missing one when it is added.
+    let mut shaders = Shaders::new().unwrap();
+    shaders
+        .add_module(
+            "mine.wgsl",
+            "#define_import_path my::mine\nconst K: f32 = 2.0;\nfn twice(x: f32) -> f32 { return K * x; }\n",
+        )
+        .unwrap();
+    shaders
+        .compose(
+            "uses.wgsl",
+            &format!("#import my::mine::{{twice, K}}\n{ENTRY}"),
+            &[],
+        )
+        .unwrap();
+    let e = shaders
+        .compose(
+            "uses.wgsl",
+            &format!("#import my::mine::thrice\n{ENTRY}"),
+            &[],
+        )
+        .unwrap_err();
+    assert!(
+        matches!(&e, Error::UnknownImportItem { module, items, .. } if module == "my::mine" && items == &["K", "twice"]),
+        "{e:?}"
+    );
+    let e = shaders
+        .add_module(
+            "other.wgsl",
+            "#define_import_path my::other\n#import candela::diffuse::lamber\nfn one() -> f32 { return 1.0; }\n",
+        )
+        .unwrap_err();
+    assert!(
+        matches!(&e, Error::UnknownImportItem { file, line: 2, item, .. } if file == "other.wgsl" && item == "lamber"),
+        "{e:?}"
+    );
+}
+
 #[test]
 fn an_added_module_with_an_unknown_import_is_refused() {
     let mut shaders = Shaders::new().unwrap();
