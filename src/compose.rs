@@ -10,7 +10,7 @@ use naga_oil::compose::{
     Composer, NagaModuleDescriptor, ShaderDefValue, ShaderType, get_preprocessor_data,
 };
 
-use crate::{Error, modules};
+use crate::{Error, defs, modules};
 
 /// A composed and validated shader: naga's IR for `wgpu::ShaderSource::Naga`, its analysis, and
 /// the same module as WGSL text for any wgpu version or a browser.
@@ -143,6 +143,10 @@ impl Shaders {
     /// (`m::nope` after `#import candela::phong as m`), is [`Error::UnknownImportItem`] with the
     /// module's items, on every line that the defs compose.
     ///
+    /// Where the defs make one of candela's uniforms larger than WebGPU's default 64 KiB binding
+    /// (`CANDELA_POINT_LIGHTS = 1000`), the shader is [`Error::UniformTooLarge`]: its pipeline
+    /// could not be created with the default limits.
+    ///
     /// ```
     /// let mut shaders = candela::Shaders::new()?;
     /// let e = shaders.compose("mine.wgsl", "#import candela::phongg::shade\n", &[]).unwrap_err();
@@ -184,7 +188,11 @@ impl Shaders {
             }
         };
         self.check_unused_items(file_path, source, &module, &defs)?;
-        validate(file_path, module)
+        let composed = validate(file_path, module)?;
+        check_uniform_sizes(file_path, &composed.module, &|name| {
+            Decorated::parse(name).and_then(|d| Some((d.owner?, d.name.to_string())))
+        })?;
+        Ok(composed)
     }
 
     /// After a compose that succeeded, refuses an imported item that its module does not have.
@@ -885,6 +893,87 @@ fn own_items(module: &naga::Module) -> Vec<String> {
     items.sort();
     items.dedup();
     items
+}
+
+/// Refuses a composed module in which one of candela's uniforms is larger than WebGPU's default
+/// binding ([`Error::UniformTooLarge`]). `path_of` takes a global's name apart into its module
+/// and item (`candela::lights`, `lights`) as the composer named it; the size is naga's layout of
+/// the composed type, and the counts are the lengths of its arrays.
+pub(crate) fn check_uniform_sizes(
+    file_path: &str,
+    module: &naga::Module,
+    path_of: &dyn Fn(&str) -> Option<(String, String)>,
+) -> Result<(), Error> {
+    use crate::layout::MAX_UNIFORM_BINDING_SIZE;
+
+    let uniforms: Vec<_> = module
+        .global_variables
+        .iter()
+        .filter(|(_, v)| v.space == naga::AddressSpace::Uniform)
+        .filter_map(|(_, v)| Some((path_of(v.name.as_deref()?)?, v.ty)))
+        .collect();
+    if uniforms.is_empty() {
+        return Ok(());
+    }
+    let mut layouter = naga::proc::Layouter::default();
+    layouter
+        .update(module.to_ctx())
+        .map_err(|e| Error::Validation {
+            file: file_path.to_string(),
+            message: format!("cannot lay out its types: {e}"),
+        })?;
+    for ((owner, name), ty) in uniforms {
+        // Each of candela's uniforms: the defs that size its arrays, by member, and the remedy.
+        let (sized_by, remedy): (&[(&str, &str)], _) = match (owner.as_str(), name.as_str()) {
+            ("candela::lights", "lights") => (
+                &[
+                    ("directional", defs::DIRECTIONAL_LIGHTS),
+                    ("point", defs::POINT_LIGHTS),
+                    ("spot", defs::SPOT_LIGHTS),
+                ],
+                "specialise fewer lights, or use the storage light list `candela::light_list`, \
+                 which takes any number of lights",
+            ),
+            ("candela::light_list", "light_list") => (
+                &[("lights", defs::LIGHT_LIST_CAPACITY)],
+                "give a smaller capacity, or leave out CANDELA_LIGHT_LIST_UNIFORM: the storage \
+                 light list takes any number of lights",
+            ),
+            _ => continue,
+        };
+        let size = u64::from(layouter[ty].size);
+        if size <= MAX_UNIFORM_BINDING_SIZE {
+            continue;
+        }
+        let counts: Vec<String> = match &module.types[ty].inner {
+            naga::TypeInner::Struct { members, .. } => members
+                .iter()
+                .filter_map(|m| {
+                    let def = sized_by
+                        .iter()
+                        .find(|(member, _)| m.name.as_deref() == Some(member))?
+                        .1;
+                    match module.types[m.ty].inner {
+                        naga::TypeInner::Array {
+                            size: naga::ArraySize::Constant(n),
+                            ..
+                        } => Some(format!("{def} = {n}")),
+                        _ => None,
+                    }
+                })
+                .collect(),
+            _ => Vec::new(),
+        };
+        return Err(Error::UniformTooLarge {
+            file: file_path.to_string(),
+            uniform: format!("{owner}::{name}"),
+            counts: counts.join(", "),
+            size,
+            limit: MAX_UNIFORM_BINDING_SIZE,
+            remedy,
+        });
+    }
+    Ok(())
 }
 
 /// Whether a (comment-free) line starts an `#import`, as naga_oil recognises one.

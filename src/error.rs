@@ -85,6 +85,31 @@ pub enum Error {
         /// structs, constants, overrides and module-scope variables.
         items: Vec<String>,
     },
+    /// A uniform of candela's that the shader defs make larger than WebGPU's default
+    /// `maxUniformBufferBindingSize` ([`crate::layout::MAX_UNIFORM_BINDING_SIZE`] bytes): the
+    /// specialised lights `candela::lights::lights` composed for too many lights, or the uniform
+    /// form of `candela::light_list` for too large a capacity. The shader would compose and
+    /// validate, and creating its pipeline would fail on a device with the default limits.
+    #[error(
+        "{file}: `{uniform}` composed for {counts} takes {size} bytes, more than the {limit} of \
+         WebGPU's default maxUniformBufferBindingSize, so no pipeline can bind it on a device \
+         with the default limits: {remedy}"
+    )]
+    UniformTooLarge {
+        /// The top-level shader's file path, as given to the compose call.
+        file: String,
+        /// The uniform's path (`candela::lights::lights`).
+        uniform: String,
+        /// The counts it was composed for, as the defs that set them
+        /// (`CANDELA_POINT_LIGHTS = 1000`).
+        counts: String,
+        /// Its size in bytes, from naga's layout of the composed struct.
+        size: u64,
+        /// WebGPU's default `maxUniformBufferBindingSize`.
+        limit: u64,
+        /// What to do instead.
+        remedy: &'static str,
+    },
     /// A naga_oil construct that has no WESL form, met by [`crate::wesl::convert`] (feature
     /// `wesl`): which file and line, and what to write instead.
     #[error("{file}:{line}: {message}")]

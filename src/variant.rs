@@ -137,7 +137,9 @@ pub const ORDINARY_SCALES: (f64, f64) = (1.0 / 1_048_576.0, 1_048_576.0);
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum LightLayout {
     /// Specialised (`candela::lights`): the count of each kind fixed when the shader is
-    /// composed; a kind with none compiles to nothing.
+    /// composed; a kind with none compiles to nothing. Its uniform must fit WebGPU's default
+    /// binding ([`crate::layout::MAX_UNIFORM_BINDING_SIZE`]): counts past it are refused when the
+    /// shader is composed ([`crate::Error::UniformTooLarge`]), and such a scene takes `Dynamic`.
     Specialised(LightCounts),
     /// Dynamic (`candela::light_list`): one shader for any number of lights of any kinds.
     Dynamic(ListBuffer),
@@ -151,7 +153,8 @@ pub enum ListBuffer {
     /// A uniform buffer of `capacity` lights, for adapters without storage buffers in fragment
     /// shaders (`CANDELA_LIGHT_LIST_UNIFORM`); 96 bytes a light.
     Uniform {
-        /// Lights the buffer holds (512 fit WebGPU's default 64 KiB).
+        /// Lights the buffer holds (512 fit WebGPU's default 64 KiB; a capacity past it is
+        /// refused when the shader is composed, as for `Specialised`).
         capacity: u32,
     },
 }

@@ -1,19 +1,22 @@
 //! Specialised pipeline shaders (`src/variant.rs`, `wgsl/pipelines/`): every variant composes,
 //! validates and builds a render pipeline; naga's IR shows that dropped terms are gone; the
 //! variants' colours and normals on the GPU agree with the f64 twin; the uber-shader gives the
-//! same colours as the specialised variants.
+//! same colours as the specialised variants; light counts whose uniform passes WebGPU's default
+//! 64 KiB binding are refused when composed.
 
 mod common;
 
 use candela::cost::{self, Cost};
 use candela::gpu::{ArgType, Call};
-use candela::lights::{Falloff, Intensities, LightSource, SceneLights};
+use candela::layout::{self, MAX_UNIFORM_BINDING_SIZE};
+use candela::lights::{Falloff, Intensities, LightCounts, LightKind, LightSource, SceneLights};
 use candela::pipelines::PipelineShaders;
 use candela::render::Renderer;
 use candela::variant::{
-    NormalTransform, NumericRange, Pipeline, SceneData, Shading, SpecularModel, Variant,
+    LightLayout, ListBuffer, NormalTransform, NumericRange, Pipeline, SceneData, Shading,
+    SpecularModel, Variant,
 };
-use candela::{Light, Material, defs, reference};
+use candela::{Error, Light, Material, ShaderDefValue, Shaders, defs, reference};
 use glam::{DMat3, DVec3, Mat3, Mat4, Vec3};
 use rand::{Rng, SeedableRng};
 
@@ -703,4 +706,144 @@ fn angle_bound(normals: NormalTransform, m: Mat3, cpu_normal: Mat3, n: Vec3) -> 
     } else {
         0.0
     } + 1e-12
+}
+
+// --- uniforms within WebGPU's default binding -----------------------------------------------
+
+/// The light pipeline composed for `lights`: `Ok`, or the size and the counts of the uniform that
+/// is too large.
+fn light_pipeline(lights: LightLayout) -> Result<(), (u64, String)> {
+    let variant = Variant {
+        lights,
+        ..Variant::COMPLETE
+    };
+    match PipelineShaders::new().unwrap().lights(variant) {
+        Ok(_) => Ok(()),
+        Err(Error::UniformTooLarge {
+            size,
+            limit,
+            counts,
+            ..
+        }) => {
+            assert_eq!(limit, MAX_UNIFORM_BINDING_SIZE);
+            Err((size, counts))
+        }
+        Err(e) => panic!("{}: {e}", variant.light_name()),
+    }
+}
+
+#[test]
+fn specialised_counts_past_webgpus_default_uniform_binding_are_refused_when_composed() {
+    let one_kind = |kind: LightKind, n: u32| LightCounts {
+        directional: if kind == LightKind::Directional { n } else { 0 },
+        point: if kind == LightKind::Point { n } else { 0 },
+        spot: if kind == LightKind::Spot { n } else { 0 },
+    };
+    for (kind, each, def) in [
+        (
+            LightKind::Directional,
+            size_of::<layout::DirectionalLight>(),
+            defs::DIRECTIONAL_LIGHTS,
+        ),
+        (
+            LightKind::Point,
+            size_of::<layout::PointLight>(),
+            defs::POINT_LIGHTS,
+        ),
+        (
+            LightKind::Spot,
+            size_of::<layout::SpotLight>(),
+            defs::SPOT_LIGHTS,
+        ),
+    ] {
+        // The most lights of this kind whose uniform fits, by the Rust layout.
+        let fits = ((MAX_UNIFORM_BINDING_SIZE as usize - layout::LIGHTS_HEADER) / each) as u32;
+        let (under, over) = (one_kind(kind, fits), one_kind(kind, fits + 1));
+        assert!(layout::Lights::size(under) as u64 <= MAX_UNIFORM_BINDING_SIZE);
+        assert!(layout::Lights::size(over) as u64 > MAX_UNIFORM_BINDING_SIZE);
+        assert_eq!(
+            light_pipeline(LightLayout::Specialised(under)),
+            Ok(()),
+            "{under}"
+        );
+        let (size, counts) = light_pipeline(LightLayout::Specialised(over)).unwrap_err();
+        assert_eq!(size, layout::Lights::size(over) as u64, "{over}");
+        assert_eq!(counts, format!("{def} = {}", fits + 1));
+    }
+
+    // The same through the defs by hand, with the message a user reads.
+    let e = Shaders::new()
+        .unwrap()
+        .compose(
+            "lights.wgsl",
+            candela::pipelines::LIGHTS,
+            &[candela::parse_def("CANDELA_POINT_LIGHTS=100000u").unwrap()],
+        )
+        .unwrap_err();
+    let message = e.to_string();
+    let counts = LightCounts {
+        point: 100_000,
+        ..LightCounts::ONE_EACH
+    };
+    for part in [
+        "lights.wgsl: `candela::lights::lights`".to_string(),
+        "CANDELA_POINT_LIGHTS = 100000".to_string(),
+        format!("{} bytes", layout::Lights::size(counts)),
+        "the 65536 of WebGPU's default maxUniformBufferBindingSize".to_string(),
+        "the storage light list `candela::light_list`, which takes any number".to_string(),
+    ] {
+        assert!(message.contains(&part), "{part} in {message}");
+    }
+
+    // And through wesl, which names the uniform its own way.
+    let root = "import candela::lights::shade_lights;
+import candela::material::Material;
+@group(0) @binding(0) var<uniform> material: Material;
+@fragment fn fs(@location(0) p: vec3<f32>, @location(1) n: vec3<f32>) -> @location(0) vec4<f32> {
+    return vec4<f32>(shade_lights(material, n, p, vec3<f32>(0.0)), 1.0);
+}
+";
+    let others = layout::Lights::size(LightCounts {
+        point: 0,
+        ..LightCounts::ONE_EACH
+    });
+    let fits = (MAX_UNIFORM_BINDING_SIZE as usize - others) / size_of::<layout::PointLight>();
+    let point = |n: usize| {
+        [(
+            defs::POINT_LIGHTS.to_string(),
+            ShaderDefValue::UInt(n as u32),
+        )]
+    };
+    candela::wesl::compose("lights.wesl", root, &point(fits)).unwrap();
+    let e = candela::wesl::compose("lights.wesl", root, &point(fits + 1)).unwrap_err();
+    assert!(
+        matches!(&e, Error::UniformTooLarge { uniform, .. } if uniform == "candela::lights::lights"),
+        "{e:?}"
+    );
+}
+
+#[test]
+fn a_uniform_light_list_past_webgpus_default_binding_is_refused_when_composed() {
+    let fits = ((MAX_UNIFORM_BINDING_SIZE as usize - size_of::<layout::LightListHeader>())
+        / size_of::<layout::PackedLight>()) as u32;
+    let uniform = |capacity| LightLayout::Dynamic(ListBuffer::Uniform { capacity });
+    assert_eq!(light_pipeline(uniform(fits)), Ok(()));
+    let (size, counts) = light_pipeline(uniform(fits + 1)).unwrap_err();
+    let bytes = layout::LightList::default()
+        .uniform_bytes(fits + 1)
+        .unwrap();
+    assert_eq!(size, bytes.len() as u64);
+    assert_eq!(
+        counts,
+        format!("{} = {}", defs::LIGHT_LIST_CAPACITY, fits + 1)
+    );
+    // The storage list has no such bound, and the default capacity fits.
+    assert_eq!(
+        light_pipeline(LightLayout::Dynamic(ListBuffer::Storage)),
+        Ok(())
+    );
+    assert_eq!(
+        light_pipeline(uniform(layout::DEFAULT_LIGHT_LIST_CAPACITY)),
+        Ok(())
+    );
 }

@@ -20,6 +20,13 @@ pub use point::PointLight;
 pub use scene::{Camera, Model, Wave, phase, phase_angle};
 pub use spot::SpotLight;
 
+/// WebGPU's default `maxUniformBufferBindingSize`, 64 KiB: the largest uniform binding a device
+/// created with the default limits (`wgpu::Limits::default()`, every browser's baseline)
+/// accepts. candela refuses to compose its own uniforms beyond it
+/// ([`crate::Error::UniformTooLarge`]); the storage light list (`candela::light_list`) has no
+/// such bound.
+pub const MAX_UNIFORM_BINDING_SIZE: u64 = 65_536;
+
 fn to_f64(v: [f32; 3]) -> glam::DVec3 {
     glam::Vec3::from(v).as_dvec3()
 }

@@ -31,7 +31,7 @@ use std::borrow::Cow;
 use std::collections::BTreeSet;
 
 use ::wesl::syntax::ModulePath;
-use ::wesl::{CodegenModule, CodegenPkg, ResolveError, Resolver, StandardResolver, Wesl};
+use ::wesl::{CodegenModule, CodegenPkg, Mangler, ResolveError, Resolver, StandardResolver, Wesl};
 use naga_oil::compose::ShaderDefValue;
 
 use crate::{Composed, Error};
@@ -236,7 +236,8 @@ impl Resolver for Root<'_> {
 /// validates the WGSL that wesl writes with
 /// naga, and gives it in the same form as [`crate::Shaders::compose`]: the twin of that call for
 /// WESL. `file_path` names the shader in errors. wesl's own errors come back as
-/// [`Error::Compose`], naga's as [`Error::Validation`].
+/// [`Error::Compose`], naga's as [`Error::Validation`], and one of candela's uniforms made too
+/// large by the defs as [`Error::UniformTooLarge`], as there.
 ///
 /// The names in the output are wesl's: a package's items mangled with their module path
 /// (`candela_phong_shade`), the shader's own as written; `wgsl` and `wgsl_decorated` are the
@@ -285,5 +286,12 @@ pub fn compose(
         file: file_path.to_string(),
         message: e.emit_to_string(&wgsl),
     })?;
-    crate::validate(file_path, module)
+    let composed = crate::validate(file_path, module)?;
+    // wesl names a package's items with its default mangler, which can be read back.
+    crate::compose::check_uniform_sizes(file_path, &composed.module, &|name| {
+        ::wesl::EscapeMangler
+            .unmangle(name)
+            .map(|(path, item)| (path.to_string(), item))
+    })?;
+    Ok(composed)
 }
