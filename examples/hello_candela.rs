@@ -52,15 +52,16 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
 }
 "#;
 
-// The scene. `tests/hello_candela.rs` repeats these numbers to compute the expected pixels.
-// The camera is below and left of the cube, where the front face mirrors the light into it (the
-// highlight shows); the left and bottom faces turn away from the light: ambient alone.
-const EYE: Vec3 = Vec3::new(-1.5, -1.2, 2.6);
+// The scene. `tests/hello_candela.rs` includes this file and computes the expected pixels from
+// these definitions (the public ones). The camera is below and left of the cube, where the front face mirrors the
+// light into it (the highlight shows); the left and bottom faces turn away from the light:
+// ambient alone.
+pub const EYE: Vec3 = Vec3::new(-1.5, -1.2, 2.6);
 const FOV_Y_DEGREES: f32 = 45.0;
 const CORAL: Vec3 = Vec3::new(1.0, 0.5, 0.31);
 const LIGHT_POS: Vec3 = Vec3::new(1.2, 1.0, 2.0);
 /// Linear, like the shader's output: an sRGB target encodes both the same way.
-const CLEAR: wgpu::Color = wgpu::Color {
+pub const CLEAR: wgpu::Color = wgpu::Color {
     r: 0.1,
     g: 0.1,
     b: 0.1,
@@ -84,6 +85,40 @@ struct Vertex {
     normal: [f32; 3],
 }
 
+/// The cube's material, from the lecture's Light Properties: coral.
+pub fn material() -> candela::Material {
+    candela::Material::new(CORAL, CORAL, Vec3::splat(0.5), 32.0)
+}
+
+/// The light, from the same step: white, at `LIGHT_POS`.
+pub fn light() -> candela::Light {
+    candela::Light::new(LIGHT_POS, Vec3::splat(0.2), Vec3::splat(0.5), Vec3::ONE)
+}
+
+/// The camera's view and projection for a target of `width x height` pixels.
+pub fn view_proj(width: u32, height: u32) -> glam::Mat4 {
+    let view = glam::camera::rh::view::look_at_mat4(EYE, Vec3::ZERO, Vec3::Y);
+    // WebGPU's clip depth is 0 to 1, as DirectX's.
+    let aspect = width as f32 / height as f32;
+    let fov = FOV_Y_DEGREES.to_radians();
+    let projection = glam::camera::rh::proj::directx::perspective(fov, aspect, 0.1, 100.0);
+    projection * view
+}
+
+/// Two axes across the cube's face with outward normal `n`, with u x v = n: a square traced from
+/// u to v is counter-clockwise seen from outside, which is what back-face culling keeps.
+fn face_axes(n: Vec3) -> (Vec3, Vec3) {
+    let u = Vec3::new(n.y, n.z, n.x);
+    (u, n.cross(u))
+}
+
+/// The point (a, b) of the face with outward normal `n`, its corners at a, b = +-1: the cube is
+/// one unit wide, centred on the origin.
+pub fn face_point(n: Vec3, a: f32, b: f32) -> Vec3 {
+    let (u, v) = face_axes(n);
+    0.5 * (n + a * u + b * v)
+}
+
 /// LearnOpenGL's cube, generated rather than typed out: per face two triangles whose six
 /// vertices all carry the face's normal (a shared corner has three normals, hence 36 vertices).
 fn cube_vertices() -> Vec<Vertex> {
@@ -91,16 +126,9 @@ fn cube_vertices() -> Vec<Vertex> {
     // A face's square, corners (a, b) in [-1, 1]^2, as two triangles.
     let square = [(-1., -1.), (1., -1.), (1., 1.), (-1., 1.)];
     let triangles = [0, 1, 2, 0, 2, 3].map(|i| square[i]);
-    let vertex = |n: Vec3, (a, b): (f32, f32)| {
-        // Two axes across the face with u x v = n: counter-clockwise seen from outside, which
-        // is what back-face culling keeps.
-        let u = Vec3::new(n.y, n.z, n.x);
-        let position = 0.5 * (n + a * u + b * n.cross(u));
-        let normal = n.into();
-        Vertex {
-            position: position.into(),
-            normal,
-        }
+    let vertex = |n: Vec3, (a, b): (f32, f32)| Vertex {
+        position: face_point(n, a, b).into(),
+        normal: n.into(),
     };
     faces
         .flat_map(|n| triangles.map(|c| vertex(n, c)))
@@ -134,9 +162,6 @@ impl Cube {
             source: wgpu::ShaderSource::Naga(Cow::Owned(module)),
         });
 
-        // The lecture's Light Properties: a coral cube under a white light.
-        let material = candela::Material::new(CORAL, CORAL, Vec3::splat(0.5), 32.0);
-        let light = candela::Light::new(LIGHT_POS, Vec3::splat(0.2), Vec3::splat(0.5), Vec3::ONE);
         let buffer = |label: &str, contents: &[u8], usage| {
             device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some(label),
@@ -145,8 +170,8 @@ impl Cube {
             })
         };
         let uniform = wgpu::BufferUsages::UNIFORM;
-        let material = buffer("material", bytemuck::bytes_of(&material), uniform);
-        let light = buffer("light", bytemuck::bytes_of(&light), uniform);
+        let material = buffer("material", bytemuck::bytes_of(&material()), uniform);
+        let light = buffer("light", bytemuck::bytes_of(&light()), uniform);
         // The camera changes with the target's aspect ratio: written by `aim`, so COPY_DST.
         let camera = buffer(
             "camera",
@@ -222,13 +247,8 @@ impl Cube {
 
     /// Points the camera at the cube for a target of `width x height` pixels.
     fn aim(&self, queue: &wgpu::Queue, width: u32, height: u32) {
-        let view = glam::camera::rh::view::look_at_mat4(EYE, Vec3::ZERO, Vec3::Y);
-        // WebGPU's clip depth is 0 to 1, as DirectX's.
-        let aspect = width as f32 / height as f32;
-        let fov = FOV_Y_DEGREES.to_radians();
-        let projection = glam::camera::rh::proj::directx::perspective(fov, aspect, 0.1, 100.0);
         let camera = CameraUniform {
-            view_proj: (projection * view).to_cols_array_2d(),
+            view_proj: view_proj(width, height).to_cols_array_2d(),
             position: EYE.into(),
             _pad: 0.0,
         };

@@ -1,26 +1,26 @@
 //! The hello_candela example as a program: its screenshot shows the lecture's coral cube as the
 //! f64 twin shades it, on the background of its clear colour, and bad arguments get a message.
 //!
-//! The expected colour at a pixel comes from the example's camera, rebuilt here: the pixel
-//! centre's ray is intersected with the face's plane, and `candela::reference::shade` lights that
-//! point. A face is flat, so its world position interpolates exactly and its normal is constant;
-//! what is left is f32 shading against f64 and the target's 8-bit sRGB rounding, within 2/255
-//! per channel after the encode, as in `tests/render.rs`.
+//! The expected colour at a pixel comes from the example's own scene (its camera, cube, material,
+//! light and clear colour, from the example's source, included here): the pixel centre's ray is
+//! intersected with the face's plane, and `candela::reference::shade` lights that point. A face
+//! is flat, so its world position interpolates exactly and its normal is constant; what is left
+//! is f32 shading against f64 and the target's 8-bit sRGB rounding, within 2/255 per channel
+//! after the encode, as in `tests/render.rs`.
 
 mod common;
+
+// The example itself, for its scene; its window and GPU code go unused here.
+#[allow(dead_code)]
+#[path = "../examples/hello_candela.rs"]
+mod example;
 
 use std::process::Command;
 
 use candela::render::probe::srgb_encode;
-use glam::{DMat4, DVec3, DVec4, Vec3};
+use glam::{DMat4, DVec3, DVec4};
 
-// The example's scene (examples/hello_candela.rs).
-const EYE: Vec3 = Vec3::new(-1.5, -1.2, 2.6);
-const FOV_Y_DEGREES: f32 = 45.0;
-const CORAL: Vec3 = Vec3::new(1.0, 0.5, 0.31);
-const LIGHT_POS: Vec3 = Vec3::new(1.2, 1.0, 2.0);
-const CLEAR: f64 = 0.1;
-
+// The size of the screenshot this test asks for.
 const W: u32 = 320;
 const H: u32 = 240;
 
@@ -31,14 +31,15 @@ fn srgb(linear: DVec3) -> [u8; 3] {
 /// The example's `view_proj` for a `W x H` target: computed in f32 as the GPU gets it, then
 /// widened to f64.
 fn view_proj() -> DMat4 {
-    let view = glam::camera::rh::view::look_at_mat4(EYE, Vec3::ZERO, Vec3::Y);
-    let fov = FOV_Y_DEGREES.to_radians();
-    let aspect = W as f32 / H as f32;
-    let projection = glam::camera::rh::proj::directx::perspective(fov, aspect, 0.1, 100.0);
-    (projection * view).as_dmat4()
+    example::view_proj(W, H).as_dmat4()
 }
 
-/// Where the centre of pixel (x, y) sees the plane through `n / 2` with normal `n`.
+/// The centre of the cube's face with outward normal `n`.
+fn face_centre(n: DVec3) -> DVec3 {
+    example::face_point(n.as_vec3(), 0.0, 0.0).as_dvec3()
+}
+
+/// Where the centre of pixel (x, y) sees the plane of the face with outward normal `n`.
 fn on_face(x: u32, y: u32, n: DVec3) -> DVec3 {
     let inverse = view_proj().inverse();
     let ndc_x = (f64::from(x) + 0.5) / f64::from(W) * 2.0 - 1.0;
@@ -48,7 +49,7 @@ fn on_face(x: u32, y: u32, n: DVec3) -> DVec3 {
         p.truncate() / p.w
     };
     let (near, far) = (unproject(0.0), unproject(1.0));
-    let t = (0.5 - n.dot(near)) / n.dot(far - near);
+    let t = n.dot(face_centre(n) - near) / n.dot(far - near);
     near + t * (far - near)
 }
 
@@ -81,7 +82,8 @@ fn the_screenshot_is_the_coral_cube_as_the_twin_shades_it() {
     assert_eq!(image.dimensions(), (W, H));
 
     // The clear colour is linear, encoded on store like any other colour: exact, no shading.
-    let background = srgb(DVec3::splat(CLEAR));
+    let clear = example::CLEAR;
+    let background = srgb(DVec3::new(clear.r, clear.g, clear.b));
     for (x, y) in [(2, 2), (W - 3, 2), (2, H - 3), (W - 3, H - 3)] {
         assert_eq!(
             &image.get_pixel(x, y).0[..3],
@@ -90,39 +92,29 @@ fn the_screenshot_is_the_coral_cube_as_the_twin_shades_it() {
         );
     }
 
-    let material = candela::reference::Material::from(candela::Material::new(
-        CORAL,
-        CORAL,
-        Vec3::splat(0.5),
-        32.0,
-    ));
-    let light = candela::reference::Light::from(candela::Light::new(
-        LIGHT_POS,
-        Vec3::splat(0.2),
-        Vec3::splat(0.5),
-        Vec3::ONE,
-    ));
+    let material = candela::reference::Material::from(example::material());
+    let light = candela::reference::Light::from(example::light());
     let matte = candela::reference::Material {
         specular: DVec3::ZERO,
         ..material
     };
-    let eye = EYE.as_dvec3();
+    let eye = example::EYE.as_dvec3();
     let mut face_centres = Vec::new();
     let mut most_specular = 0.0f64;
     // The three faces the camera sees, each on a 9 x 9 grid of points inside it: the front lit
     // by all three terms, the left and bottom faces by the ambient term alone.
     let grid: Vec<f64> = (-4..=4).map(|i| f64::from(i) * 0.2).collect();
     for n in [DVec3::Z, DVec3::NEG_X, DVec3::NEG_Y] {
-        // The example's face axes.
-        let u = DVec3::new(n.y, n.z, n.x);
-        let v = n.cross(u);
+        let centre = face_centre(n);
+        // Half the cube's width: the distance from its centre to a face's.
+        let half = centre.length();
         for (&a, &b) in grid.iter().flat_map(|a| grid.iter().map(move |b| (a, b))) {
-            let (x, y) = pixel_of(0.5 * (n + a * u + b * v));
+            let (x, y) = pixel_of(example::face_point(n.as_vec3(), a as f32, b as f32).as_dvec3());
             let p = on_face(x, y, n);
             // Still inside the face, a pixel or more from its edges: no other face, no
             // rasteriser tie.
             assert!(
-                (p - 0.5 * n).abs().max_element() < 0.47,
+                (p - centre).abs().max_element() < half - 0.03,
                 "({x}, {y}) sees {p}, off the face"
             );
             let linear = candela::reference::shade(material, light, n, p, eye);
