@@ -2,7 +2,10 @@ use std::fmt;
 
 /// Everything that can go wrong in candela's API. No function of the library panics on bad input:
 /// each failure comes back as one of these, with a message that says what and where.
+///
+/// New kinds of failure may be added in any release: a `match` on it needs a `_` arm.
 #[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
 pub enum Error {
     /// naga_oil could not add a module or compose a shader: a WGSL syntax, import or validation
     /// error. `message` is naga_oil's undecorated report, naming the file and line.
@@ -59,6 +62,53 @@ pub enum Error {
         path: String,
         /// Every registered module's import path.
         known: Vec<String>,
+    },
+    /// An `#import` of an item that its module does not have (`candela::phong::nope`), or a use of
+    /// one through an imported module (`m::nope` after `#import candela::phong as m`). naga_oil
+    /// accepts an unused one; candela refuses it, since it is a typo or an item of another module.
+    /// Only lines that the shader defs compose are checked, against the items the module has
+    /// under those defs.
+    #[error(
+        "{file}:{line}: `{module}` has no item `{item}` (its items: {})",
+        KnownList(items)
+    )]
+    UnknownImportItem {
+        /// The importing file's path, as given to the compose or add-module call.
+        file: String,
+        /// The line of the `#import` or of the use, from 1.
+        line: usize,
+        /// The module's import path (`candela::phong`).
+        module: String,
+        /// The item as written (`nope`).
+        item: String,
+        /// Every item the module declares under the shader defs in use, sorted: its functions,
+        /// structs, constants, overrides and module-scope variables.
+        items: Vec<String>,
+    },
+    /// A uniform of candela's that the shader defs make larger than WebGPU's default
+    /// `maxUniformBufferBindingSize` ([`crate::layout::MAX_UNIFORM_BINDING_SIZE`] bytes): the
+    /// specialised lights `candela::lights::lights` composed for too many lights, or the uniform
+    /// form of `candela::light_list` for too large a capacity. The shader would compose and
+    /// validate, and creating its pipeline would fail on a device with the default limits.
+    #[error(
+        "{file}: `{uniform}` composed for {counts} takes {size} bytes, more than the {limit} of \
+         WebGPU's default maxUniformBufferBindingSize, so no pipeline can bind it on a device \
+         with the default limits: {remedy}"
+    )]
+    UniformTooLarge {
+        /// The top-level shader's file path, as given to the compose call.
+        file: String,
+        /// The uniform's path (`candela::lights::lights`).
+        uniform: String,
+        /// The counts it was composed for, as the defs that set them
+        /// (`CANDELA_POINT_LIGHTS = 1000`).
+        counts: String,
+        /// Its size in bytes, from naga's layout of the composed struct.
+        size: u64,
+        /// WebGPU's default `maxUniformBufferBindingSize`.
+        limit: u64,
+        /// What to do instead.
+        remedy: &'static str,
     },
     /// A naga_oil construct that has no WESL form, met by [`crate::wesl::convert`] (feature
     /// `wesl`): which file and line, and what to write instead.

@@ -16,9 +16,13 @@ fn paths(shaders: &mut candela::Shaders, case: &Case) -> Vec<String> {
             let mut defs = case.call.defs.clone();
             defs.extend(range.defs());
             let source = case.call.kernel_source().unwrap();
-            let composed = shaders.compose("candela_kernel.wgsl", &source, &defs).unwrap();
+            let composed = shaders
+                .compose("candela_kernel.wgsl", &source, &defs)
+                .unwrap();
             // As the sweep compares them: compacted to what the kernel runs.
-            candela::compact("candela_kernel.wgsl", composed).unwrap().wgsl
+            candela::compact("candela_kernel.wgsl", composed)
+                .unwrap()
+                .wgsl
         })
         .collect();
     if composed[0] == composed[1] {

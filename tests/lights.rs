@@ -417,8 +417,8 @@ fn every_light_variant_composes_validates_and_reads_as_valid_wgsl() {
         candela::validate("lights.wgsl", module).unwrap();
         assert!(!composed.wgsl.contains("naga_oil"), "{}", v.light_name());
     }
-    // 1024 specialised point lights compose and validate too (their uniform is 80 KiB: beyond
-    // WebGPU's default 64 KiB binding, so such a scene takes the storage list).
+    // 1024 specialised point lights are refused when composed: their uniform is 80 KiB, beyond
+    // WebGPU's default 64 KiB binding, so such a scene takes the storage list.
     let many = Variant {
         lights: LightLayout::Specialised(LightCounts {
             directional: 0,
@@ -427,7 +427,10 @@ fn every_light_variant_composes_validates_and_reads_as_valid_wgsl() {
         }),
         ..Variant::COMPLETE
     };
-    assert!(shaders.lights(many).is_ok());
+    assert!(matches!(
+        shaders.lights(many),
+        Err(candela::Error::UniformTooLarge { .. })
+    ));
     assert_eq!(
         Lights::size(LightCounts {
             directional: 0,

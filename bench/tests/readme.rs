@@ -1,7 +1,7 @@
-//! The README's benchmark block is what `candela bench --readme README.md` wrote: the committed
-//! run's targets, its plot and its adapter.
+//! docs/bench/README.md's benchmark block is what `candela bench --readme docs/bench/README.md`
+//! wrote: the committed run's targets, its plot and its adapter.
 
-const README: &str = include_str!("../../README.md");
+const README: &str = include_str!("../../docs/bench/README.md");
 
 #[test]
 fn the_benchmark_block_is_the_committed_runs_and_names_its_adapter() {
@@ -10,7 +10,7 @@ fn the_benchmark_block_is_the_committed_runs_and_names_its_adapter() {
         .split_once(begin)
         .and_then(|(_, rest)| rest.split_once(end))
         .map(|(block, _)| block)
-        .expect("the README has the benchmark block");
+        .expect("docs/bench/README.md has the benchmark block");
     assert!(block.contains("On **llvmpipe"), "{block}");
     let full = include_str!("../../docs/bench/llvmpipe-vulkan.md");
     assert!(full.contains("# candela benchmarks: llvmpipe"));
@@ -27,7 +27,7 @@ fn the_benchmark_block_is_the_committed_runs_and_names_its_adapter() {
             "{line} is not in docs/bench/llvmpipe-vulkan.md"
         );
     }
-    assert!(block.contains("](docs/bench/llvmpipe-vulkan.png)"));
+    assert!(block.contains("](llvmpipe-vulkan.png)"));
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     assert!(root.join("docs/bench/llvmpipe-vulkan.png").is_file());
 }

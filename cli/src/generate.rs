@@ -73,29 +73,22 @@ pub fn variants_table(only: Option<&str>) -> Result<Vec<String>, Error> {
     Ok(lines)
 }
 
-/// The README's module table: each module (in the order their imports give) with its functions,
-/// each linked to its Rust file, and its structs.
+/// The README's module table: each module (in the order their imports give) with its functions
+/// and structs, as `candela modules` lists them.
 pub fn module_table() -> String {
     let mut table = format!(
-        "{MODULES_BEGIN}\n| module | functions (twin, bound and cases in `src/functions/<module>.rs`) | structs |\n|---|---|---|\n"
+        "{MODULES_BEGIN}\n| module | items (twins, bounds and cases in `src/functions/<module>.rs`) |\n|---|---|\n"
     );
     for module in candela::MODULES {
-        let items = candela::items(module);
-        let list = |kind: &str| {
-            items
-                .iter()
-                .filter(|i| i.kind == kind)
-                .map(|i| format!("`{}`", i.name))
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
+        let items: Vec<String> = candela::items(module)
+            .iter()
+            .map(|i| format!("`{}`", i.signature.replace('|', "\\|")))
+            .collect();
         let _ = writeln!(
             table,
-            "| [`{}`](wgsl/{}) | {} | {} |",
+            "| `{}` | {} |",
             module.import_path,
-            module.file_name,
-            list("fn"),
-            list("struct")
+            items.join("<br>")
         );
     }
     table.push_str(MODULES_END);
@@ -133,13 +126,17 @@ pub fn files() -> Result<Vec<(String, String)>, Error> {
         "docs/accuracy.md".into(),
         candela::verify::contract::refresh(&candela::verify::cases(), &accuracy),
     ));
-    files.push(("README.md".into(), readme_with_modules(&read("README.md")?)?));
+    files.push((
+        "README.md".into(),
+        readme_with_modules(&read("README.md")?)?,
+    ));
     Ok(files)
 }
 
-/// Writes every generated file (with `check`, compares instead), then the snapshots through
-/// their tests (insta's `INSTA_UPDATE=always`; with `check`, their tests as CI runs them).
-/// Returns whether everything was already current.
+/// Writes every generated file (with `check`, compares instead and writes nothing), then the
+/// snapshots through their tests with insta's `INSTA_UPDATE=always` (with `check` they are left
+/// to their own tests, which fail on any change). Returns whether the run succeeded: with
+/// `check`, whether everything was current.
 pub fn run(check: bool) -> Result<bool, Error> {
     let root = root();
     let mut current = true;
@@ -159,18 +156,21 @@ pub fn run(check: bool) -> Result<bool, Error> {
             println!("wrote {path}");
         }
     }
+    if check {
+        return Ok(current);
+    }
     // The composed-kernel snapshots are insta's files: their tests write them.
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let status = std::process::Command::new(cargo)
         .current_dir(&root)
         .args(["test", "-q", "-p", "candela", "--test", "snapshots"])
         .args(["--test", "variant_snapshots", "--test", "light_snapshots"])
-        .env("INSTA_UPDATE", if check { "no" } else { "always" })
+        .env("INSTA_UPDATE", "always")
         .status()
         .map_err(|e| Error::Input(format!("cannot run cargo for the snapshots: {e}")))?;
     if !status.success() {
-        current = false;
-        println!("stale: tests/snapshots (cargo test --test snapshots shows the change)");
+        println!("the snapshot tests failed: cargo test --test snapshots shows why");
+        return Ok(false);
     }
-    Ok(current || !check)
+    Ok(true)
 }

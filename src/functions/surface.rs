@@ -143,7 +143,7 @@ fn radius(p: Vec2, range: NumericRange) -> (BVec3, Bounded) {
     (dir, r)
 }
 
-/// `polar(p) = (p / r, r)`: [`radius`]'s direction and radius.
+/// `polar(p) = (p / r, r)`: `radius`'s direction and radius.
 pub fn polar(p: Vec2, range: NumericRange) -> BVec3 {
     let (dir, r) = radius(p, range);
     BVec3([dir.0[0], dir.0[1], r])
@@ -168,7 +168,7 @@ pub fn ripple_with(p: Vec2, phase: f32, range: NumericRange, trig: Trig) -> BVec
 }
 
 /// `ripple_normal_unnormalized(p, phase) = (2 s dir, 1)`: the slope `s = sin(wrap_angle(2r +
-/// phase))` (sin's own error and the angle's), each product rounded, dir as [`radius`] has it.
+/// phase))` (sin's own error and the angle's), each product rounded, dir as `radius` has it.
 pub fn ripple_normal_unnormalized(p: Vec2, phase: f32, range: NumericRange) -> BVec3 {
     ripple_normal_unnormalized_with(p, phase, range, Trig::Builtin)
 }
