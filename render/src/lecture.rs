@@ -5,7 +5,7 @@ use glam::{DVec3, Mat4, Vec3};
 
 use super::camera::OrbitCamera;
 use candela::lights::SceneLights;
-use candela::variant::{NormalTransform, Pipeline, SceneData, Shading, Lobe, Variant};
+use candela::variant::{Lobe, NormalTransform, Pipeline, SceneData, Shading, Variant};
 use candela::{Light, Material, material_table, stages};
 
 /// Which mesh an object draws (the renderer keeps one GPU copy of each).
@@ -349,11 +349,7 @@ pub fn materials(blinn: bool) -> Scene {
         Vec3::ONE,
         Vec3::ONE,
     );
-    let lobe = if blinn {
-        Lobe::BlinnPhong
-    } else {
-        Lobe::Phong
-    };
+    let lobe = if blinn { Lobe::BlinnPhong } else { Lobe::Phong };
     let objects = material_table::TABLE
         .iter()
         .enumerate()
