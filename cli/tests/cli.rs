@@ -319,3 +319,16 @@ fn bench_refuses_an_empty_run_and_a_readme_without_its_markers() {
     assert!(!ok && err.contains(candela_bench::README_BEGIN), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Every generated file is current: the WESL package, docs/variants.md, docs/accuracy.md's
+/// contract table and the README's module table are what `candela generate` writes (the
+/// snapshots have tests of their own).
+#[test]
+fn every_generated_file_is_current() {
+    let (ok, out, err) = candela(&["generate", "--check"]);
+    assert!(
+        ok,
+        "stale (`cargo run -- generate` writes them again):\n{out}{err}"
+    );
+    assert!(!out.contains("stale"), "{out}");
+}

@@ -7,7 +7,7 @@ use crate::Error;
 /// byte 0, `range` at 12, `direction` at 16, `cos_inner` at 28, `attenuation` at 32, `cos_outer`
 /// at 44, `ambient` at 48, `kind` at 60, `diffuse` at 64, `specular` at 80; 96 bytes.
 ///
-/// `kind` is [`crate::defs::LIGHT_DIRECTIONAL`], [`reference::LIGHT_POINT`] or
+/// `kind` is [`crate::defs::LIGHT_DIRECTIONAL`], [`crate::defs::LIGHT_POINT`] or
 /// [`crate::defs::LIGHT_SPOT`]; the members a kind does not read are 0 when built with `From`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
