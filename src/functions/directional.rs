@@ -2,184 +2,181 @@
 //! ([`twin`]), the error bound WGSL's rules give it ([`bound`]) and its GPU cases.
 
 pub mod twin {
-use glam::{DVec3, DVec4};
+    use glam::{DVec3, DVec4};
 
-use crate::defs::Lobe;
-use crate::functions::light::twin::shade_from_with;
-use crate::reference::{Material, normalize_or_zero};
+    use crate::defs::Lobe;
+    use crate::functions::light::twin::shade_from_with;
+    use crate::reference::{Material, normalize_or_zero};
 
-/// Twin of the WGSL `candela::directional::DirectionalLight`, in f64. See
-/// [`crate::layout::DirectionalLight`].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DirectionalLight {
-    /// The direction the light shines in (any length).
-    pub direction: DVec3,
-    /// Ambient intensity.
-    pub ambient: DVec3,
-    /// Diffuse intensity.
-    pub diffuse: DVec3,
-    /// Specular intensity.
-    pub specular: DVec3,
-}
-
-impl DirectionalLight {
-    pub(crate) fn intensities(&self) -> [DVec3; 3] {
-        [self.ambient, self.diffuse, self.specular]
+    /// Twin of the WGSL `candela::directional::DirectionalLight`, in f64. See
+    /// [`crate::layout::DirectionalLight`].
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct DirectionalLight {
+        /// The direction the light shines in (any length).
+        pub direction: DVec3,
+        /// Ambient intensity.
+        pub ambient: DVec3,
+        /// Diffuse intensity.
+        pub diffuse: DVec3,
+        /// Specular intensity.
+        pub specular: DVec3,
     }
-}
 
-/// `(normalize_or_zero(-direction), 1)`. Twin of `candela::directional::directional_incidence`.
-pub fn directional_incidence(light: DirectionalLight) -> DVec4 {
-    normalize_or_zero(-light.direction).extend(1.0)
-}
-
-/// `shade_from` with the light's intensities from its direction. Twin of
-/// `candela::directional::directional_light` without defs.
-pub fn directional_light(
-    material: Material,
-    light: DirectionalLight,
-    normal: DVec3,
-    view_dir: DVec3,
-) -> DVec3 {
-    directional_light_with(Lobe::Phong, material, light, normal, view_dir)
-}
-
-pub(crate) fn directional_light_with(
-    lobe: Lobe,
-    material: Material,
-    light: DirectionalLight,
-    normal: DVec3,
-    view_dir: DVec3,
-) -> DVec3 {
-    let incidence = directional_incidence(light);
-    incidence.w
-        * shade_from_with(
-            lobe,
-            material,
-            light.intensities(),
-            normal,
-            incidence.truncate(),
-            view_dir,
-        )
-}
-
-/// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
-/// exact one way, rounding each member to the nearest f32 the other.
-mod from_layout {
-    use crate::layout::*;
-    use crate::layout::{to_f32, to_f64};
-    use crate::reference;
-
-impl From<DirectionalLight> for reference::DirectionalLight {
-    fn from(l: DirectionalLight) -> Self {
-        Self {
-            direction: to_f64(l.direction),
-            ambient: to_f64(l.ambient),
-            diffuse: to_f64(l.diffuse),
-            specular: to_f64(l.specular),
+    impl DirectionalLight {
+        pub(crate) fn intensities(&self) -> [DVec3; 3] {
+            [self.ambient, self.diffuse, self.specular]
         }
     }
-}
 
-impl From<reference::DirectionalLight> for DirectionalLight {
-    /// Rounds each member to the nearest f32.
-    fn from(l: reference::DirectionalLight) -> Self {
-        Self {
-            direction: to_f32(l.direction),
-            ambient: to_f32(l.ambient),
-            diffuse: to_f32(l.diffuse),
-            specular: to_f32(l.specular),
-            ..Self::default()
+    /// `(normalize_or_zero(-direction), 1)`. Twin of `candela::directional::directional_incidence`.
+    pub fn directional_incidence(light: DirectionalLight) -> DVec4 {
+        normalize_or_zero(-light.direction).extend(1.0)
+    }
+
+    /// `shade_from` with the light's intensities from its direction. Twin of
+    /// `candela::directional::directional_light` without defs.
+    pub fn directional_light(
+        material: Material,
+        light: DirectionalLight,
+        normal: DVec3,
+        view_dir: DVec3,
+    ) -> DVec3 {
+        directional_light_with(Lobe::Phong, material, light, normal, view_dir)
+    }
+
+    pub(crate) fn directional_light_with(
+        lobe: Lobe,
+        material: Material,
+        light: DirectionalLight,
+        normal: DVec3,
+        view_dir: DVec3,
+    ) -> DVec3 {
+        let incidence = directional_incidence(light);
+        incidence.w
+            * shade_from_with(
+                lobe,
+                material,
+                light.intensities(),
+                normal,
+                incidence.truncate(),
+                view_dir,
+            )
+    }
+
+    /// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
+    /// exact one way, rounding each member to the nearest f32 the other.
+    mod from_layout {
+        use crate::layout::*;
+        use crate::layout::{to_f32, to_f64};
+        use crate::reference;
+
+        impl From<DirectionalLight> for reference::DirectionalLight {
+            fn from(l: DirectionalLight) -> Self {
+                Self {
+                    direction: to_f64(l.direction),
+                    ambient: to_f64(l.ambient),
+                    diffuse: to_f64(l.diffuse),
+                    specular: to_f64(l.specular),
+                }
+            }
+        }
+
+        impl From<reference::DirectionalLight> for DirectionalLight {
+            /// Rounds each member to the nearest f32.
+            fn from(l: reference::DirectionalLight) -> Self {
+                Self {
+                    direction: to_f32(l.direction),
+                    ambient: to_f32(l.ambient),
+                    diffuse: to_f32(l.diffuse),
+                    specular: to_f32(l.specular),
+                    ..Self::default()
+                }
+            }
         }
     }
-}
-
-}
-
 }
 
 pub mod bound {
-use crate::defs::Lobe;
-use glam::Vec3;
+    use crate::defs::Lobe;
+    use glam::Vec3;
 
-use crate::functions::light::bound::shade_from_bounded;
-use crate::functions::vector::bound::normalize_zero_bounded;
-use crate::accuracy::{BVec3, Bounded};
-use crate::Material;
-use crate::layout::DirectionalLight;
-use crate::defs::NumericRange;
+    use crate::Material;
+    use crate::accuracy::{BVec3, Bounded};
+    use crate::defs::NumericRange;
+    use crate::functions::light::bound::shade_from_bounded;
+    use crate::functions::vector::bound::normalize_zero_bounded;
+    use crate::layout::DirectionalLight;
 
-/// `directional_incidence(light)`: normalize's rule for `-direction`; the strength 1 is exact.
-/// As `[x, y, z, w]`.
-pub fn directional_incidence(light: &DirectionalLight, range: NumericRange) -> [Bounded; 4] {
-    let (dir, w) = directional_incidence_bounded(light, range);
-    [dir.0[0], dir.0[1], dir.0[2], w]
-}
+    /// `directional_incidence(light)`: normalize's rule for `-direction`; the strength 1 is exact.
+    /// As `[x, y, z, w]`.
+    pub fn directional_incidence(light: &DirectionalLight, range: NumericRange) -> [Bounded; 4] {
+        let (dir, w) = directional_incidence_bounded(light, range);
+        [dir.0[0], dir.0[1], dir.0[2], w]
+    }
 
-pub(crate) fn directional_incidence_bounded(
-    light: &DirectionalLight,
-    range: NumericRange,
-) -> (BVec3, Bounded) {
-    let direction = -BVec3::input(Vec3::from(light.direction));
-    (
-        normalize_zero_bounded(direction, range),
-        Bounded::exact(1.0),
-    )
-}
+    pub(crate) fn directional_incidence_bounded(
+        light: &DirectionalLight,
+        range: NumericRange,
+    ) -> (BVec3, Bounded) {
+        let direction = -BVec3::input(Vec3::from(light.direction));
+        (
+            normalize_zero_bounded(direction, range),
+            Bounded::exact(1.0),
+        )
+    }
 
-/// `directional_light(material, light, n, v)`: the incidence, [`crate::accuracy::shade_from`] and its
-/// product with the strength.
-pub fn directional_light(
-    material: &Material,
-    light: &DirectionalLight,
-    normal: Vec3,
-    view_dir: Vec3,
-    range: NumericRange,
-) -> BVec3 {
-    directional_light_bounded(
-        Lobe::Phong,
-        material,
-        light,
-        BVec3::input(normal),
-        BVec3::input(view_dir),
-        range,
-    )
-}
+    /// `directional_light(material, light, n, v)`: the incidence, [`crate::accuracy::shade_from`] and its
+    /// product with the strength.
+    pub fn directional_light(
+        material: &Material,
+        light: &DirectionalLight,
+        normal: Vec3,
+        view_dir: Vec3,
+        range: NumericRange,
+    ) -> BVec3 {
+        directional_light_bounded(
+            Lobe::Phong,
+            material,
+            light,
+            BVec3::input(normal),
+            BVec3::input(view_dir),
+            range,
+        )
+    }
 
-pub(crate) fn directional_light_bounded(
-    lobe: Lobe,
-    material: &Material,
-    light: &DirectionalLight,
-    normal: BVec3,
-    view_dir: BVec3,
-    range: NumericRange,
-) -> BVec3 {
-    let (dir, w) = directional_incidence_bounded(light, range);
-    let intensities =
-        [light.ambient, light.diffuse, light.specular].map(|v| BVec3::input(v.into()));
-    shade_from_bounded(lobe, material, intensities, normal, dir, view_dir, range).scale(w)
-}
-
+    pub(crate) fn directional_light_bounded(
+        lobe: Lobe,
+        material: &Material,
+        light: &DirectionalLight,
+        normal: BVec3,
+        view_dir: BVec3,
+        range: NumericRange,
+    ) -> BVec3 {
+        let (dir, w) = directional_incidence_bounded(light, range);
+        let intensities =
+            [light.ambient, light.diffuse, light.specular].map(|v| BVec3::input(v.into()));
+        shade_from_bounded(lobe, material, intensities, normal, dir, view_dir, range).scale(w)
+    }
 }
 
 #[cfg(feature = "gpu")]
 pub(crate) mod cases {
-//! `candela::directional`: directional_incidence, directional_light.
+    //! `candela::directional`: directional_incidence, directional_light.
 
-use glam::Vec3;
-use rand::Rng;
+    use glam::Vec3;
+    use rand::Rng;
 
-use crate::functions::light::cases::{coral, near_mirror};
-use crate::verify::cases::{NORMALIZE, four_scaled, three_scaled};
-use crate::layout::DirectionalLight;
-use crate::verify::{Case, Declaration};
-use crate::verify::sample::{
-    STRESS_SHININESS, directional_light, material, stress_pairs, stress_vectors, unit,
-};
-use crate::{Material, accuracy, reference};
+    use crate::functions::light::cases::{coral, near_mirror};
+    use crate::layout::DirectionalLight;
+    use crate::verify::cases::{NORMALIZE, four_scaled, three_scaled};
+    use crate::verify::sample::{
+        STRESS_SHININESS, directional_light, material, stress_pairs, stress_vectors, unit,
+    };
+    use crate::verify::{Case, Declaration};
+    use crate::{Material, accuracy, reference};
 
-pub(crate) fn cases() -> Vec<Case> {
-    vec![
+    pub(crate) fn cases() -> Vec<Case> {
+        vec![
         Declaration {
             function: "candela::directional::directional_incidence",
             domain: "directions of length 0.1..10, stress directions 0 to 3e38",
@@ -265,26 +262,25 @@ pub(crate) fn cases() -> Vec<Case> {
             },
         }.case(),
     ]
-}
-
-/// A white light (0.2, 0.5, 1) shining along `direction`.
-pub(crate) fn with_direction(direction: Vec3) -> DirectionalLight {
-    DirectionalLight {
-        direction: direction.into(),
-        ambient: [0.2; 3],
-        diffuse: [0.5; 3],
-        specular: [1.0; 3],
-        ..Default::default()
     }
-}
 
-fn args(
-    m: &Material,
-    light: &DirectionalLight,
-    n: Vec3,
-    v: Vec3,
-) -> (Material, DirectionalLight, Vec3, Vec3) {
-    (*m, *light, n, v)
-}
+    /// A white light (0.2, 0.5, 1) shining along `direction`.
+    pub(crate) fn with_direction(direction: Vec3) -> DirectionalLight {
+        DirectionalLight {
+            direction: direction.into(),
+            ambient: [0.2; 3],
+            diffuse: [0.5; 3],
+            specular: [1.0; 3],
+            ..Default::default()
+        }
+    }
 
+    fn args(
+        m: &Material,
+        light: &DirectionalLight,
+        n: Vec3,
+        v: Vec3,
+    ) -> (Material, DirectionalLight, Vec3, Vec3) {
+        (*m, *light, n, v)
+    }
 }

@@ -2,553 +2,564 @@
 //! ([`twin`]), the error bound WGSL's rules give it ([`bound`]) and its GPU cases.
 
 pub mod twin {
-use glam::{DVec3, DVec4};
+    use glam::{DVec3, DVec4};
 
-use crate::defs::Lobe;
-use crate::functions::light::twin::shade_from_with;
-use crate::reference::{
-    DirectionalLight, Material, PointLight, SpotLight, directional_incidence, normalize_or_zero,
-    point_incidence, spot_incidence,
-};
-use crate::defs::Terms;
+    use crate::defs::Lobe;
+    use crate::defs::Terms;
+    use crate::functions::light::twin::shade_from_with;
+    use crate::reference::{
+        DirectionalLight, Material, PointLight, SpotLight, directional_incidence,
+        normalize_or_zero, point_incidence, spot_incidence,
+    };
 
-/// `PackedLight.kind` of a directional light (`LIGHT_DIRECTIONAL` in `candela::light_list`).
-pub use crate::defs::{LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT};
+    /// `PackedLight.kind` of a directional light (`LIGHT_DIRECTIONAL` in `candela::light_list`).
+    pub use crate::defs::{LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT};
 
-/// Twin of the WGSL `candela::light_list::PackedLight`, in f64. See
-/// [`crate::layout::PackedLight`].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PackedLight {
-    /// World-space position.
-    pub position: DVec3,
-    /// Where the light ends; <= 0 for nowhere.
-    pub range: f64,
-    /// The direction the light shines in.
-    pub direction: DVec3,
-    /// Cosine of the inner cone's half-angle.
-    pub cos_inner: f64,
-    /// `(Kc, Kl, Kq)`.
-    pub attenuation: DVec3,
-    /// Cosine of the outer cone's half-angle.
-    pub cos_outer: f64,
-    /// Ambient intensity.
-    pub ambient: DVec3,
-    /// [`LIGHT_DIRECTIONAL`], [`LIGHT_POINT`], [`LIGHT_SPOT`], or another value for no light.
-    pub kind: u32,
-    /// Diffuse intensity.
-    pub diffuse: DVec3,
-    /// Specular intensity.
-    pub specular: DVec3,
-}
+    /// Twin of the WGSL `candela::light_list::PackedLight`, in f64. See
+    /// [`crate::layout::PackedLight`].
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub struct PackedLight {
+        /// World-space position.
+        pub position: DVec3,
+        /// Where the light ends; <= 0 for nowhere.
+        pub range: f64,
+        /// The direction the light shines in.
+        pub direction: DVec3,
+        /// Cosine of the inner cone's half-angle.
+        pub cos_inner: f64,
+        /// `(Kc, Kl, Kq)`.
+        pub attenuation: DVec3,
+        /// Cosine of the outer cone's half-angle.
+        pub cos_outer: f64,
+        /// Ambient intensity.
+        pub ambient: DVec3,
+        /// [`LIGHT_DIRECTIONAL`], [`LIGHT_POINT`], [`LIGHT_SPOT`], or another value for no light.
+        pub kind: u32,
+        /// Diffuse intensity.
+        pub diffuse: DVec3,
+        /// Specular intensity.
+        pub specular: DVec3,
+    }
 
-impl PackedLight {
-    /// The light as a spotlight (all of its members).
-    pub fn spot(&self) -> SpotLight {
-        SpotLight {
-            position: self.position,
-            range: self.range,
-            direction: self.direction,
-            cos_inner: self.cos_inner,
-            attenuation: self.attenuation,
-            cos_outer: self.cos_outer,
-            ambient: self.ambient,
-            diffuse: self.diffuse,
-            specular: self.specular,
+    impl PackedLight {
+        /// The light as a spotlight (all of its members).
+        pub fn spot(&self) -> SpotLight {
+            SpotLight {
+                position: self.position,
+                range: self.range,
+                direction: self.direction,
+                cos_inner: self.cos_inner,
+                attenuation: self.attenuation,
+                cos_outer: self.cos_outer,
+                ambient: self.ambient,
+                diffuse: self.diffuse,
+                specular: self.specular,
+            }
+        }
+
+        /// The light as a point light.
+        pub fn point(&self) -> PointLight {
+            self.spot().point()
+        }
+
+        /// The light as a directional light.
+        pub fn directional(&self) -> DirectionalLight {
+            DirectionalLight {
+                direction: self.direction,
+                ambient: self.ambient,
+                diffuse: self.diffuse,
+                specular: self.specular,
+            }
         }
     }
 
-    /// The light as a point light.
-    pub fn point(&self) -> PointLight {
-        self.spot().point()
-    }
-
-    /// The light as a directional light.
-    pub fn directional(&self) -> DirectionalLight {
-        DirectionalLight {
-            direction: self.direction,
-            ambient: self.ambient,
-            diffuse: self.diffuse,
-            specular: self.specular,
+    /// The kind's incidence, (0, 0, 0, 0) for an unknown kind. Twin of
+    /// `candela::light_list::packed_incidence`.
+    pub fn packed_incidence(light: PackedLight, frag_pos: DVec3) -> DVec4 {
+        match light.kind {
+            LIGHT_DIRECTIONAL => directional_incidence(light.directional()),
+            LIGHT_POINT => point_incidence(light.point(), frag_pos),
+            LIGHT_SPOT => spot_incidence(light.spot(), frag_pos),
+            _ => DVec4::ZERO,
         }
     }
-}
 
-/// The kind's incidence, (0, 0, 0, 0) for an unknown kind. Twin of
-/// `candela::light_list::packed_incidence`.
-pub fn packed_incidence(light: PackedLight, frag_pos: DVec3) -> DVec4 {
-    match light.kind {
-        LIGHT_DIRECTIONAL => directional_incidence(light.directional()),
-        LIGHT_POINT => point_incidence(light.point(), frag_pos),
-        LIGHT_SPOT => spot_incidence(light.spot(), frag_pos),
-        _ => DVec4::ZERO,
+    /// The incidence's strength times `shade_from` with the light's intensities. Twin of
+    /// `candela::light_list::packed_light` without defs.
+    pub fn packed_light(
+        material: Material,
+        light: PackedLight,
+        normal: DVec3,
+        frag_pos: DVec3,
+        view_dir: DVec3,
+    ) -> DVec3 {
+        packed_light_with(Lobe::Phong, material, light, normal, frag_pos, view_dir)
     }
-}
 
-/// The incidence's strength times `shade_from` with the light's intensities. Twin of
-/// `candela::light_list::packed_light` without defs.
-pub fn packed_light(
-    material: Material,
-    light: PackedLight,
-    normal: DVec3,
-    frag_pos: DVec3,
-    view_dir: DVec3,
-) -> DVec3 {
-    packed_light_with(Lobe::Phong, material, light, normal, frag_pos, view_dir)
-}
+    fn packed_light_with(
+        lobe: Lobe,
+        material: Material,
+        light: PackedLight,
+        normal: DVec3,
+        frag_pos: DVec3,
+        view_dir: DVec3,
+    ) -> DVec3 {
+        let incidence = packed_incidence(light, frag_pos);
+        let intensities = [light.ambient, light.diffuse, light.specular];
+        incidence.w
+            * shade_from_with(
+                lobe,
+                material,
+                intensities,
+                normal,
+                incidence.truncate(),
+                view_dir,
+            )
+    }
 
-fn packed_light_with(
-    lobe: Lobe,
-    material: Material,
-    light: PackedLight,
-    normal: DVec3,
-    frag_pos: DVec3,
-    view_dir: DVec3,
-) -> DVec3 {
-    let incidence = packed_incidence(light, frag_pos);
-    let intensities = [light.ambient, light.diffuse, light.specular];
-    incidence.w
-        * shade_from_with(
-            lobe,
+    /// Twin of the buffer `candela::light_list::light_list`: its ambient light and the lights in
+    /// use (`min(count, lights the buffer holds)` of them).
+    #[derive(Clone, Debug, Default, PartialEq)]
+    pub struct LightList {
+        /// The scene's ambient light.
+        pub ambient: DVec3,
+        /// The lights in use.
+        pub lights: Vec<PackedLight>,
+    }
+
+    /// `list.ambient * m.ambient` plus the contributions of lights `first..first + count`, cut to
+    /// the list. Twin of `candela::light_list::shade_light_range` without defs, the module's buffer
+    /// passed as `list`.
+    pub fn shade_light_range(
+        material: Material,
+        normal: DVec3,
+        frag_pos: DVec3,
+        view_pos: DVec3,
+        first: u32,
+        count: u32,
+        list: &LightList,
+    ) -> DVec3 {
+        shade_light_range_with(
+            Terms::COMPLETE,
             material,
-            intensities,
             normal,
-            incidence.truncate(),
-            view_dir,
+            frag_pos,
+            view_pos,
+            first,
+            count,
+            list,
         )
-}
-
-/// Twin of the buffer `candela::light_list::light_list`: its ambient light and the lights in
-/// use (`min(count, lights the buffer holds)` of them).
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct LightList {
-    /// The scene's ambient light.
-    pub ambient: DVec3,
-    /// The lights in use.
-    pub lights: Vec<PackedLight>,
-}
-
-/// `list.ambient * m.ambient` plus the contributions of lights `first..first + count`, cut to
-/// the list. Twin of `candela::light_list::shade_light_range` without defs, the module's buffer
-/// passed as `list`.
-pub fn shade_light_range(
-    material: Material,
-    normal: DVec3,
-    frag_pos: DVec3,
-    view_pos: DVec3,
-    first: u32,
-    count: u32,
-    list: &LightList,
-) -> DVec3 {
-    shade_light_range_with(
-        Terms::COMPLETE,
-        material,
-        normal,
-        frag_pos,
-        view_pos,
-        first,
-        count,
-        list,
-    )
-}
-
-/// `candela::light_list::shade_light_range` as composed for `terms` (a variant's term defs).
-#[allow(clippy::too_many_arguments)]
-pub fn shade_light_range_with(
-    terms: Terms,
-    material: Material,
-    normal: DVec3,
-    frag_pos: DVec3,
-    view_pos: DVec3,
-    first: u32,
-    count: u32,
-    list: &LightList,
-) -> DVec3 {
-    let (lobe, material) = terms.apply(material);
-    let norm = normalize_or_zero(normal);
-    let view_dir = normalize_or_zero(view_pos - frag_pos);
-    let begin = (first as usize).min(list.lights.len());
-    let end = begin + (count as usize).min(list.lights.len() - begin);
-    let mut color = list.ambient * material.ambient;
-    for light in &list.lights[begin..end] {
-        color += packed_light_with(lobe, material, *light, norm, frag_pos, view_dir);
     }
-    color
-}
 
-/// [`shade_light_range`] over the whole list. Twin of `candela::light_list::shade_light_list`
-/// without defs.
-pub fn shade_light_list(
-    material: Material,
-    normal: DVec3,
-    frag_pos: DVec3,
-    view_pos: DVec3,
-    list: &LightList,
-) -> DVec3 {
-    shade_light_range(material, normal, frag_pos, view_pos, 0, u32::MAX, list)
-}
+    /// `candela::light_list::shade_light_range` as composed for `terms` (a variant's term defs).
+    #[allow(clippy::too_many_arguments)]
+    pub fn shade_light_range_with(
+        terms: Terms,
+        material: Material,
+        normal: DVec3,
+        frag_pos: DVec3,
+        view_pos: DVec3,
+        first: u32,
+        count: u32,
+        list: &LightList,
+    ) -> DVec3 {
+        let (lobe, material) = terms.apply(material);
+        let norm = normalize_or_zero(normal);
+        let view_dir = normalize_or_zero(view_pos - frag_pos);
+        let begin = (first as usize).min(list.lights.len());
+        let end = begin + (count as usize).min(list.lights.len() - begin);
+        let mut color = list.ambient * material.ambient;
+        for light in &list.lights[begin..end] {
+            color += packed_light_with(lobe, material, *light, norm, frag_pos, view_dir);
+        }
+        color
+    }
 
-/// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
-/// exact one way, rounding each member to the nearest f32 the other.
-mod from_layout {
-    use crate::layout::*;
-    use crate::layout::{to_f32, to_f64};
-    use crate::reference;
+    /// [`shade_light_range`] over the whole list. Twin of `candela::light_list::shade_light_list`
+    /// without defs.
+    pub fn shade_light_list(
+        material: Material,
+        normal: DVec3,
+        frag_pos: DVec3,
+        view_pos: DVec3,
+        list: &LightList,
+    ) -> DVec3 {
+        shade_light_range(material, normal, frag_pos, view_pos, 0, u32::MAX, list)
+    }
 
-impl From<PackedLight> for reference::PackedLight {
-    fn from(l: PackedLight) -> Self {
-        Self {
-            position: to_f64(l.position),
-            range: f64::from(l.range),
-            direction: to_f64(l.direction),
-            cos_inner: f64::from(l.cos_inner),
-            attenuation: to_f64(l.attenuation),
-            cos_outer: f64::from(l.cos_outer),
-            ambient: to_f64(l.ambient),
-            kind: l.kind,
-            diffuse: to_f64(l.diffuse),
-            specular: to_f64(l.specular),
+    /// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
+    /// exact one way, rounding each member to the nearest f32 the other.
+    mod from_layout {
+        use crate::layout::*;
+        use crate::layout::{to_f32, to_f64};
+        use crate::reference;
+
+        impl From<PackedLight> for reference::PackedLight {
+            fn from(l: PackedLight) -> Self {
+                Self {
+                    position: to_f64(l.position),
+                    range: f64::from(l.range),
+                    direction: to_f64(l.direction),
+                    cos_inner: f64::from(l.cos_inner),
+                    attenuation: to_f64(l.attenuation),
+                    cos_outer: f64::from(l.cos_outer),
+                    ambient: to_f64(l.ambient),
+                    kind: l.kind,
+                    diffuse: to_f64(l.diffuse),
+                    specular: to_f64(l.specular),
+                }
+            }
+        }
+
+        impl From<reference::PackedLight> for PackedLight {
+            /// Rounds each member to the nearest f32.
+            fn from(l: reference::PackedLight) -> Self {
+                Self {
+                    position: to_f32(l.position),
+                    range: l.range as f32,
+                    direction: to_f32(l.direction),
+                    cos_inner: l.cos_inner as f32,
+                    attenuation: to_f32(l.attenuation),
+                    cos_outer: l.cos_outer as f32,
+                    ambient: to_f32(l.ambient),
+                    kind: l.kind,
+                    diffuse: to_f32(l.diffuse),
+                    specular: to_f32(l.specular),
+                    ..Self::default()
+                }
+            }
+        }
+
+        impl From<&LightList> for reference::LightList {
+            fn from(l: &LightList) -> Self {
+                Self {
+                    ambient: glam::Vec3::from(l.ambient).as_dvec3(),
+                    lights: l.lights.iter().map(|&x| x.into()).collect(),
+                }
+            }
         }
     }
-}
-
-impl From<reference::PackedLight> for PackedLight {
-    /// Rounds each member to the nearest f32.
-    fn from(l: reference::PackedLight) -> Self {
-        Self {
-            position: to_f32(l.position),
-            range: l.range as f32,
-            direction: to_f32(l.direction),
-            cos_inner: l.cos_inner as f32,
-            attenuation: to_f32(l.attenuation),
-            cos_outer: l.cos_outer as f32,
-            ambient: to_f32(l.ambient),
-            kind: l.kind,
-            diffuse: to_f32(l.diffuse),
-            specular: to_f32(l.specular),
-            ..Self::default()
-        }
-    }
-}
-
-impl From<&LightList> for reference::LightList {
-    fn from(l: &LightList) -> Self {
-        Self {
-            ambient: glam::Vec3::from(l.ambient).as_dvec3(),
-            lights: l.lights.iter().map(|&x| x.into()).collect(),
-        }
-    }
-}
-
-}
-
 }
 
 pub mod bound {
-use glam::Vec3;
+    use glam::Vec3;
 
-use crate::functions::directional::bound::{directional_incidence_bounded, directional_light_bounded};
-use crate::functions::lights::bound::{sum_terms, with_terms};
-use crate::functions::point::bound::{point_incidence_bounded, point_light_bounded};
-use crate::functions::spot::bound::{spot_incidence_bounded, spot_light_bounded};
-use crate::functions::vector::bound::{direction_to_bounded, normalize_zero_bounded};
-use crate::accuracy::{BVec3, Bounded};
-use crate::Material;
-use crate::layout::{LightList, PackedLight};
-use crate::reference::{LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT};
-use crate::defs::NumericRange;
-use crate::defs::{Lobe, Terms};
-
-/// `packed_incidence(light, frag)`: the kind's own bound ([`crate::accuracy::directional_incidence`],
-/// [`crate::accuracy::point_incidence`], [`crate::accuracy::spot_incidence`]); exactly 0 for an unknown kind. As
-/// `[x, y, z, w]`.
-pub fn packed_incidence(light: &PackedLight, frag_pos: Vec3, range: NumericRange) -> [Bounded; 4] {
-    let frag = BVec3::input(frag_pos);
-    let (dir, w) = match light.kind {
-        LIGHT_DIRECTIONAL => directional_incidence_bounded(&light.directional(), range),
-        LIGHT_POINT => point_incidence_bounded(&light.point(), frag, range),
-        LIGHT_SPOT => spot_incidence_bounded(&light.spot(), frag, range),
-        _ => (BVec3::exact(glam::DVec3::ZERO), Bounded::exact(0.0)),
+    use crate::Material;
+    use crate::accuracy::{BVec3, Bounded};
+    use crate::defs::NumericRange;
+    use crate::defs::{Lobe, Terms};
+    use crate::functions::directional::bound::{
+        directional_incidence_bounded, directional_light_bounded,
     };
-    [dir.0[0], dir.0[1], dir.0[2], w]
-}
+    use crate::functions::lights::bound::{sum_terms, with_terms};
+    use crate::functions::point::bound::{point_incidence_bounded, point_light_bounded};
+    use crate::functions::spot::bound::{spot_incidence_bounded, spot_light_bounded};
+    use crate::functions::vector::bound::{direction_to_bounded, normalize_zero_bounded};
+    use crate::layout::{LightList, PackedLight};
+    use crate::reference::{LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT};
 
-/// `packed_light(material, light, n, frag, v)`: the kind's light's bound
-/// ([`crate::accuracy::directional_light`], [`crate::accuracy::point_light`], [`crate::accuracy::spot_light`]; the same
-/// operations in the same order); exactly 0 for an unknown kind.
-pub fn packed_light(
-    material: &Material,
-    light: &PackedLight,
-    normal: Vec3,
-    frag_pos: Vec3,
-    view_dir: Vec3,
-    range: NumericRange,
-) -> BVec3 {
-    packed_light_bounded(
-        Lobe::Phong,
-        material,
-        light,
-        BVec3::input(normal),
-        BVec3::input(frag_pos),
-        BVec3::input(view_dir),
-        range,
-    )
-}
+    /// `packed_incidence(light, frag)`: the kind's own bound ([`crate::accuracy::directional_incidence`],
+    /// [`crate::accuracy::point_incidence`], [`crate::accuracy::spot_incidence`]); exactly 0 for an unknown kind. As
+    /// `[x, y, z, w]`.
+    pub fn packed_incidence(
+        light: &PackedLight,
+        frag_pos: Vec3,
+        range: NumericRange,
+    ) -> [Bounded; 4] {
+        let frag = BVec3::input(frag_pos);
+        let (dir, w) = match light.kind {
+            LIGHT_DIRECTIONAL => directional_incidence_bounded(&light.directional(), range),
+            LIGHT_POINT => point_incidence_bounded(&light.point(), frag, range),
+            LIGHT_SPOT => spot_incidence_bounded(&light.spot(), frag, range),
+            _ => (BVec3::exact(glam::DVec3::ZERO), Bounded::exact(0.0)),
+        };
+        [dir.0[0], dir.0[1], dir.0[2], w]
+    }
 
-pub(crate) fn packed_light_bounded(
-    lobe: Lobe,
-    material: &Material,
-    light: &PackedLight,
-    normal: BVec3,
-    frag_pos: BVec3,
-    view_dir: BVec3,
-    range: NumericRange,
-) -> BVec3 {
-    match light.kind {
-        LIGHT_DIRECTIONAL => directional_light_bounded(
-            lobe,
+    /// `packed_light(material, light, n, frag, v)`: the kind's light's bound
+    /// ([`crate::accuracy::directional_light`], [`crate::accuracy::point_light`], [`crate::accuracy::spot_light`]; the same
+    /// operations in the same order); exactly 0 for an unknown kind.
+    pub fn packed_light(
+        material: &Material,
+        light: &PackedLight,
+        normal: Vec3,
+        frag_pos: Vec3,
+        view_dir: Vec3,
+        range: NumericRange,
+    ) -> BVec3 {
+        packed_light_bounded(
+            Lobe::Phong,
             material,
-            &light.directional(),
-            normal,
-            view_dir,
+            light,
+            BVec3::input(normal),
+            BVec3::input(frag_pos),
+            BVec3::input(view_dir),
             range,
-        ),
-        LIGHT_POINT => point_light_bounded(
-            lobe,
+        )
+    }
+
+    pub(crate) fn packed_light_bounded(
+        lobe: Lobe,
+        material: &Material,
+        light: &PackedLight,
+        normal: BVec3,
+        frag_pos: BVec3,
+        view_dir: BVec3,
+        range: NumericRange,
+    ) -> BVec3 {
+        match light.kind {
+            LIGHT_DIRECTIONAL => directional_light_bounded(
+                lobe,
+                material,
+                &light.directional(),
+                normal,
+                view_dir,
+                range,
+            ),
+            LIGHT_POINT => point_light_bounded(
+                lobe,
+                material,
+                &light.point(),
+                normal,
+                frag_pos,
+                view_dir,
+                range,
+            ),
+            LIGHT_SPOT => spot_light_bounded(
+                lobe,
+                material,
+                &light.spot(),
+                normal,
+                frag_pos,
+                view_dir,
+                range,
+            ),
+            _ => BVec3::exact(glam::DVec3::ZERO),
+        }
+    }
+
+    /// `shade_light_range(material, n, frag, view, first, count)` over `list` (the module's buffer):
+    /// the normal and the view direction by candela::vector::direction_to's rule, once; each light's
+    /// [`packed_light`] bound; per channel the sum of the ambient term and the run's, in any order.
+    // The WGSL function's arguments in its order, then the numeric path.
+    #[allow(clippy::too_many_arguments)]
+    pub fn shade_light_range(
+        material: &Material,
+        normal: Vec3,
+        frag_pos: Vec3,
+        view_pos: Vec3,
+        first: u32,
+        count: u32,
+        list: &LightList,
+        range: NumericRange,
+    ) -> BVec3 {
+        shade_light_range_lobe(
+            Lobe::Phong,
             material,
-            &light.point(),
             normal,
             frag_pos,
-            view_dir,
+            view_pos,
+            first,
+            count,
+            list,
             range,
-        ),
-        LIGHT_SPOT => spot_light_bounded(
-            lobe,
+        )
+    }
+
+    /// [`shade_light_range`] as composed for `terms` (see [`crate::accuracy::shade_lights_with`]).
+    #[allow(clippy::too_many_arguments)]
+    pub fn shade_light_range_with(
+        terms: Terms,
+        material: &Material,
+        normal: Vec3,
+        frag_pos: Vec3,
+        view_pos: Vec3,
+        first: u32,
+        count: u32,
+        list: &LightList,
+        range: NumericRange,
+    ) -> BVec3 {
+        let (lobe, material) = with_terms(terms, material);
+        shade_light_range_lobe(
+            lobe, &material, normal, frag_pos, view_pos, first, count, list, range,
+        )
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn shade_light_range_lobe(
+        lobe: Lobe,
+        material: &Material,
+        normal: Vec3,
+        frag_pos: Vec3,
+        view_pos: Vec3,
+        first: u32,
+        count: u32,
+        list: &LightList,
+        range: NumericRange,
+    ) -> BVec3 {
+        let norm = normalize_zero_bounded(BVec3::input(normal), range);
+        let view_dir = direction_to_bounded(BVec3::input(view_pos), BVec3::input(frag_pos), range);
+        let frag = BVec3::input(frag_pos);
+        let colour = |v: [f32; 3]| BVec3::input(Vec3::from(v));
+        let len = list.lights.len();
+        let begin = (first as usize).min(len);
+        let end = begin + (count as usize).min(len - begin);
+        let mut terms = vec![colour(list.ambient).zip(colour(material.ambient), |a, b| a * b)];
+        for light in &list.lights[begin..end] {
+            terms.push(packed_light_bounded(
+                lobe, material, light, norm, frag, view_dir, range,
+            ));
+        }
+        sum_terms(&terms)
+    }
+
+    /// `shade_light_list(material, n, frag, view)` over `list`: [`shade_light_range`] of every light.
+    pub fn shade_light_list(
+        material: &Material,
+        normal: Vec3,
+        frag_pos: Vec3,
+        view_pos: Vec3,
+        list: &LightList,
+        range: NumericRange,
+    ) -> BVec3 {
+        shade_light_range(
             material,
-            &light.spot(),
             normal,
             frag_pos,
-            view_dir,
+            view_pos,
+            0,
+            u32::MAX,
+            list,
             range,
-        ),
-        _ => BVec3::exact(glam::DVec3::ZERO),
+        )
     }
-}
-
-/// `shade_light_range(material, n, frag, view, first, count)` over `list` (the module's buffer):
-/// the normal and the view direction by candela::vector::direction_to's rule, once; each light's
-/// [`packed_light`] bound; per channel the sum of the ambient term and the run's, in any order.
-// The WGSL function's arguments in its order, then the numeric path.
-#[allow(clippy::too_many_arguments)]
-pub fn shade_light_range(
-    material: &Material,
-    normal: Vec3,
-    frag_pos: Vec3,
-    view_pos: Vec3,
-    first: u32,
-    count: u32,
-    list: &LightList,
-    range: NumericRange,
-) -> BVec3 {
-    shade_light_range_lobe(
-        Lobe::Phong, material, normal, frag_pos, view_pos, first, count, list, range,
-    )
-}
-
-/// [`shade_light_range`] as composed for `terms` (see [`crate::accuracy::shade_lights_with`]).
-#[allow(clippy::too_many_arguments)]
-pub fn shade_light_range_with(
-    terms: Terms,
-    material: &Material,
-    normal: Vec3,
-    frag_pos: Vec3,
-    view_pos: Vec3,
-    first: u32,
-    count: u32,
-    list: &LightList,
-    range: NumericRange,
-) -> BVec3 {
-    let (lobe, material) = with_terms(terms, material);
-    shade_light_range_lobe(
-        lobe, &material, normal, frag_pos, view_pos, first, count, list, range,
-    )
-}
-
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn shade_light_range_lobe(
-    lobe: Lobe,
-    material: &Material,
-    normal: Vec3,
-    frag_pos: Vec3,
-    view_pos: Vec3,
-    first: u32,
-    count: u32,
-    list: &LightList,
-    range: NumericRange,
-) -> BVec3 {
-    let norm = normalize_zero_bounded(BVec3::input(normal), range);
-    let view_dir = direction_to_bounded(BVec3::input(view_pos), BVec3::input(frag_pos), range);
-    let frag = BVec3::input(frag_pos);
-    let colour = |v: [f32; 3]| BVec3::input(Vec3::from(v));
-    let len = list.lights.len();
-    let begin = (first as usize).min(len);
-    let end = begin + (count as usize).min(len - begin);
-    let mut terms = vec![colour(list.ambient).zip(colour(material.ambient), |a, b| a * b)];
-    for light in &list.lights[begin..end] {
-        terms.push(packed_light_bounded(
-            lobe, material, light, norm, frag, view_dir, range,
-        ));
-    }
-    sum_terms(&terms)
-}
-
-/// `shade_light_list(material, n, frag, view)` over `list`: [`shade_light_range`] of every light.
-pub fn shade_light_list(
-    material: &Material,
-    normal: Vec3,
-    frag_pos: Vec3,
-    view_pos: Vec3,
-    list: &LightList,
-    range: NumericRange,
-) -> BVec3 {
-    shade_light_range(
-        material,
-        normal,
-        frag_pos,
-        view_pos,
-        0,
-        u32::MAX,
-        list,
-        range,
-    )
-}
-
 }
 
 #[cfg(feature = "gpu")]
 pub(crate) mod cases {
-//! `candela::light_list`: packed_incidence, packed_light, shade_light_range, shade_light_list.
-//! The last two read the module's buffer: the cases bind a list of their own at its default
-//! place, @group(2) @binding(0), as a storage buffer.
+    //! `candela::light_list`: packed_incidence, packed_light, shade_light_range, shade_light_list.
+    //! The last two read the module's buffer: the cases bind a list of their own at its default
+    //! place, @group(2) @binding(0), as a storage buffer.
 
-use std::sync::OnceLock;
+    use std::sync::OnceLock;
 
-use glam::Vec3;
-use rand::rngs::StdRng;
-use rand::{Rng, SeedableRng};
+    use glam::Vec3;
+    use rand::rngs::StdRng;
+    use rand::{Rng, SeedableRng};
 
-use crate::functions::directional::cases::with_direction;
-use crate::functions::light::cases::{coral, near_mirror};
-use crate::functions::point::cases::{at, stress_lights};
-use crate::functions::spot::cases::spot_from;
-use crate::verify::cases::{four_scaled, three_scaled};
-use crate::gpu::{Binding, Call};
-use crate::layout::{LightList, PackedLight};
-use crate::verify::{Case, Declaration};
-use crate::verify::sample::{
-    STRESS_SHININESS, directional_light, material, point, point_light, spot_light, stress_cones,
-    stress_vectors, uniform, unit,
-};
-use crate::{Material, accuracy, reference};
+    use crate::functions::directional::cases::with_direction;
+    use crate::functions::light::cases::{coral, near_mirror};
+    use crate::functions::point::cases::{at, stress_lights};
+    use crate::functions::spot::cases::spot_from;
+    use crate::gpu::{Binding, Call};
+    use crate::layout::{LightList, PackedLight};
+    use crate::verify::cases::{four_scaled, three_scaled};
+    use crate::verify::sample::{
+        STRESS_SHININESS, directional_light, material, point, point_light, spot_light,
+        stress_cones, stress_vectors, uniform, unit,
+    };
+    use crate::verify::{Case, Declaration};
+    use crate::{Material, accuracy, reference};
 
-/// A light of a random kind near `frag` (one in fifty of an unknown kind, which gives nothing).
-fn random_light(rng: &mut StdRng, frag: Vec3) -> PackedLight {
-    match rng.random_range(0..50) {
-        0 => PackedLight {
-            kind: 7,
-            ..point_light(rng).into()
-        },
-        k if k % 3 == 0 => directional_light(rng).into(),
-        k if k % 3 == 1 => point_light(rng).into(),
-        _ => spot_light(rng, frag).into(),
-    }
-}
-
-/// Every kind in its degenerate forms: a zero direction, the light at `frag`, a light 1e20 away,
-/// every stress falloff and cone, and unknown kinds.
-fn degenerate_lights(frag: Vec3) -> Vec<PackedLight> {
-    let mut out: Vec<PackedLight> = vec![
-        with_direction(Vec3::ZERO).into(),
-        with_direction(Vec3::new(3e38, -3e38, 1.0)).into(),
-        at(frag, ([1.0, 0.09, 0.032], 0.0)).into(),
-        at(frag, ([0.0, 0.0, 1.0], 0.0)).into(),
-        at(frag + Vec3::new(1e20, 0.0, 0.0), ([0.0, 0.0, 1.0], 0.0)).into(),
-        PackedLight {
-            kind: 3,
-            ..at(frag, ([1.0, 0.0, 0.0], 0.0)).into()
-        },
-        PackedLight {
-            kind: u32::MAX,
-            ..with_direction(Vec3::Y).into()
-        },
-    ];
-    for (k, range) in crate::verify::sample::stress_falloffs() {
-        out.push(at(frag + Vec3::new(0.0, 1.0, 1.0), (k, range)).into());
-    }
-    let lamp = at(frag + Vec3::new(0.0, 0.0, 3.0), ([1.0, 0.09, 0.032], 0.0));
-    for cone in stress_cones() {
-        out.push(spot_from(&lamp, Vec3::NEG_Z, cone).into());
-        out.push(spot_from(&lamp, Vec3::ZERO, cone).into());
-    }
-    out
-}
-
-/// The point the degenerate lights of the lists gather around.
-const GATHER: Vec3 = Vec3::new(0.5, -0.25, 1.0);
-
-/// shade_light_range's list: 1024 lights of random kinds, then the degenerate ones.
-pub fn range_list() -> &'static LightList {
-    static LIST: OnceLock<LightList> = OnceLock::new();
-    LIST.get_or_init(|| {
-        let mut rng = StdRng::seed_from_u64(1024);
-        let mut lights: Vec<PackedLight> = (0..1024)
-            .map(|_| {
-                let frag = point(&mut rng, 10.0);
-                random_light(&mut rng, frag)
-            })
-            .collect();
-        lights.extend(degenerate_lights(GATHER));
-        LightList {
-            ambient: [0.02, 0.03, 0.04],
-            lights,
+    /// A light of a random kind near `frag` (one in fifty of an unknown kind, which gives nothing).
+    fn random_light(rng: &mut StdRng, frag: Vec3) -> PackedLight {
+        match rng.random_range(0..50) {
+            0 => PackedLight {
+                kind: 7,
+                ..point_light(rng).into()
+            },
+            k if k % 3 == 0 => directional_light(rng).into(),
+            k if k % 3 == 1 => point_light(rng).into(),
+            _ => spot_light(rng, frag).into(),
         }
-    })
-}
+    }
 
-/// shade_light_list's list: a scene of eight lights, two of each kind and two degenerate.
-pub fn scene_list() -> &'static LightList {
-    static LIST: OnceLock<LightList> = OnceLock::new();
-    LIST.get_or_init(|| {
-        let mut rng = StdRng::seed_from_u64(8);
-        let frag = Vec3::ZERO;
-        let mut lights: Vec<PackedLight> = vec![
-            directional_light(&mut rng).into(),
-            directional_light(&mut rng).into(),
-            point_light(&mut rng).into(),
-            point_light(&mut rng).into(),
-            spot_light(&mut rng, frag).into(),
-            spot_light(&mut rng, frag).into(),
+    /// Every kind in its degenerate forms: a zero direction, the light at `frag`, a light 1e20 away,
+    /// every stress falloff and cone, and unknown kinds.
+    fn degenerate_lights(frag: Vec3) -> Vec<PackedLight> {
+        let mut out: Vec<PackedLight> = vec![
+            with_direction(Vec3::ZERO).into(),
+            with_direction(Vec3::new(3e38, -3e38, 1.0)).into(),
+            at(frag, ([1.0, 0.09, 0.032], 0.0)).into(),
+            at(frag, ([0.0, 0.0, 1.0], 0.0)).into(),
+            at(frag + Vec3::new(1e20, 0.0, 0.0), ([0.0, 0.0, 1.0], 0.0)).into(),
+            PackedLight {
+                kind: 3,
+                ..at(frag, ([1.0, 0.0, 0.0], 0.0)).into()
+            },
+            PackedLight {
+                kind: u32::MAX,
+                ..with_direction(Vec3::Y).into()
+            },
         ];
-        let degenerate = degenerate_lights(GATHER);
-        lights.extend([degenerate[0], degenerate[2]]);
-        LightList {
-            ambient: [0.05, 0.05, 0.05],
-            lights,
+        for (k, range) in crate::verify::sample::stress_falloffs() {
+            out.push(at(frag + Vec3::new(0.0, 1.0, 1.0), (k, range)).into());
         }
-    })
-}
+        let lamp = at(frag + Vec3::new(0.0, 0.0, 3.0), ([1.0, 0.09, 0.032], 0.0));
+        for cone in stress_cones() {
+            out.push(spot_from(&lamp, Vec3::NEG_Z, cone).into());
+            out.push(spot_from(&lamp, Vec3::ZERO, cone).into());
+        }
+        out
+    }
 
-/// The call with `list` bound where `candela::light_list` reads it without defs.
-fn with_list(call: Call, list: &LightList) -> Call {
-    call.with_binding(Binding {
-        group: 2,
-        binding: 0,
-        uniform: false,
-        bytes: list.storage_bytes(),
-    })
-}
+    /// The point the degenerate lights of the lists gather around.
+    const GATHER: Vec3 = Vec3::new(0.5, -0.25, 1.0);
 
-pub(crate) fn cases() -> Vec<Case> {
-    vec![
+    /// shade_light_range's list: 1024 lights of random kinds, then the degenerate ones.
+    pub fn range_list() -> &'static LightList {
+        static LIST: OnceLock<LightList> = OnceLock::new();
+        LIST.get_or_init(|| {
+            let mut rng = StdRng::seed_from_u64(1024);
+            let mut lights: Vec<PackedLight> = (0..1024)
+                .map(|_| {
+                    let frag = point(&mut rng, 10.0);
+                    random_light(&mut rng, frag)
+                })
+                .collect();
+            lights.extend(degenerate_lights(GATHER));
+            LightList {
+                ambient: [0.02, 0.03, 0.04],
+                lights,
+            }
+        })
+    }
+
+    /// shade_light_list's list: a scene of eight lights, two of each kind and two degenerate.
+    pub fn scene_list() -> &'static LightList {
+        static LIST: OnceLock<LightList> = OnceLock::new();
+        LIST.get_or_init(|| {
+            let mut rng = StdRng::seed_from_u64(8);
+            let frag = Vec3::ZERO;
+            let mut lights: Vec<PackedLight> = vec![
+                directional_light(&mut rng).into(),
+                directional_light(&mut rng).into(),
+                point_light(&mut rng).into(),
+                point_light(&mut rng).into(),
+                spot_light(&mut rng, frag).into(),
+                spot_light(&mut rng, frag).into(),
+            ];
+            let degenerate = degenerate_lights(GATHER);
+            lights.extend([degenerate[0], degenerate[2]]);
+            LightList {
+                ambient: [0.05, 0.05, 0.05],
+                lights,
+            }
+        })
+    }
+
+    /// The call with `list` bound where `candela::light_list` reads it without defs.
+    fn with_list(call: Call, list: &LightList) -> Call {
+        call.with_binding(Binding {
+            group: 2,
+            binding: 0,
+            uniform: false,
+            bytes: list.storage_bytes(),
+        })
+    }
+
+    pub(crate) fn cases() -> Vec<Case> {
+        vec![
         Declaration {
             function: "candela::light_list::packed_incidence",
             domain: "lights of every kind (and unknown ones) as their own functions' domains",
@@ -744,52 +755,51 @@ pub(crate) fn cases() -> Vec<Case> {
         .case()
         .with_call(|call| with_list(call, scene_list())),
     ]
-}
-
-/// Every point light of the stress set as each kind.
-fn stress_packed() -> Vec<(PackedLight, Vec3)> {
-    let cones = stress_cones();
-    let axes = stress_vectors();
-    let mut out = Vec::new();
-    for (i, (p, frag)) in stress_lights().into_iter().enumerate() {
-        out.push((p.into(), frag));
-        let axis = axes[i % axes.len()];
-        out.push((spot_from(&p, axis, cones[i % cones.len()]).into(), frag));
-        out.push((with_direction(axis).into(), frag));
     }
-    out
-}
 
-fn incidence_args(light: &PackedLight, frag: Vec3) -> (PackedLight, Vec3) {
-    (*light, frag)
-}
+    /// Every point light of the stress set as each kind.
+    fn stress_packed() -> Vec<(PackedLight, Vec3)> {
+        let cones = stress_cones();
+        let axes = stress_vectors();
+        let mut out = Vec::new();
+        for (i, (p, frag)) in stress_lights().into_iter().enumerate() {
+            out.push((p.into(), frag));
+            let axis = axes[i % axes.len()];
+            out.push((spot_from(&p, axis, cones[i % cones.len()]).into(), frag));
+            out.push((with_direction(axis).into(), frag));
+        }
+        out
+    }
 
-/// packed_light's arguments: the material, the light, n, the fragment and v.
-type LightArgs = (Material, PackedLight, Vec3, Vec3, Vec3);
+    fn incidence_args(light: &PackedLight, frag: Vec3) -> (PackedLight, Vec3) {
+        (*light, frag)
+    }
 
-fn light_args(m: &Material, light: &PackedLight, n: Vec3, frag: Vec3, v: Vec3) -> LightArgs {
-    (*m, *light, n, frag, v)
-}
+    /// packed_light's arguments: the material, the light, n, the fragment and v.
+    type LightArgs = (Material, PackedLight, Vec3, Vec3, Vec3);
 
-/// shade_light_list's arguments: the material, the normal, the fragment and the viewer.
-type SumArgs = (Material, Vec3, Vec3, Vec3);
+    fn light_args(m: &Material, light: &PackedLight, n: Vec3, frag: Vec3, v: Vec3) -> LightArgs {
+        (*m, *light, n, frag, v)
+    }
 
-fn sum_args_of(m: &Material, normal: Vec3, frag: Vec3, view: Vec3) -> SumArgs {
-    (*m, normal, frag, view)
-}
+    /// shade_light_list's arguments: the material, the normal, the fragment and the viewer.
+    type SumArgs = (Material, Vec3, Vec3, Vec3);
 
-/// shade_light_range's arguments: shade_light_list's, the first light and the count.
-type RangeArgs = (Material, Vec3, Vec3, Vec3, u32, u32);
+    fn sum_args_of(m: &Material, normal: Vec3, frag: Vec3, view: Vec3) -> SumArgs {
+        (*m, normal, frag, view)
+    }
 
-fn range_args_of(
-    m: &Material,
-    normal: Vec3,
-    frag: Vec3,
-    view: Vec3,
-    first: u32,
-    count: u32,
-) -> RangeArgs {
-    (*m, normal, frag, view, first, count)
-}
+    /// shade_light_range's arguments: shade_light_list's, the first light and the count.
+    type RangeArgs = (Material, Vec3, Vec3, Vec3, u32, u32);
 
+    fn range_args_of(
+        m: &Material,
+        normal: Vec3,
+        frag: Vec3,
+        view: Vec3,
+        first: u32,
+        count: u32,
+    ) -> RangeArgs {
+        (*m, normal, frag, view, first, count)
+    }
 }

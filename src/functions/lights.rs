@@ -2,273 +2,275 @@
 //! ([`twin`]), the error bound WGSL's rules give it ([`bound`]) and its GPU cases.
 
 pub mod twin {
-use glam::DVec3;
+    use glam::DVec3;
 
-use crate::functions::directional::twin::directional_light_with;
-use crate::functions::point::twin::point_light_with;
-use crate::functions::spot::twin::spot_light_with;
-use crate::reference::{
-    DirectionalLight, Material, PointLight, SpotLight, normalize_or_zero,
-};
-use crate::defs::Terms;
+    use crate::defs::Terms;
+    use crate::functions::directional::twin::directional_light_with;
+    use crate::functions::point::twin::point_light_with;
+    use crate::functions::spot::twin::spot_light_with;
+    use crate::reference::{DirectionalLight, Material, PointLight, SpotLight, normalize_or_zero};
 
-/// Twin of the WGSL `candela::lights::Lights` for the counts it holds, in f64. See
-/// [`crate::layout::Lights`].
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Lights {
-    /// The scene's ambient light.
-    pub ambient: DVec3,
-    /// The directional lights.
-    pub directional: Vec<DirectionalLight>,
-    /// The point lights.
-    pub point: Vec<PointLight>,
-    /// The spotlights.
-    pub spot: Vec<SpotLight>,
-}
-
-/// `lights.ambient * m.ambient` plus every light's contribution, with the normal and the view
-/// direction normalized once (zero where undefined). Twin of `candela::lights::shade_lights`
-/// without term defs, composed for `lights`' counts; `lights` is the module's uniform, which
-/// the twin takes last, as [`crate::reference::shade_light_list`] takes the list.
-pub fn shade_lights(
-    material: Material,
-    normal: DVec3,
-    frag_pos: DVec3,
-    view_pos: DVec3,
-    lights: &Lights,
-) -> DVec3 {
-    shade_lights_with(
-        Terms::COMPLETE,
-        material,
-        normal,
-        frag_pos,
-        view_pos,
-        lights,
-    )
-}
-
-/// `candela::lights::shade_lights` as composed for `terms` (a variant's term defs,
-/// [`crate::variant::Variant::light_defs`]): each term left out is zero, the lobe is the terms'.
-pub fn shade_lights_with(
-    terms: Terms,
-    material: Material,
-    normal: DVec3,
-    frag_pos: DVec3,
-    view_pos: DVec3,
-    lights: &Lights,
-) -> DVec3 {
-    let (lobe, material) = terms.apply(material);
-    let norm = normalize_or_zero(normal);
-    let view_dir = normalize_or_zero(view_pos - frag_pos);
-    let mut color = lights.ambient * material.ambient;
-    for light in &lights.directional {
-        color += directional_light_with(lobe, material, *light, norm, view_dir);
+    /// Twin of the WGSL `candela::lights::Lights` for the counts it holds, in f64. See
+    /// [`crate::layout::Lights`].
+    #[derive(Clone, Debug, Default, PartialEq)]
+    pub struct Lights {
+        /// The scene's ambient light.
+        pub ambient: DVec3,
+        /// The directional lights.
+        pub directional: Vec<DirectionalLight>,
+        /// The point lights.
+        pub point: Vec<PointLight>,
+        /// The spotlights.
+        pub spot: Vec<SpotLight>,
     }
-    for light in &lights.point {
-        color += point_light_with(lobe, material, *light, norm, frag_pos, view_dir);
+
+    /// `lights.ambient * m.ambient` plus every light's contribution, with the normal and the view
+    /// direction normalized once (zero where undefined). Twin of `candela::lights::shade_lights`
+    /// without term defs, composed for `lights`' counts; `lights` is the module's uniform, which
+    /// the twin takes last, as [`crate::reference::shade_light_list`] takes the list.
+    pub fn shade_lights(
+        material: Material,
+        normal: DVec3,
+        frag_pos: DVec3,
+        view_pos: DVec3,
+        lights: &Lights,
+    ) -> DVec3 {
+        shade_lights_with(
+            Terms::COMPLETE,
+            material,
+            normal,
+            frag_pos,
+            view_pos,
+            lights,
+        )
     }
-    for light in &lights.spot {
-        color += spot_light_with(lobe, material, *light, norm, frag_pos, view_dir);
+
+    /// `candela::lights::shade_lights` as composed for `terms` (a variant's term defs,
+    /// [`crate::variant::Variant::light_defs`]): each term left out is zero, the lobe is the terms'.
+    pub fn shade_lights_with(
+        terms: Terms,
+        material: Material,
+        normal: DVec3,
+        frag_pos: DVec3,
+        view_pos: DVec3,
+        lights: &Lights,
+    ) -> DVec3 {
+        let (lobe, material) = terms.apply(material);
+        let norm = normalize_or_zero(normal);
+        let view_dir = normalize_or_zero(view_pos - frag_pos);
+        let mut color = lights.ambient * material.ambient;
+        for light in &lights.directional {
+            color += directional_light_with(lobe, material, *light, norm, view_dir);
+        }
+        for light in &lights.point {
+            color += point_light_with(lobe, material, *light, norm, frag_pos, view_dir);
+        }
+        for light in &lights.spot {
+            color += spot_light_with(lobe, material, *light, norm, frag_pos, view_dir);
+        }
+        color
     }
-    color
-}
 
+    /// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
+    /// exact one way, rounding each member to the nearest f32 the other.
+    mod from_layout {
+        use crate::layout::*;
+        use crate::reference;
 
-/// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
-/// exact one way, rounding each member to the nearest f32 the other.
-mod from_layout {
-    use crate::layout::*;
-    use crate::reference;
-
-impl From<&Lights> for reference::Lights {
-    fn from(l: &Lights) -> Self {
-        Self {
-            ambient: glam::Vec3::from(l.ambient).as_dvec3(),
-            directional: l.directional.iter().map(|&x| x.into()).collect(),
-            point: l.point.iter().map(|&x| x.into()).collect(),
-            spot: l.spot.iter().map(|&x| x.into()).collect(),
+        impl From<&Lights> for reference::Lights {
+            fn from(l: &Lights) -> Self {
+                Self {
+                    ambient: glam::Vec3::from(l.ambient).as_dvec3(),
+                    directional: l.directional.iter().map(|&x| x.into()).collect(),
+                    point: l.point.iter().map(|&x| x.into()).collect(),
+                    spot: l.spot.iter().map(|&x| x.into()).collect(),
+                }
+            }
         }
     }
 }
 
-}
-
-}
-
 pub mod bound {
-use glam::Vec3;
+    use glam::Vec3;
 
-use crate::functions::directional::bound::directional_light_bounded;
-use crate::functions::point::bound::point_light_bounded;
-use crate::functions::spot::bound::spot_light_bounded;
-use crate::functions::vector::bound::{direction_to_bounded, normalize_zero_bounded};
-use crate::accuracy::{BVec3, sum};
-use crate::Material;
-use crate::layout::Lights;
-use crate::defs::NumericRange;
-use crate::defs::{Lobe, Terms};
+    use crate::Material;
+    use crate::accuracy::{BVec3, sum};
+    use crate::defs::NumericRange;
+    use crate::defs::{Lobe, Terms};
+    use crate::functions::directional::bound::directional_light_bounded;
+    use crate::functions::point::bound::point_light_bounded;
+    use crate::functions::spot::bound::spot_light_bounded;
+    use crate::functions::vector::bound::{direction_to_bounded, normalize_zero_bounded};
+    use crate::layout::Lights;
 
-/// `shade_lights(material, n, frag, view)` over the uniform `lights`, composed for `lights`' counts: the normal and
-/// the view direction by candela::vector::direction_to's rule, once; each light's bound
-/// ([`crate::accuracy::directional_light`], [`crate::accuracy::point_light`], [`crate::accuracy::spot_light`]); and per channel
-/// the sum of the ambient term and every light's, `1 + n` terms in any order (γ(n)).
-pub fn shade_lights(
-    material: &Material,
-    normal: Vec3,
-    frag_pos: Vec3,
-    view_pos: Vec3,
-    lights: &Lights,
-    range: NumericRange,
-) -> BVec3 {
-    shade_lights_lobe(Lobe::Phong, material, normal, frag_pos, view_pos, lights, range)
-}
-
-/// [`shade_lights`] with Blinn-Phong's lobe where `lobe` (terms a variant leaves out are
-/// passed as a material with that colour zero).
-pub(crate) fn shade_lights_lobe(
-    lobe: Lobe,
-    material: &Material,
-    normal: Vec3,
-    frag_pos: Vec3,
-    view_pos: Vec3,
-    lights: &Lights,
-    range: NumericRange,
-) -> BVec3 {
-    let norm = normalize_zero_bounded(BVec3::input(normal), range);
-    let view_dir = direction_to_bounded(BVec3::input(view_pos), BVec3::input(frag_pos), range);
-    let frag = BVec3::input(frag_pos);
-    let colour = |v: [f32; 3]| BVec3::input(Vec3::from(v));
-    let mut terms = vec![colour(lights.ambient).zip(colour(material.ambient), |a, b| a * b)];
-    for light in &lights.directional {
-        terms.push(directional_light_bounded(
-            lobe, material, light, norm, view_dir, range,
-        ));
+    /// `shade_lights(material, n, frag, view)` over the uniform `lights`, composed for `lights`' counts: the normal and
+    /// the view direction by candela::vector::direction_to's rule, once; each light's bound
+    /// ([`crate::accuracy::directional_light`], [`crate::accuracy::point_light`], [`crate::accuracy::spot_light`]); and per channel
+    /// the sum of the ambient term and every light's, `1 + n` terms in any order (γ(n)).
+    pub fn shade_lights(
+        material: &Material,
+        normal: Vec3,
+        frag_pos: Vec3,
+        view_pos: Vec3,
+        lights: &Lights,
+        range: NumericRange,
+    ) -> BVec3 {
+        shade_lights_lobe(
+            Lobe::Phong,
+            material,
+            normal,
+            frag_pos,
+            view_pos,
+            lights,
+            range,
+        )
     }
-    for light in &lights.point {
-        terms.push(point_light_bounded(
-            lobe, material, light, norm, frag, view_dir, range,
-        ));
-    }
-    for light in &lights.spot {
-        terms.push(spot_light_bounded(
-            lobe, material, light, norm, frag, view_dir, range,
-        ));
-    }
-    sum_terms(&terms)
-}
 
-/// Per channel, the sum of every term in any order.
-pub(crate) fn sum_terms(terms: &[BVec3]) -> BVec3 {
-    BVec3(std::array::from_fn(|i| {
-        let channel: Vec<_> = terms.iter().map(|t| t.0[i]).collect();
-        sum(&channel)
-    }))
-}
-
-/// [`shade_lights`] as composed for `terms` (a variant's term defs): the terms left out as zero
-/// colours (their products are then exactly zero, as the code that is not compiled), its lobe.
-pub fn shade_lights_with(
-    terms: Terms,
-    material: &Material,
-    normal: Vec3,
-    frag_pos: Vec3,
-    view_pos: Vec3,
-    lights: &Lights,
-    range: NumericRange,
-) -> BVec3 {
-    let (lobe, material) = with_terms(terms, material);
-    shade_lights_lobe(lobe, &material, normal, frag_pos, view_pos, lights, range)
-}
-
-/// The lobe `terms` shade with, and the material with the colours of the terms they leave out
-/// zero.
-pub(crate) fn with_terms(terms: Terms, material: &Material) -> (Lobe, Material) {
-    let mut material = *material;
-    if !terms.ambient {
-        material.ambient = [0.0; 3];
+    /// [`shade_lights`] with Blinn-Phong's lobe where `lobe` (terms a variant leaves out are
+    /// passed as a material with that colour zero).
+    pub(crate) fn shade_lights_lobe(
+        lobe: Lobe,
+        material: &Material,
+        normal: Vec3,
+        frag_pos: Vec3,
+        view_pos: Vec3,
+        lights: &Lights,
+        range: NumericRange,
+    ) -> BVec3 {
+        let norm = normalize_zero_bounded(BVec3::input(normal), range);
+        let view_dir = direction_to_bounded(BVec3::input(view_pos), BVec3::input(frag_pos), range);
+        let frag = BVec3::input(frag_pos);
+        let colour = |v: [f32; 3]| BVec3::input(Vec3::from(v));
+        let mut terms = vec![colour(lights.ambient).zip(colour(material.ambient), |a, b| a * b)];
+        for light in &lights.directional {
+            terms.push(directional_light_bounded(
+                lobe, material, light, norm, view_dir, range,
+            ));
+        }
+        for light in &lights.point {
+            terms.push(point_light_bounded(
+                lobe, material, light, norm, frag, view_dir, range,
+            ));
+        }
+        for light in &lights.spot {
+            terms.push(spot_light_bounded(
+                lobe, material, light, norm, frag, view_dir, range,
+            ));
+        }
+        sum_terms(&terms)
     }
-    if !terms.diffuse {
-        material.diffuse = [0.0; 3];
-    }
-    if terms.specular.is_none() {
-        material.specular = [0.0; 3];
-    }
-    (terms.specular.unwrap_or(Lobe::Phong), material)
-}
 
+    /// Per channel, the sum of every term in any order.
+    pub(crate) fn sum_terms(terms: &[BVec3]) -> BVec3 {
+        BVec3(std::array::from_fn(|i| {
+            let channel: Vec<_> = terms.iter().map(|t| t.0[i]).collect();
+            sum(&channel)
+        }))
+    }
+
+    /// [`shade_lights`] as composed for `terms` (a variant's term defs): the terms left out as zero
+    /// colours (their products are then exactly zero, as the code that is not compiled), its lobe.
+    pub fn shade_lights_with(
+        terms: Terms,
+        material: &Material,
+        normal: Vec3,
+        frag_pos: Vec3,
+        view_pos: Vec3,
+        lights: &Lights,
+        range: NumericRange,
+    ) -> BVec3 {
+        let (lobe, material) = with_terms(terms, material);
+        shade_lights_lobe(lobe, &material, normal, frag_pos, view_pos, lights, range)
+    }
+
+    /// The lobe `terms` shade with, and the material with the colours of the terms they leave out
+    /// zero.
+    pub(crate) fn with_terms(terms: Terms, material: &Material) -> (Lobe, Material) {
+        let mut material = *material;
+        if !terms.ambient {
+            material.ambient = [0.0; 3];
+        }
+        if !terms.diffuse {
+            material.diffuse = [0.0; 3];
+        }
+        if terms.specular.is_none() {
+            material.specular = [0.0; 3];
+        }
+        (terms.specular.unwrap_or(Lobe::Phong), material)
+    }
 }
 
 #[cfg(feature = "gpu")]
 pub(crate) mod cases {
-//! `candela::lights`: shade_lights, composed for two directional lights, four point lights and
-//! two spotlights, over one scene bound as the module's uniform.
+    //! `candela::lights`: shade_lights, composed for two directional lights, four point lights and
+    //! two spotlights, over one scene bound as the module's uniform.
 
-use std::sync::OnceLock;
+    use std::sync::OnceLock;
 
-use glam::Vec3;
-use rand::rngs::StdRng;
-use rand::{Rng, SeedableRng};
+    use glam::Vec3;
+    use rand::rngs::StdRng;
+    use rand::{Rng, SeedableRng};
 
-use crate::functions::directional::cases::with_direction;
-use crate::functions::light::cases::coral;
-use crate::functions::point::cases::{at, stress_lights};
-use crate::functions::spot::cases::spot_from;
-use crate::verify::cases::three_scaled;
-use crate::gpu::{Binding, Call};
-use crate::layout::Lights;
-use crate::lights::LightCounts;
-use crate::variant::{LightLayout, Variant};
-use crate::verify::{Case, Declaration};
-use crate::verify::sample::{
-    STRESS_SHININESS, color, directional_light, material, point, point_light, spot_light,
-    stress_vectors, uniform, unit,
-};
-use crate::{Material, accuracy, reference};
+    use crate::functions::directional::cases::with_direction;
+    use crate::functions::light::cases::coral;
+    use crate::functions::point::cases::{at, stress_lights};
+    use crate::functions::spot::cases::spot_from;
+    use crate::gpu::{Binding, Call};
+    use crate::layout::Lights;
+    use crate::lights::LightCounts;
+    use crate::variant::{LightLayout, Variant};
+    use crate::verify::cases::three_scaled;
+    use crate::verify::sample::{
+        STRESS_SHININESS, color, directional_light, material, point, point_light, spot_light,
+        stress_vectors, uniform, unit,
+    };
+    use crate::verify::{Case, Declaration};
+    use crate::{Material, accuracy, reference};
 
-/// The counts the case composes `candela::lights` for.
-pub const COUNTS: LightCounts = LightCounts {
-    directional: 2,
-    point: 4,
-    spot: 2,
-};
+    /// The counts the case composes `candela::lights` for.
+    pub const COUNTS: LightCounts = LightCounts {
+        directional: 2,
+        point: 4,
+        spot: 2,
+    };
 
-/// The variant of [`COUNTS`] with every term: its [`Variant::light_defs`] compose the case.
-pub fn variant() -> Variant {
-    Variant {
-        lights: LightLayout::Specialised(COUNTS),
-        ..Variant::COMPLETE
+    /// The variant of [`COUNTS`] with every term: its [`Variant::light_defs`] compose the case.
+    pub fn variant() -> Variant {
+        Variant {
+            lights: LightLayout::Specialised(COUNTS),
+            ..Variant::COMPLETE
+        }
     }
-}
 
-/// The case's scene, bound as the module's uniform: LearnOpenGL's multiple lights in small (the
-/// sun, two lamps, a torch aimed at the origin) and one random light of each kind, each as its
-/// own function's domain.
-pub fn scene() -> &'static Lights {
-    static SCENE: OnceLock<Lights> = OnceLock::new();
-    SCENE.get_or_init(|| {
-        let mut rng = StdRng::seed_from_u64(8);
-        let mut lights = lecture_lights(Vec3::ZERO);
-        lights.ambient = color(&mut rng, -0.1, 0.1).into();
-        lights.directional.push(directional_light(&mut rng));
-        lights.point.push(point_light(&mut rng));
-        lights.point.push(point_light(&mut rng));
-        lights.spot.push(spot_light(&mut rng, Vec3::ZERO));
-        lights
-    })
-}
+    /// The case's scene, bound as the module's uniform: LearnOpenGL's multiple lights in small (the
+    /// sun, two lamps, a torch aimed at the origin) and one random light of each kind, each as its
+    /// own function's domain.
+    pub fn scene() -> &'static Lights {
+        static SCENE: OnceLock<Lights> = OnceLock::new();
+        SCENE.get_or_init(|| {
+            let mut rng = StdRng::seed_from_u64(8);
+            let mut lights = lecture_lights(Vec3::ZERO);
+            lights.ambient = color(&mut rng, -0.1, 0.1).into();
+            lights.directional.push(directional_light(&mut rng));
+            lights.point.push(point_light(&mut rng));
+            lights.point.push(point_light(&mut rng));
+            lights.spot.push(spot_light(&mut rng, Vec3::ZERO));
+            lights
+        })
+    }
 
-/// The call with [`scene`] bound where `candela::lights` reads it without defs.
-fn with_scene(call: Call) -> Call {
-    call.with_binding(Binding {
-        group: 2,
-        binding: 0,
-        uniform: true,
-        bytes: scene().to_bytes(),
-    })
-}
+    /// The call with [`scene`] bound where `candela::lights` reads it without defs.
+    fn with_scene(call: Call) -> Call {
+        call.with_binding(Binding {
+            group: 2,
+            binding: 0,
+            uniform: true,
+            bytes: scene().to_bytes(),
+        })
+    }
 
-pub(crate) fn cases() -> Vec<Case> {
-    vec![Declaration {
+    pub(crate) fn cases() -> Vec<Case> {
+        vec![Declaration {
         function: "candela::lights::shade_lights",
         domain: "composed for 2 directional, 4 point and 2 spot lights: one scene bound as the module's uniform (the lecture's sun, lamps and torch, and a random light of each kind as its own function's domain, a scene ambient in [-0.1, 0.1)); normals of length 0.1..10, points in [-10, 10)^3",
         rule: "normalize's rule (the normal), direction_to's (the view direction), each light's own rule, sum of 1 + 8 terms γ(8) in any order",
@@ -332,30 +334,34 @@ pub(crate) fn cases() -> Vec<Case> {
     }
     .case()
     .with_call(|call| with_scene(call.with_defs(variant().light_defs())))]
-}
-
-/// LearnOpenGL's multiple-lights scene in small: the sun, two lamps and a torch aimed at `frag`.
-fn lecture_lights(frag: Vec3) -> Lights {
-    let c = |deg: f64| deg.to_radians().cos() as f32;
-    let lecture = ([1.0, 0.09, 0.032], 0.0);
-    let torch = at(Vec3::new(0.0, 0.0, 3.0), lecture);
-    Lights {
-        ambient: [0.0; 3],
-        directional: vec![with_direction(Vec3::new(-0.2, -1.0, -0.3))],
-        point: vec![
-            at(Vec3::new(0.7, 0.2, 2.0), lecture),
-            at(Vec3::new(2.3, -3.3, -4.0), ([0.0, 0.0, 1.0], 20.0)),
-        ],
-        spot: vec![spot_from(
-            &torch,
-            frag - Vec3::new(0.0, 0.0, 3.0),
-            (c(12.5), c(15.0)),
-        )],
     }
-}
 
-fn shade_args(m: &Material, normal: Vec3, frag: Vec3, view: Vec3) -> (Material, Vec3, Vec3, Vec3) {
-    (*m, normal, frag, view)
-}
+    /// LearnOpenGL's multiple-lights scene in small: the sun, two lamps and a torch aimed at `frag`.
+    fn lecture_lights(frag: Vec3) -> Lights {
+        let c = |deg: f64| deg.to_radians().cos() as f32;
+        let lecture = ([1.0, 0.09, 0.032], 0.0);
+        let torch = at(Vec3::new(0.0, 0.0, 3.0), lecture);
+        Lights {
+            ambient: [0.0; 3],
+            directional: vec![with_direction(Vec3::new(-0.2, -1.0, -0.3))],
+            point: vec![
+                at(Vec3::new(0.7, 0.2, 2.0), lecture),
+                at(Vec3::new(2.3, -3.3, -4.0), ([0.0, 0.0, 1.0], 20.0)),
+            ],
+            spot: vec![spot_from(
+                &torch,
+                frag - Vec3::new(0.0, 0.0, 3.0),
+                (c(12.5), c(15.0)),
+            )],
+        }
+    }
 
+    fn shade_args(
+        m: &Material,
+        normal: Vec3,
+        frag: Vec3,
+        view: Vec3,
+    ) -> (Material, Vec3, Vec3, Vec3) {
+        (*m, normal, frag, view)
+    }
 }
