@@ -1,6 +1,8 @@
 //! The naive formulas (bench/wgsl/baselines/naive.wgsl) fail where the numerics notes say, on the
 //! GPU, and candela's stable formulations do not: the improvement is shown, not claimed.
 
+// The workspace's test helpers, shared with the library's tests.
+#[path = "../../tests/common/mod.rs"]
 mod common;
 
 use candela::gpu::{ArgType, Call};

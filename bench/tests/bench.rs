@@ -3,6 +3,8 @@
 //! ones that follow from f32 arithmetic and the formulas themselves, not from how fast or how
 //! accurate this adapter happens to be; no time is asserted.
 
+// The workspace's test helpers, shared with the library's tests.
+#[path = "../../tests/common/mod.rs"]
 mod common;
 
 use std::sync::OnceLock;

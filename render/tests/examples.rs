@@ -3,6 +3,8 @@
 //! scene lies whole beside its panel: what the window shows there is the headless render of that
 //! size. (CI installs Xvfb and fails without it; elsewhere a missing Xvfb is reported as a skip.)
 
+// The workspace's test helpers, shared with the library's tests.
+#[path = "../../tests/common/mod.rs"]
 mod common;
 
 use std::process::Command;

@@ -6,6 +6,8 @@
 //! pipeline and are probed against the twins of `candela::lights` and `candela::light_list`.
 //! Every pipeline variant builds a render pipeline.
 
+// The workspace's test helpers, shared with the library's tests.
+#[path = "../../tests/common/mod.rs"]
 mod common;
 
 use candela::lights::{Falloff, LightCounts};

@@ -1,4 +1,7 @@
-//! Shared by the GPU test binaries: one device per process, and the sweep of one function.
+//! Shared by the test binaries of every crate in the workspace: one device per process, a
+//! function's call and kernel, a struct's layout against naga's, the example binaries as cargo
+//! built them (next to the test, no older than the sources of the crate that runs it), and
+//! whether a window can be opened.
 #![allow(dead_code)]
 
 use candela::gpu::Gpu;
