@@ -16,7 +16,8 @@
 //!   light lists.
 //! - [`Material`] and [`Light`] (and the rest of [`layout`]) are the uniform-buffer layouts;
 //!   [`material_table`] is the lecture's table; [`variant`] and [`pipelines`] compile for each
-//!   scene only what it uses, with the shader defs of [`defs`]; [`stages`] rebuilds the
+//!   scene only what it uses, with the shader defs of [`defs`] (which also holds the choices
+//!   they encode: the numeric path, the lobe and terms, the light counts); [`stages`] rebuilds the
 //!   lecture's earlier steps from the one final model.
 //!
 //! That is the core, and all a shader library needs: it depends on naga, naga_oil, glam,

@@ -4,6 +4,9 @@
 //! This is the truth the GPU is measured against. It is written for clarity and accuracy: the
 //! formulas as the lecture states them, in f64, with the degenerate points defined the same way
 //! the WGSL documents them (never by copying the WGSL's f32 shortcuts).
+//!
+//! Each twin is declared beside its bound and its GPU case, in its module's Rust file
+//! (`src/functions/<module>.rs`, its `twin` part); this page lists them all.
 
 macro_rules! twins {
     ($m:ident) => {

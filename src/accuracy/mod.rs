@@ -1,4 +1,6 @@
-//! Error bounds derived from WGSL's accuracy rules, for every public WGSL function.
+//! Error bounds derived from WGSL's accuracy rules, for every public WGSL function. Each bound is
+//! declared beside its twin and its GPU case (`src/functions/<module>.rs`, its `bound` part);
+//! this module lists them all and holds the arithmetic they are built from.
 //!
 //! A [`Bounded`] is a value computed exactly (f64 stands in for exact arithmetic) together with a
 //! bound on how far any conforming f32 evaluation of the same formula can be from it. Each bound

@@ -1,5 +1,7 @@
-//! One [`Case`] per public WGSL function, a file per WGSL module: each holds its module's cases
-//! in the WGSL file's order with their edge and stress inputs.
+//! The list of every [`Case`] and the checks and samplers the cases share. Each case is declared
+//! in its module's Rust file, `src/functions/<module>.rs` (its `cases` part, beside the twin and
+//! the bound), in the WGSL file's order with its edge and stress inputs; the build script lists
+//! the modules.
 //!
 //! Stress inputs are degenerate, extreme and adversarial, per function: zero and near-zero
 //! vectors, parallel, antiparallel and grazing pairs, coordinates 1e-20 to 1e20, shininess 0 to
