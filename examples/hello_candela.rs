@@ -14,7 +14,6 @@ use std::borrow::Cow;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use bytemuck::Zeroable;
 use glam::Vec3;
 use naga_oil::compose::{Composer, NagaModuleDescriptor};
 use wgpu::util::DeviceExt;
@@ -69,13 +68,20 @@ pub const CLEAR: wgpu::Color = wgpu::Color {
 };
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
-/// The WGSL `Camera` above, padded to its 80 bytes (a vec3 is aligned like a vec4).
-#[repr(C)]
-#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+/// The WGSL `Camera` above. encase lays it out as WGSL does (80 bytes: a vec3 is aligned like a
+/// vec4), as candela's own layouts are.
+#[derive(Clone, Copy, Default, encase::ShaderType)]
 struct CameraUniform {
-    view_proj: [[f32; 4]; 4],
-    position: [f32; 3],
-    _pad: f32,
+    view_proj: glam::Mat4,
+    position: Vec3,
+}
+
+impl CameraUniform {
+    fn to_bytes(self) -> Vec<u8> {
+        let mut buffer = encase::UniformBuffer::new(Vec::new());
+        buffer.write(&self).expect("a Vec grows to hold the camera");
+        buffer.into_inner()
+    }
 }
 
 #[repr(C)]
@@ -170,12 +176,12 @@ impl Cube {
             })
         };
         let uniform = wgpu::BufferUsages::UNIFORM;
-        let material = buffer("material", bytemuck::bytes_of(&material()), uniform);
-        let light = buffer("light", bytemuck::bytes_of(&light()), uniform);
+        let material = buffer("material", &material().to_bytes(), uniform);
+        let light = buffer("light", &light().to_bytes(), uniform);
         // The camera changes with the target's aspect ratio: written by `aim`, so COPY_DST.
         let camera = buffer(
             "camera",
-            bytemuck::bytes_of(&CameraUniform::zeroed()),
+            &CameraUniform::default().to_bytes(),
             uniform | wgpu::BufferUsages::COPY_DST,
         );
         let vertices = cube_vertices();
@@ -248,11 +254,10 @@ impl Cube {
     /// Points the camera at the cube for a target of `width x height` pixels.
     fn aim(&self, queue: &wgpu::Queue, width: u32, height: u32) {
         let camera = CameraUniform {
-            view_proj: view_proj(width, height).to_cols_array_2d(),
-            position: EYE.into(),
-            _pad: 0.0,
+            view_proj: view_proj(width, height),
+            position: EYE,
         };
-        queue.write_buffer(&self.camera, 0, bytemuck::bytes_of(&camera));
+        queue.write_buffer(&self.camera, 0, &camera.to_bytes());
     }
 
     fn draw(

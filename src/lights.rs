@@ -356,11 +356,10 @@ impl LightSource {
             LightSource::Point { .. } => Vec3::ZERO,
         };
         DirectionalLight {
-            direction: direction.into(),
-            ambient: i.ambient.into(),
-            diffuse: i.diffuse.into(),
-            specular: i.specular.into(),
-            ..DirectionalLight::default()
+            direction,
+            ambient: i.ambient,
+            diffuse: i.diffuse,
+            specular: i.specular,
         }
     }
 
@@ -377,13 +376,12 @@ impl LightSource {
         };
         let (attenuation, range) = falloff.gpu();
         PointLight {
-            position: position.into(),
+            position,
             range,
-            attenuation,
-            ambient: i.ambient.into(),
-            diffuse: i.diffuse.into(),
-            specular: i.specular.into(),
-            ..PointLight::default()
+            attenuation: attenuation.into(),
+            ambient: i.ambient,
+            diffuse: i.diffuse,
+            specular: i.specular,
         }
     }
 
@@ -405,7 +403,6 @@ impl LightSource {
             ambient: point.ambient,
             diffuse: point.diffuse,
             specular: point.specular,
-            ..SpotLight::default()
         }
     }
 }
@@ -455,7 +452,7 @@ impl SceneLights {
     pub fn specialised(&self) -> Lights {
         let of = |kind| self.lights.iter().filter(move |l| l.kind() == kind);
         Lights {
-            ambient: self.ambient.into(),
+            ambient: self.ambient,
             directional: of(LightKind::Directional)
                 .map(LightSource::gpu_directional)
                 .collect(),
@@ -467,7 +464,7 @@ impl SceneLights {
     /// The dynamic list (`candela::light_list::LightList`), in the scene's order.
     pub fn list(&self) -> LightList {
         LightList {
-            ambient: self.ambient.into(),
+            ambient: self.ambient,
             lights: self.lights.iter().map(LightSource::packed).collect(),
         }
     }

@@ -16,7 +16,7 @@ pub struct NamedMaterial {
     /// The name as the table spells it, e.g. `black plastic`.
     pub name: &'static str,
     /// The material in f64, with `shininess` as the exponent (table value times 128).
-    pub material: reference::Material,
+    pub material: reference::DMaterial,
     /// The table's own shininess column, a fraction of 128.
     pub table_shininess: f64,
 }
@@ -33,7 +33,7 @@ macro_rules! entry {
         #[doc = concat!("The table's `", $name, "`; shininess ", stringify!($shine), " x 128.")]
         pub const $ident: NamedMaterial = NamedMaterial {
             name: $name,
-            material: reference::Material {
+            material: reference::DMaterial {
                 ambient: DVec3::from_array($a),
                 diffuse: DVec3::from_array($d),
                 specular: DVec3::from_array($s),

@@ -9,7 +9,7 @@
 //! | [`basic_lighting`] (Specular Lighting) | `(0.1 + diff + 0.5 spec) lightColor * objectColor`, shininess 32 |
 //! | [`materials_full_intensity`] (Setting Materials) | `ambient + diff diffuse + spec specular` of the material |
 //! | [`light_properties`] | the same with light intensities 0.2, 0.5, 1.0 |
-//! | [`light_colors`] (Different Light Colors) | diffuse `0.5 c(t)`, ambient `0.2` of that, `c(t) = (sin 2t, sin 0.7t, sin 1.3t)` |
+//! | [`light_colors`] (Different DLight Colors) | diffuse `0.5 c(t)`, ambient `0.2` of that, `c(t) = (sin 2t, sin 0.7t, sin 1.3t)` |
 //!
 //! One difference from the lecture's shaders, by design: `shade` puts no highlight where
 //! `diff == 0` (the lecture's Basic Lighting shader can light a back face with specular when the
@@ -17,7 +17,7 @@
 
 use glam::DVec3;
 
-use crate::reference::{Light, Material};
+use crate::reference::{DLight, DMaterial};
 
 /// The lecture's object colour, coral.
 pub const CORAL: DVec3 = DVec3::new(1.0, 0.5, 0.31);
@@ -29,16 +29,16 @@ pub const AMBIENT_STRENGTH: f64 = 0.1;
 pub const SPECULAR_STRENGTH: f64 = 0.5;
 /// The shininess of Basic Lighting.
 pub const BASIC_SHININESS: f64 = 32.0;
-/// Light Properties: ambient, diffuse and specular intensity of a white light.
+/// DLight Properties: ambient, diffuse and specular intensity of a white light.
 pub const LIGHT_INTENSITIES: [f64; 3] = [0.2, 0.5, 1.0];
 
 /// A material and a light that together give one stage of the lecture through `shade`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Lighting {
     /// The surface.
-    pub material: Material,
+    pub material: DMaterial,
     /// The light.
-    pub light: Light,
+    pub light: DLight,
 }
 
 impl Lighting {
@@ -48,8 +48,8 @@ impl Lighting {
     }
 }
 
-fn object(color: DVec3, shininess: f64) -> Material {
-    Material {
+fn object(color: DVec3, shininess: f64) -> DMaterial {
+    DMaterial {
         ambient: color,
         diffuse: color,
         specular: color,
@@ -57,8 +57,8 @@ fn object(color: DVec3, shininess: f64) -> Material {
     }
 }
 
-fn light(position: DVec3, ambient: DVec3, diffuse: DVec3, specular: DVec3) -> Light {
-    Light {
+fn light(position: DVec3, ambient: DVec3, diffuse: DVec3, specular: DVec3) -> DLight {
+    DLight {
         position,
         ambient,
         diffuse,
@@ -116,15 +116,15 @@ pub fn basic_lighting(object_color: DVec3, light_color: DVec3, light_pos: DVec3)
 }
 
 /// Setting Materials: every component of the light at full intensity, `lightColor = vec3(1.0)`.
-pub fn materials_full_intensity(material: Material, light_pos: DVec3) -> Lighting {
+pub fn materials_full_intensity(material: DMaterial, light_pos: DVec3) -> Lighting {
     Lighting {
         material,
         light: light(light_pos, DVec3::ONE, DVec3::ONE, DVec3::ONE),
     }
 }
 
-/// Light Properties: a white light with ambient 0.2, diffuse 0.5 and specular 1.0.
-pub fn light_properties(material: Material, light_pos: DVec3) -> Lighting {
+/// DLight Properties: a white light with ambient 0.2, diffuse 0.5 and specular 1.0.
+pub fn light_properties(material: DMaterial, light_pos: DVec3) -> Lighting {
     let [a, d, s] = LIGHT_INTENSITIES;
     Lighting {
         material,
@@ -132,10 +132,10 @@ pub fn light_properties(material: Material, light_pos: DVec3) -> Lighting {
     }
 }
 
-/// Different Light Colors at time `t` seconds: `lightColor = (sin 2t, sin 0.7t, sin 1.3t)`,
+/// Different DLight Colors at time `t` seconds: `lightColor = (sin 2t, sin 0.7t, sin 1.3t)`,
 /// `diffuse = 0.5 lightColor`, `ambient = 0.2 diffuse`, specular 1.0. The colours go negative
 /// half of the time; `shade` is linear in them (see `candela::material::Light`).
-pub fn light_colors(material: Material, light_pos: DVec3, t: f64) -> Lighting {
+pub fn light_colors(material: DMaterial, light_pos: DVec3, t: f64) -> Lighting {
     let color = DVec3::new((2.0 * t).sin(), (0.7 * t).sin(), (1.3 * t).sin());
     let diffuse = color * 0.5;
     Lighting {

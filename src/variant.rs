@@ -316,7 +316,7 @@ impl Variant {
             data.materials.iter().any(|m| {
                 data.lights
                     .iter()
-                    .any(|l| pick(m, l.ambient, l.diffuse, l.specular))
+                    .any(|l| pick(m, l.ambient.into(), l.diffuse.into(), l.specular.into()))
                     || sources.iter().any(|s| {
                         let i = s.intensities();
                         pick(m, i.ambient.into(), i.diffuse.into(), i.specular.into())
@@ -325,15 +325,15 @@ impl Variant {
         };
         let scene_ambient = data.scene_lights.map_or([0.0; 3], |s| s.ambient().into());
         let ambient = base.ambient
-            && (used(|m, a, _, _| nonzero(m.ambient, a))
+            && (used(|m, a, _, _| nonzero(m.ambient.into(), a))
                 || data
                     .materials
                     .iter()
-                    .any(|m| nonzero(m.ambient, scene_ambient)));
-        let diffuse = base.diffuse && used(|m, _, d, _| nonzero(m.diffuse, d));
+                    .any(|m| nonzero(m.ambient.into(), scene_ambient)));
+        let diffuse = base.diffuse && used(|m, _, d, _| nonzero(m.diffuse.into(), d));
         let specular = base
             .specular
-            .filter(|_| used(|m, _, _, s| nonzero(m.specular, s)));
+            .filter(|_| used(|m, _, _, s| nonzero(m.specular.into(), s)));
         let normals = if data.models.iter().all(is_translation) {
             NormalTransform::None
         } else if data.models.iter().all(is_rigid) {
@@ -644,7 +644,7 @@ fn is_ordinary(data: &SceneData<'_>) -> bool {
     let positions = data
         .lights
         .iter()
-        .map(|l| Vec3::from(l.position))
+        .map(|l| l.position)
         .chain(
             data.scene_lights
                 .iter()

@@ -3,11 +3,11 @@
 
 mod common;
 
-use candela::reference::{self, DirectionalLight, Light, Material};
+use candela::reference::{self, DDirectionalLight, DLight, DMaterial};
 use glam::DVec3;
 
-fn sun() -> DirectionalLight {
-    DirectionalLight {
+fn sun() -> DDirectionalLight {
+    DDirectionalLight {
         direction: DVec3::new(-0.2, -1.0, -0.3),
         ambient: DVec3::splat(0.05),
         diffuse: DVec3::splat(0.4),
@@ -15,8 +15,8 @@ fn sun() -> DirectionalLight {
     }
 }
 
-fn coral() -> Material {
-    Material {
+fn coral() -> DMaterial {
+    DMaterial {
         ambient: DVec3::new(1.0, 0.5, 0.31),
         diffuse: DVec3::new(1.0, 0.5, 0.31),
         specular: DVec3::splat(0.5),
@@ -30,7 +30,7 @@ fn a_far_point_light_along_the_direction_gives_the_same_colour() {
     let frag = DVec3::new(0.3, 0.1, -0.2);
     let n = DVec3::new(0.2, 1.0, 0.4).normalize();
     let eye = DVec3::new(1.0, 3.0, 4.0);
-    let far = Light {
+    let far = DLight {
         position: frag - 1e9 * light.direction.normalize(),
         ambient: light.ambient,
         diffuse: light.diffuse,
@@ -46,7 +46,7 @@ fn a_far_point_light_along_the_direction_gives_the_same_colour() {
 
 #[test]
 fn a_zero_direction_leaves_the_ambient_term() {
-    let light = DirectionalLight {
+    let light = DDirectionalLight {
         direction: DVec3::ZERO,
         ..sun()
     };

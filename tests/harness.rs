@@ -111,18 +111,19 @@ fn nan_is_seen_in_the_bits_read_back() {
 /// gives its members' floats without the padding (and back).
 #[test]
 fn struct_arguments_derived_from_the_wgsl_match_the_rust_bytes() {
-    use std::mem::{offset_of, size_of};
-
-    use candela::layout::Camera;
+    use candela::layout::{Camera, WgslLayout};
     use candela::{Light, Material};
     use glam::{Mat4, Vec3};
 
-    fn assert_bytes<T: bytemuck::Pod>(ty: &ArgType, value: &T, offsets: &[usize], floats: &[f32]) {
-        assert_eq!(ty.size(), size_of::<T>(), "{ty:?}");
+    fn offsets((_, members): (usize, Vec<(&str, usize)>)) -> Vec<usize> {
+        members.into_iter().map(|(_, offset)| offset).collect()
+    }
+    fn assert_bytes<T: WgslLayout>(ty: &ArgType, value: &T, offsets: &[usize], floats: &[f32]) {
+        assert_eq!(ty.size(), T::SIZE, "{ty:?}");
         assert_eq!(ty.offsets(), offsets, "{ty:?}");
         assert_eq!(ty.floats(), floats.len(), "{ty:?}");
-        assert_eq!(ty.pack(bytemuck::bytes_of(value)).unwrap(), floats);
-        assert_eq!(ty.unpack(floats).unwrap(), bytemuck::bytes_of(value));
+        assert_eq!(ty.pack(&value.to_bytes()).unwrap(), floats);
+        assert_eq!(ty.unpack(floats).unwrap(), value.to_bytes());
     }
     let (v1, v2, v3) = (
         Vec3::new(1.0, 2.0, 3.0),
@@ -141,12 +142,7 @@ fn struct_arguments_derived_from_the_wgsl_match_the_rust_bytes() {
     assert_bytes(
         &material,
         &Material::new(v1, v2, v3, 10.0),
-        &[
-            offset_of!(Material, ambient),
-            offset_of!(Material, diffuse),
-            offset_of!(Material, specular),
-            offset_of!(Material, shininess),
-        ],
+        &offsets(encase_layout!(Material: ambient, diffuse, specular, shininess)),
         &counting(1.0, 10).collect::<Vec<_>>(),
     );
 
@@ -159,12 +155,7 @@ fn struct_arguments_derived_from_the_wgsl_match_the_rust_bytes() {
     assert_bytes(
         &light,
         &Light::new(v1, v2, v3, Vec3::new(10.0, 11.0, 12.0)),
-        &[
-            offset_of!(Light, position),
-            offset_of!(Light, ambient),
-            offset_of!(Light, diffuse),
-            offset_of!(Light, specular),
-        ],
+        &offsets(encase_layout!(Light: position, ambient, diffuse, specular)),
         &counting(1.0, 12).collect::<Vec<_>>(),
     );
 
@@ -184,11 +175,7 @@ fn struct_arguments_derived_from_the_wgsl_match_the_rust_bytes() {
     assert_bytes(
         &camera,
         &value,
-        &[
-            offset_of!(Camera, view_proj),
-            offset_of!(Camera, view),
-            offset_of!(Camera, position),
-        ],
+        &offsets(encase_layout!(Camera: view_proj, view, position)),
         &counting(1.0, 35).collect::<Vec<_>>(),
     );
 }

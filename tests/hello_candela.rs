@@ -102,9 +102,9 @@ fn the_screenshot_is_the_coral_cube_as_the_twin_shades_it() {
         );
     }
 
-    let material = candela::reference::Material::from(example::material());
-    let light = candela::reference::Light::from(example::light());
-    let matte = candela::reference::Material {
+    let material = candela::reference::DMaterial::from(example::material());
+    let light = candela::reference::DLight::from(example::light());
+    let matte = candela::reference::DMaterial {
         specular: DVec3::ZERO,
         ..material
     };

@@ -3,11 +3,11 @@
 
 mod common;
 
-use candela::reference::{self, Light, Material};
+use candela::reference::{self, DLight, DMaterial};
 use glam::DVec3;
 use rand::{Rng, SeedableRng};
 
-fn random_scene(rng: &mut rand::rngs::StdRng) -> (Material, Light, DVec3, DVec3, DVec3) {
+fn random_scene(rng: &mut rand::rngs::StdRng) -> (DMaterial, DLight, DVec3, DVec3, DVec3) {
     let mut v = |lo: f64, hi: f64| {
         DVec3::new(
             rng.random_range(lo..hi),
@@ -15,13 +15,13 @@ fn random_scene(rng: &mut rand::rngs::StdRng) -> (Material, Light, DVec3, DVec3,
             rng.random_range(lo..hi),
         )
     };
-    let material = Material {
+    let material = DMaterial {
         ambient: v(0.0, 1.0),
         diffuse: v(0.0, 1.0),
         specular: v(0.0, 1.0),
         shininess: 32.0,
     };
-    let light = Light {
+    let light = DLight {
         position: v(-10.0, 10.0),
         ambient: v(-1.0, 1.0),
         diffuse: v(-1.0, 1.0),
@@ -73,9 +73,9 @@ fn zero_directions_leave_the_ambient_term_on_the_gpu() {
         ([0.0, 0.0, 1.0], [0.0; 3], [0.0, 0.0, 1.0]),
         ([0.0; 3], [0.0; 3], [0.0; 3]),
     ] {
-        inputs.extend_from_slice(&m.ambient);
-        inputs.extend_from_slice(&m.diffuse);
-        inputs.extend_from_slice(&m.specular);
+        inputs.extend_from_slice(&m.ambient.to_array());
+        inputs.extend_from_slice(&m.diffuse.to_array());
+        inputs.extend_from_slice(&m.specular.to_array());
         inputs.push(m.shininess);
         for x in [[0.25f32; 3], [1.0; 3], [1.0; 3], n, l, v] {
             inputs.extend_from_slice(&x);

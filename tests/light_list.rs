@@ -88,9 +88,7 @@ fn run_list(
         uniform,
         bytes,
     });
-    let material = ArgType::material()
-        .pack(bytemuck::bytes_of(&coral()))
-        .unwrap();
+    let material = ArgType::material().pack(&coral().to_bytes()).unwrap();
     let mut inputs = Vec::new();
     for (n, frag, eye) in points {
         inputs.extend_from_slice(&material);
@@ -145,7 +143,7 @@ fn an_empty_list_and_1024_lights_are_within_their_bounds() {
         assert!(out.iter().all(|x| x.is_finite()));
         assert_within_bounds(&out, &list, &points);
         if count == 0 {
-            let ambient = (Vec3::splat(0.03) * Vec3::from(coral().ambient)).to_array();
+            let ambient = (Vec3::splat(0.03) * coral().ambient).to_array();
             assert!(out.chunks(3).all(|c| c == ambient), "{out:?}");
         }
     }
@@ -168,7 +166,7 @@ fn the_count_cuts_the_buffer_and_an_unknown_kind_gives_nothing() {
     assert_within_bounds(&out, &list, &points);
     // Unknown kinds: only the ambient light remains.
     let unknown = LightList {
-        ambient: [0.03; 3],
+        ambient: [0.03; 3].into(),
         lights: list
             .lights
             .iter()
@@ -176,7 +174,7 @@ fn the_count_cuts_the_buffer_and_an_unknown_kind_gives_nothing() {
             .collect(),
     };
     let out = run_list(unknown.storage_bytes(), false, vec![], 2, 0, &points);
-    let ambient = (Vec3::splat(0.03) * Vec3::from(coral().ambient)).to_array();
+    let ambient = (Vec3::splat(0.03) * coral().ambient).to_array();
     assert!(out.chunks(3).all(|c| c == ambient));
 }
 
@@ -251,7 +249,7 @@ fn a_packed_light_gives_its_kinds_colour() {
     let mut rng = rand::rngs::StdRng::seed_from_u64(11);
     let scene = scene(30, 12);
     for source in scene.lights() {
-        let packed = reference::PackedLight::from(source.packed());
+        let packed = reference::DPackedLight::from(source.packed());
         let n = Vec3::new(rng.random_range(-1.0..1.0), 1.0, 0.3)
             .normalize()
             .as_dvec3();

@@ -15,8 +15,6 @@ use candela::variant::{LightLayout, ListBuffer, Lobe, NumericRange, SceneData, V
 use candela::verify::Measure;
 use candela::{Error, Material, accuracy, reference};
 use glam::{Mat4, Vec3};
-use std::mem::{offset_of, size_of};
-
 // --- layouts -------------------------------------------------------------------------------
 
 const LAYOUT_SHADER: &str = "#import candela::directional::DirectionalLight
@@ -32,38 +30,28 @@ const LAYOUT_SHADER: &str = "#import candela::directional::DirectionalLight
     return vec4<f32>(d.direction + p.position + s.position + k.position + list.lights[0].ambient, f32(list.count));
 }";
 
-macro_rules! offsets {
-    ($ty:ty: $($field:ident),*) => {
-        &[$((stringify!($field), offset_of!($ty, $field))),*]
-    };
-}
-
 #[test]
 fn every_light_struct_matches_nagas_layout() {
     use layout::{DirectionalLight, PackedLight, PointLight, SpotLight};
     common::assert_layout(
         LAYOUT_SHADER,
         "DirectionalLight",
-        size_of::<DirectionalLight>(),
-        offsets!(DirectionalLight: direction, ambient, diffuse, specular),
+        encase_layout!(DirectionalLight: direction, ambient, diffuse, specular),
     );
     common::assert_layout(
         LAYOUT_SHADER,
         "PointLight",
-        size_of::<PointLight>(),
-        offsets!(PointLight: position, range, attenuation, ambient, diffuse, specular),
+        encase_layout!(PointLight: position, range, attenuation, ambient, diffuse, specular),
     );
     common::assert_layout(
         LAYOUT_SHADER,
         "SpotLight",
-        size_of::<SpotLight>(),
-        offsets!(SpotLight: position, range, direction, cos_inner, attenuation, cos_outer, ambient, diffuse, specular),
+        encase_layout!(SpotLight: position, range, direction, cos_inner, attenuation, cos_outer, ambient, diffuse, specular),
     );
     common::assert_layout(
         LAYOUT_SHADER,
         "PackedLight",
-        size_of::<PackedLight>(),
-        offsets!(PackedLight: position, range, direction, cos_inner, attenuation, cos_outer, ambient, kind, diffuse, specular),
+        encase_layout!(PackedLight: position, range, direction, cos_inner, attenuation, cos_outer, ambient, kind, diffuse, specular),
     );
 }
 
@@ -99,10 +87,7 @@ fn naga_layout(
 fn the_list_headers_match_nagas_layout() {
     let (size, members) = naga_layout(LAYOUT_SHADER, "LightList", &[]);
     assert_eq!(members[..2], [("ambient".into(), 0), ("count".into(), 12)]);
-    assert_eq!(
-        members[2],
-        ("lights".into(), size_of::<layout::LightListHeader>())
-    );
+    assert_eq!(members[2], ("lights".into(), layout::LightListHeader::SIZE));
     // A runtime-sized array: the struct's size counts one element.
     assert_eq!(size, 16 + 96);
     let empty = layout::LightList::default().storage_bytes();
@@ -157,7 +142,7 @@ fn the_specialised_uniform_matches_nagas_layout_for_every_count() {
         }
         assert_eq!(members, expected, "{counts}");
         let lights = Lights {
-            ambient: [1.0, 2.0, 3.0],
+            ambient: [1.0, 2.0, 3.0].into(),
             directional: vec![layout::DirectionalLight::default(); d as usize],
             point: vec![layout::PointLight::default(); p as usize],
             spot: vec![layout::SpotLight::default(); s as usize],
@@ -467,9 +452,7 @@ fn run_specialised(
         uniform: true,
         bytes: scene.specialised().to_bytes(),
     });
-    let material = ArgType::material()
-        .pack(bytemuck::bytes_of(&coral()))
-        .unwrap();
+    let material = ArgType::material().pack(&coral().to_bytes()).unwrap();
     let mut inputs = Vec::new();
     for (n, frag, eye) in points {
         inputs.extend_from_slice(&material);
@@ -499,9 +482,7 @@ fn run_dynamic(scene: &SceneLights, points: &[(Vec3, Vec3, Vec3)]) -> Vec<f32> {
         uniform: false,
         bytes: scene.list().storage_bytes(),
     });
-    let material = ArgType::material()
-        .pack(bytemuck::bytes_of(&coral()))
-        .unwrap();
+    let material = ArgType::material().pack(&coral().to_bytes()).unwrap();
     let mut inputs = Vec::new();
     for (n, frag, eye) in points {
         inputs.extend_from_slice(&material);
@@ -644,7 +625,7 @@ fn no_lights_leave_the_scenes_ambient_light() {
     let points = points();
     let (_, out) = run_specialised(&variant, &scene, &points);
     let dynamic = run_dynamic(&scene, &points);
-    let expected = (Vec3::splat(0.2) * Vec3::from(coral().ambient)).to_array();
+    let expected = (Vec3::splat(0.2) * coral().ambient).to_array();
     for i in 0..points.len() {
         assert_eq!(out[3 * i..3 * i + 3], expected);
         assert_eq!(dynamic[3 * i..3 * i + 3], expected);

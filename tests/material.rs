@@ -3,12 +3,10 @@
 
 mod common;
 
-use std::mem::{offset_of, size_of};
-
 use candela::material_table;
 
-fn assert_layout(name: &str, rust_size: usize, rust: &[(&str, usize)]) {
-    common::assert_layout(LAYOUT_SHADER, name, rust_size, rust);
+fn assert_layout(name: &str, rust: (usize, Vec<(&str, usize)>)) {
+    common::assert_layout(LAYOUT_SHADER, name, rust);
 }
 
 const LAYOUT_SHADER: &str = "#import candela::material::{Material, Light}
@@ -20,13 +18,7 @@ const LAYOUT_SHADER: &str = "#import candela::material::{Material, Light}
 fn material_bytes_match_naga_layout() {
     assert_layout(
         "Material",
-        size_of::<candela::Material>(),
-        &[
-            ("ambient", offset_of!(candela::Material, ambient)),
-            ("diffuse", offset_of!(candela::Material, diffuse)),
-            ("specular", offset_of!(candela::Material, specular)),
-            ("shininess", offset_of!(candela::Material, shininess)),
-        ],
+        encase_layout!(candela::Material: ambient, diffuse, specular, shininess),
     );
 }
 
@@ -34,13 +26,7 @@ fn material_bytes_match_naga_layout() {
 fn light_bytes_match_naga_layout() {
     assert_layout(
         "Light",
-        size_of::<candela::Light>(),
-        &[
-            ("position", offset_of!(candela::Light, position)),
-            ("ambient", offset_of!(candela::Light, ambient)),
-            ("diffuse", offset_of!(candela::Light, diffuse)),
-            ("specular", offset_of!(candela::Light, specular)),
-        ],
+        encase_layout!(candela::Light: position, ambient, diffuse, specular),
     );
 }
 
@@ -52,7 +38,8 @@ fn bytes_hold_the_values_at_the_offsets() {
         glam::Vec3::splat(3.0),
         32.0,
     );
-    let floats: &[f32] = bytemuck::cast_slice(bytemuck::bytes_of(&m));
+    let bytes = m.to_bytes();
+    let floats: &[f32] = bytemuck::cast_slice(&bytes);
     assert_eq!(
         floats,
         &[1.0, 1.0, 1.0, 0.0, 2.0, 2.0, 2.0, 0.0, 3.0, 3.0, 3.0, 32.0]

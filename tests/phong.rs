@@ -3,10 +3,10 @@
 
 mod common;
 
-use candela::reference::{self, Light, Material};
+use candela::reference::{self, DLight, DMaterial};
 use glam::DVec3;
 
-fn coral() -> (Material, Light) {
+fn coral() -> (DMaterial, DLight) {
     let stage = candela::stages::basic_lighting(
         candela::stages::CORAL,
         DVec3::ONE,
@@ -41,7 +41,7 @@ fn a_light_behind_the_surface_puts_no_highlight_on_it() {
     // The normal faces away from the light; the viewer sits on the mirror of the light.
     let n = -DVec3::Z;
     let frag = DVec3::ZERO;
-    let light = Light {
+    let light = DLight {
         position: DVec3::new(0.0, 1.0, 1.0),
         ..l
     };
@@ -68,15 +68,15 @@ fn shade_on_the_gpu_is_finite_for_degenerate_and_huge_inputs() {
     let (gm, gl) = (candela::Material::from(m), candela::Light::from(l));
     let mut inputs = Vec::new();
     let mut push = |normal: [f32; 3], frag: [f32; 3], view: [f32; 3]| {
-        inputs.extend_from_slice(&gm.ambient);
-        inputs.extend_from_slice(&gm.diffuse);
-        inputs.extend_from_slice(&gm.specular);
+        inputs.extend_from_slice(&gm.ambient.to_array());
+        inputs.extend_from_slice(&gm.diffuse.to_array());
+        inputs.extend_from_slice(&gm.specular.to_array());
         inputs.push(gm.shininess);
         for v in [
-            gl.position,
-            gl.ambient,
-            gl.diffuse,
-            gl.specular,
+            gl.position.to_array(),
+            gl.ambient.to_array(),
+            gl.diffuse.to_array(),
+            gl.specular.to_array(),
             normal,
             frag,
             view,
@@ -85,7 +85,11 @@ fn shade_on_the_gpu_is_finite_for_degenerate_and_huge_inputs() {
         }
     };
     push([0.0; 3], [0.0; 3], [0.0; 3]);
-    push([0.0, 0.0, 1.0], gl.position, gl.position);
+    push(
+        [0.0, 0.0, 1.0],
+        gl.position.to_array(),
+        gl.position.to_array(),
+    );
     push([1e-30, 0.0, 1e-30], [1e20, 1e20, -1e20], [-1e20, 0.0, 1e20]);
     push([3e38, 3e38, 3e38], [-1e-20, 1e-20, 0.0], [1e-20, 0.0, 0.0]);
     let call = common::call("candela::phong::shade");

@@ -3,11 +3,11 @@
 
 mod common;
 
-use candela::reference::{self, Light, Material, PointLight};
+use candela::reference::{self, DLight, DMaterial, DPointLight};
 use glam::{DVec3, DVec4};
 
-fn lamp(attenuation: DVec3, range: f64) -> PointLight {
-    PointLight {
+fn lamp(attenuation: DVec3, range: f64) -> DPointLight {
+    DPointLight {
         position: DVec3::new(1.2, 1.0, 2.0),
         range,
         attenuation,
@@ -17,8 +17,8 @@ fn lamp(attenuation: DVec3, range: f64) -> PointLight {
     }
 }
 
-fn coral() -> Material {
-    Material {
+fn coral() -> DMaterial {
+    DMaterial {
         ambient: DVec3::new(1.0, 0.5, 0.31),
         diffuse: DVec3::new(1.0, 0.5, 0.31),
         specular: DVec3::splat(0.5),
@@ -29,7 +29,7 @@ fn coral() -> Material {
 #[test]
 fn without_a_falloff_it_is_the_lectures_light() {
     let light = lamp(DVec3::X, 0.0);
-    let lecture = Light {
+    let lecture = DLight {
         position: light.position,
         ambient: light.ambient,
         diffuse: light.diffuse,
@@ -88,17 +88,17 @@ fn at_the_fragment_and_1e20_away_the_values_are_the_documented_ones() {
     assert_eq!(ambient, lecture.ambient * coral().ambient);
     // On the GPU, the same, and finite 1e20 away (where the falloff counts d as 2^42).
     let call = common::call("candela::point::point_incidence");
-    let gpu_light = |l: PointLight| {
+    let gpu_light = |l: DPointLight| {
         let l = candela::layout::PointLight::from(l);
-        let mut v = l.position.to_vec();
+        let mut v = l.position.to_array().to_vec();
         v.push(l.range);
-        v.extend_from_slice(&l.attenuation);
+        v.extend_from_slice(&l.attenuation.to_array());
         for x in [l.ambient, l.diffuse, l.specular] {
-            v.extend_from_slice(&x);
+            v.extend_from_slice(&x.to_array());
         }
         v
     };
-    let far = PointLight {
+    let far = DPointLight {
         position: DVec3::new(1e20, -1e20, 1e20),
         ..lecture
     };

@@ -2,7 +2,7 @@
 //! normals, invariance of `shade` under moving and turning the whole scene, and Blinn-Phong
 //! meeting Phong where the geometry makes them coincide.
 
-use candela::reference::{self, Light, Material};
+use candela::reference::{self, DLight, DMaterial};
 use glam::{DMat3, DQuat, DVec2, DVec3};
 use proptest::prelude::*;
 
@@ -22,7 +22,7 @@ fn color() -> impl Strategy<Value = DVec3> {
     (0.0..1.0f64, 0.0..1.0f64, 0.0..1.0f64).prop_map(|(x, y, z)| DVec3::new(x, y, z))
 }
 
-fn scene() -> impl Strategy<Value = (Material, Light, DVec3, DVec3, DVec3)> {
+fn scene() -> impl Strategy<Value = (DMaterial, DLight, DVec3, DVec3, DVec3)> {
     (
         (color(), color(), color(), 0.0..256.0f64),
         (point(10.0), color(), color(), color()),
@@ -33,13 +33,13 @@ fn scene() -> impl Strategy<Value = (Material, Light, DVec3, DVec3, DVec3)> {
         .prop_map(
             |((a, d, s, shininess), (position, la, ld, ls), n, frag, eye)| {
                 (
-                    Material {
+                    DMaterial {
                         ambient: a,
                         diffuse: d,
                         specular: s,
                         shininess,
                     },
-                    Light {
+                    DLight {
                         position,
                         ambient: la,
                         diffuse: ld,
@@ -92,7 +92,7 @@ proptest! {
     ) {
         let q = DQuat::from_axis_angle(axis, angle);
         let move_point = |p: DVec3| q * p + offset;
-        let moved = Light { position: move_point(l.position), ..l };
+        let moved = DLight { position: move_point(l.position), ..l };
         let a = reference::shade(m, l, n, frag, eye);
         let b = reference::shade(m, moved, q * n, move_point(frag), move_point(eye));
         prop_assert!((a - b).abs().max_element() < 1e-9 * (1.0 + a.abs().max_element()), "{a} vs {b}");

@@ -3,8 +3,6 @@
 
 mod common;
 
-use std::mem::{offset_of, size_of};
-
 use candela::layout::{Camera, Model, Wave};
 use glam::{DMat3, DVec3, Mat4, Vec3};
 
@@ -21,12 +19,7 @@ fn camera_bytes_match_naga_layout() {
     common::assert_layout(
         LAYOUT_SHADER,
         "Camera",
-        size_of::<Camera>(),
-        &[
-            ("view_proj", offset_of!(Camera, view_proj)),
-            ("view", offset_of!(Camera, view)),
-            ("position", offset_of!(Camera, position)),
-        ],
+        encase_layout!(Camera: view_proj, view, position),
     );
 }
 
@@ -35,29 +28,20 @@ fn model_bytes_match_naga_layout() {
     common::assert_layout(
         LAYOUT_SHADER,
         "Model",
-        size_of::<Model>(),
-        &[
-            ("model", offset_of!(Model, model)),
-            ("normal_matrix", offset_of!(Model, normal_matrix)),
-        ],
+        encase_layout!(Model: model, normal_matrix),
     );
 }
 
 #[test]
 fn wave_bytes_match_naga_layout() {
-    common::assert_layout(
-        LAYOUT_SHADER,
-        "Wave",
-        size_of::<Wave>(),
-        &[("phase", offset_of!(Wave, phase))],
-    );
+    common::assert_layout(LAYOUT_SHADER, "Wave", encase_layout!(Wave: phase));
 }
 
 #[test]
 fn the_cpu_normal_matrix_is_the_inverse_transpose_in_direction_and_finite_when_singular() {
     let m = Mat4::from_scale(Vec3::new(2.0, 0.5, 4.0)) * Mat4::from_rotation_z(0.3);
     let model = Model::new(m);
-    let n = model.normal_mat3().as_dmat3();
+    let n = model.normal_matrix.as_dmat3();
     let inverse_transpose = DMat3::from_mat4(m.as_dmat4()).inverse().transpose();
     for v in [DVec3::X, DVec3::Y, DVec3::Z, DVec3::new(1.0, -2.0, 0.5)] {
         let a = (n * v).normalize();
@@ -67,15 +51,15 @@ fn the_cpu_normal_matrix_is_the_inverse_transpose_in_direction_and_finite_when_s
     // Scaled to its largest entry: in range for any scale.
     let largest = model
         .normal_matrix
+        .to_cols_array()
         .iter()
-        .flat_map(|c| &c[..3])
         .fold(0.0f32, |m, x| m.max(x.abs()));
     assert_eq!(largest, 1.0);
     let tiny = Model::new(Mat4::from_scale(Vec3::splat(1e-19)));
-    assert!(tiny.normal_matrix.iter().flatten().all(|x| x.is_finite()));
+    assert!(tiny.normal_matrix.is_finite());
     let flat = Model::new(Mat4::from_scale(Vec3::new(1.0, 1.0, 0.0)));
-    assert_eq!(flat.normal_matrix[2][2], 1.0);
-    assert!(flat.normal_matrix.iter().flatten().all(|x| x.is_finite()));
+    assert_eq!(flat.normal_matrix.z_axis.z, 1.0);
+    assert!(flat.normal_matrix.is_finite());
 }
 
 #[test]

@@ -3,7 +3,7 @@
 
 mod common;
 
-use candela::reference::{self, PointLight, SpotLight};
+use candela::reference::{self, DPointLight, DSpotLight};
 use glam::DVec3;
 
 fn cos(deg: f64) -> f64 {
@@ -61,7 +61,7 @@ fn equal_or_crossed_cones_have_a_hard_edge_at_the_outer() {
 
 #[test]
 fn a_spot_light_is_its_point_light_cut_by_the_cone() {
-    let torch = SpotLight {
+    let torch = DSpotLight {
         position: DVec3::new(0.0, 0.0, 3.0),
         range: 0.0,
         direction: DVec3::NEG_Z,
@@ -72,7 +72,7 @@ fn a_spot_light_is_its_point_light_cut_by_the_cone() {
         diffuse: DVec3::splat(0.8),
         specular: DVec3::ONE,
     };
-    let point: PointLight = torch.point();
+    let point: DPointLight = torch.point();
     for x in [0.0, 0.5, 0.8, 0.9, 2.0] {
         let frag = DVec3::new(x, 0.0, 0.0);
         let spot = reference::spot_incidence(torch, frag);
@@ -83,12 +83,12 @@ fn a_spot_light_is_its_point_light_cut_by_the_cone() {
         assert!((spot.w - p.w * cone).abs() < 1e-15);
     }
     // A zero axis: every fragment counts as 90 degrees off it.
-    let blind = SpotLight {
+    let blind = DSpotLight {
         direction: DVec3::ZERO,
         ..torch
     };
     assert_eq!(reference::spot_incidence(blind, DVec3::ZERO).w, 0.0);
-    let wide = SpotLight {
+    let wide = DSpotLight {
         cos_inner: -1.0,
         cos_outer: -1.0,
         ..blind

@@ -1,7 +1,7 @@
 //! The lecture's stages rebuilt from `shade`, against the lecture's own shader formulas written
 //! out here in f64.
 
-use candela::reference::{self, Material};
+use candela::reference::{self, DMaterial};
 use candela::stages::{self, CORAL, LIGHT_POS};
 use glam::DVec3;
 use rand::{Rng, SeedableRng};
@@ -99,7 +99,7 @@ fn ambient_diffuse_and_basic_lighting_match_the_lectures_shaders() {
 
 /// The lecture's Materials / Light Properties shader.
 fn lecture_material(
-    m: Material,
+    m: DMaterial,
     ambient: DVec3,
     diffuse: DVec3,
     specular: DVec3,

@@ -6,15 +6,15 @@ mod common;
 
 #[test]
 fn flags_switch_terms_off_in_the_twin() {
-    use candela::reference::{self, Light, Material};
+    use candela::reference::{self, DLight, DMaterial};
     use glam::DVec3;
-    let m = Material {
+    let m = DMaterial {
         ambient: DVec3::splat(0.2),
         diffuse: DVec3::splat(0.5),
         specular: DVec3::ONE,
         shininess: 8.0,
     };
-    let l = Light {
+    let l = DLight {
         position: DVec3::new(0.0, 1.0, 1.0),
         ambient: DVec3::ONE,
         diffuse: DVec3::ONE,

@@ -576,7 +576,7 @@ fn every_normal_transform_gives_the_cofactors_normals_for_the_matrices_it_is_mea
                 }
             };
             let m = m.as_mat3();
-            let cpu_normal = candela::layout::Model::new(Mat4::from_mat3(m)).normal_mat3();
+            let cpu_normal = candela::layout::Model::new(Mat4::from_mat3(m)).normal_matrix;
             let n = Vec3::new(
                 rng.random_range(-1.0..1.0),
                 rng.random_range(-1.0..1.0),
@@ -643,7 +643,7 @@ fn view_space_lighting_gives_the_world_space_colours() {
             l.into(),
             world_normal.as_dvec3(),
             world_pos.as_dvec3(),
-            Vec3::from(camera.position).as_dvec3(),
+            camera.position.as_dvec3(),
         );
         for c in 0..3 {
             let got = f64::from(out[3 * i + c]);

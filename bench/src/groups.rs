@@ -109,8 +109,8 @@ pub(crate) enum Truth {
 pub(crate) struct Setting {
     pub label: String,
     pub params: Params,
-    pub material: reference::Material,
-    pub light: reference::Light,
+    pub material: reference::DMaterial,
+    pub light: reference::DLight,
     pub view_pos: DVec3,
     /// The angle 2t reduced to [-pi, pi] in f64, not rounded.
     pub phase: f64,
@@ -351,14 +351,13 @@ pub(crate) fn setting(label: String, t: f64, model: Mat3) -> Setting {
     );
     let view_pos = Vec3::new(0.0, -6.0, 6.0);
     let gpu_model = Model::new(Mat4::from_mat3(model));
-    let pad = |c: Vec3| [c.x, c.y, c.z, 0.0];
     let params = Params {
         material,
         light,
-        view_pos: view_pos.into(),
+        view_pos,
         time: t as f32,
         phase: candela::phase(t),
-        model: [pad(model.x_axis), pad(model.y_axis), pad(model.z_axis)],
+        model,
         normal_matrix: gpu_model.normal_matrix,
         ..Params::default()
     };
@@ -424,7 +423,7 @@ pub(crate) fn material_variant(index: usize) -> Variant {
 pub(crate) fn material_table() -> Vec<u8> {
     let mut bytes = Vec::with_capacity(64 * TABLE.len());
     for (i, m) in TABLE.iter().enumerate() {
-        bytes.extend_from_slice(bytemuck::bytes_of(&m.gpu()));
+        bytes.extend(m.gpu().to_bytes());
         bytes.extend_from_slice(&material_variant(i).uber_flags().to_le_bytes());
         bytes.extend_from_slice(&[0; 12]);
     }
@@ -1073,7 +1072,7 @@ pub(crate) fn exact(truth: Truth, setting: &Setting, input: Input, inputs: &[f32
             )
         }
     };
-    let shade = |c: &[f32], variant: &Variant, material: reference::Material| {
+    let shade = |c: &[f32], variant: &Variant, material: reference::DMaterial| {
         let (normal, position) = surface(c);
         reference::shade_with(
             variant.terms(),

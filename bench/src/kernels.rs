@@ -7,6 +7,8 @@
 use std::borrow::Cow;
 use std::time::{Duration, Instant};
 
+use glam::{Mat3, Vec3};
+
 use candela::ShaderDefValue;
 
 use candela::gpu::{Gpu, MAX_GROUPS_PER_DIM, WORKGROUP, dispatch_size};
@@ -18,16 +20,16 @@ pub const LAYOUT: &str = include_str!("../wgsl/layout.wgsl");
 /// The WGSL `bench::layout::Params`, the uniform every benchmark kernel reads: the scene, the
 /// time both ways (f32 seconds for the baselines, the f64-computed phase for candela), the
 /// finite-difference step, the uber-shader's flags, the dispatch's shape and the model's
-/// matrices. 256 bytes; `model` at 160 and `normal_matrix` at 208, columns padded to 16 bytes.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
+/// matrices. 256 bytes; encase places every member as WGSL does (`model` at 160 and
+/// `normal_matrix` at 208, columns on 16 bytes).
+#[derive(Clone, Copy, Debug, Default, PartialEq, encase::ShaderType)]
 pub struct Params {
     /// The material.
     pub material: Material,
     /// The light.
     pub light: Light,
     /// The viewer's position.
-    pub view_pos: [f32; 3],
+    pub view_pos: Vec3,
     /// Seconds, as an f32 (the lecture's `timer`).
     pub time: f32,
     /// The angle 2t reduced to [-pi, pi], computed in f64 ([`candela::phase`]).
@@ -44,12 +46,22 @@ pub struct Params {
     pub reads: u32,
     /// vec4s the floor kernel writes (set by the harness).
     pub writes: u32,
-    /// The matrices' 16-byte alignment.
-    pub _pad: u32,
-    /// The model matrix's upper 3 x 3, columns padded to 4 floats.
-    pub model: [[f32; 4]; 3],
-    /// Its normal matrix computed in f64 on the CPU, columns padded to 4 floats.
-    pub normal_matrix: [[f32; 4]; 3],
+    /// The model matrix's upper 3 x 3.
+    pub model: Mat3,
+    /// Its normal matrix computed in f64 on the CPU.
+    pub normal_matrix: Mat3,
+}
+
+impl Params {
+    /// The uniform's bytes as the kernels read them, padding zero.
+    pub fn to_bytes(&self) -> Vec<u8> {
+        let mut buffer = encase::UniformBuffer::new(Vec::new());
+        // Writing into a Vec cannot fail: it grows to what the value needs.
+        match buffer.write(self) {
+            Ok(()) => buffer.into_inner(),
+            Err(_) => Vec::new(),
+        }
+    }
 }
 
 /// How a sample's time is read.
@@ -627,7 +639,7 @@ impl<'g> Harness<'g> {
             self.gpu.device(),
             &wgpu::util::BufferInitDescriptor {
                 label: Some("candela bench params"),
-                contents: bytemuck::bytes_of(&params),
+                contents: &params.to_bytes(),
                 usage: wgpu::BufferUsages::UNIFORM,
             },
         );

@@ -636,9 +636,7 @@ fn bind(
         Built::One(k) if v.role == Role::Floor => Ok(harness.bind_floor(k, buffers, params)),
         Built::One(k) => match (v.lights, setting.falloff) {
             (Some(l), _) => Ok(harness.bind_lights(k, buffers, params, &l.bytes()?)),
-            (None, Some(light)) => {
-                Ok(harness.bind_lights(k, buffers, params, bytemuck::bytes_of(&light)))
-            }
+            (None, Some(light)) => Ok(harness.bind_lights(k, buffers, params, &light.to_bytes())),
             (None, None) => Ok(harness.bind(k, buffers, params)),
         },
         Built::PerVertex(light, interpolate) => {

@@ -326,9 +326,9 @@ pub(crate) enum FalloffForm {
 /// coefficients and the inverse square's range.
 fn falloff_light(position: Vec3, attenuation: [f32; 3], range: f32) -> layout::PointLight {
     layout::PointLight {
-        position: position.into(),
+        position,
         range,
-        attenuation,
+        attenuation: attenuation.into(),
         ..layout::PointLight::default()
     }
 }
@@ -472,7 +472,7 @@ pub(crate) fn attenuation_group() -> GroupSpec {
 
 /// The f64 falloff of `form` for `light` at `frag_pos`.
 pub(crate) fn exact_falloff(form: FalloffForm, light: &layout::PointLight, frag_pos: DVec3) -> f64 {
-    let mut light: reference::PointLight = (*light).into();
+    let mut light: reference::DPointLight = (*light).into();
     match form {
         FalloffForm::Lecture => light.range = 0.0,
         FalloffForm::InverseSquare => light.attenuation = DVec3::Z,
@@ -482,25 +482,25 @@ pub(crate) fn exact_falloff(form: FalloffForm, light: &layout::PointLight, frag_
 
 /// The twins of the cost group's scene: the specialised one (`candela::lights`) or the list's.
 pub(crate) enum SceneTwin {
-    Specialised(reference::Lights),
-    List(reference::LightList),
+    Specialised(reference::DLights),
+    List(reference::DLightList),
 }
 
 impl SceneTwin {
     pub fn new(scene: LightScene, list: bool) -> Self {
         let lights = scene.lights();
         if list {
-            SceneTwin::List(reference::LightList::from(&lights.list()))
+            SceneTwin::List(reference::DLightList::from(&lights.list()))
         } else {
             let specialised: Lights = lights.specialised();
-            SceneTwin::Specialised(reference::Lights::from(&specialised))
+            SceneTwin::Specialised(reference::DLights::from(&specialised))
         }
     }
 
     /// The colour at a fragment.
     pub fn shade(
         &self,
-        material: reference::Material,
+        material: reference::DMaterial,
         normal: DVec3,
         frag_pos: DVec3,
         view_pos: DVec3,

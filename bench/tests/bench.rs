@@ -281,25 +281,10 @@ fn the_front_and_the_targets_are_judged_from_the_rows() {
 
 #[test]
 fn the_benchmark_uniform_matches_both_wgsl_structs() {
-    use std::mem::{offset_of, size_of};
-    let rust = [
-        ("material", offset_of!(bench::Params, material)),
-        ("light", offset_of!(bench::Params, light)),
-        ("view_pos", offset_of!(bench::Params, view_pos)),
-        ("time", offset_of!(bench::Params, time)),
-        ("phase", offset_of!(bench::Params, phase)),
-        ("step", offset_of!(bench::Params, step)),
-        ("flags", offset_of!(bench::Params, flags)),
-        ("count", offset_of!(bench::Params, count)),
-        ("row", offset_of!(bench::Params, row)),
-        ("reads", offset_of!(bench::Params, reads)),
-        ("writes", offset_of!(bench::Params, writes)),
-        ("model", offset_of!(bench::Params, model)),
-        ("normal_matrix", offset_of!(bench::Params, normal_matrix)),
-    ];
+    let rust = || encase_layout!(bench::Params: material, light, view_pos, time, phase, step, flags, count, row, reads, writes, model, normal_matrix);
     // The tutorial and the kernels written by hand declare their own copies, as they would.
     for source in [bench::TUTORIAL, bench::HAND] {
-        common::assert_layout(source, "Params", size_of::<bench::Params>(), &rust);
+        common::assert_layout(source, "Params", rust());
     }
     // bench::layout's, as the composed kernels see it.
     let mut shaders = candela::Shaders::new().unwrap();
@@ -318,7 +303,8 @@ fn the_benchmark_uniform_matches_both_wgsl_structs() {
     let naga::TypeInner::Struct { members, .. } = &ty.inner else {
         panic!("Params is not a struct")
     };
-    assert_eq!(layouter[handle].size as usize, size_of::<bench::Params>());
+    let (size, rust) = rust();
+    assert_eq!(layouter[handle].size as usize, size);
     let offsets: Vec<(String, usize)> = members
         .iter()
         .map(|m| (m.name.clone().unwrap_or_default(), m.offset as usize))

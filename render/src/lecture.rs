@@ -163,7 +163,7 @@ fn cube_and_lamp(variant: Variant, material: Material, light: Light) -> Scene {
         light,
         vec![
             lit(MeshKind::Cube, variant, material, Mat4::IDENTITY, "coral"),
-            lamp(Vec3::from(light.position)),
+            lamp(light.position),
         ],
         default_camera(),
     )
@@ -282,7 +282,7 @@ pub fn normal_matrix() -> Scene {
                 right,
                 "with the normal matrix",
             ),
-            lamp(Vec3::from(light.position)),
+            lamp(light.position),
         ],
         OrbitCamera::looking_at(Vec3::new(0.0, 0.6, 3.6), Vec3::ZERO),
     )
@@ -442,7 +442,7 @@ pub fn waves(t: f64, n: u32, shading: Shading) -> Scene {
     };
     let mut s = scene(
         light,
-        vec![surface, lamp(Vec3::from(light.position))],
+        vec![surface, lamp(light.position)],
         OrbitCamera::looking_at(Vec3::new(0.0, 2.6, 4.4), Vec3::new(0.0, -0.2, 0.0)),
     );
     s.phase = candela::phase(t);

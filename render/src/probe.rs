@@ -3,7 +3,7 @@
 //! does, and shades the fragment with the f64 twin (of the lecture's light, or of the scene's
 //! light sources in the form the object's shader reads them), then encodes it as sRGB.
 
-use glam::{DMat3, DVec2, DVec3, DVec4, Mat4, Vec3};
+use glam::{DMat3, DVec2, DVec3, DVec4, Mat4};
 
 use super::lecture::{Lighting, Object, Scene};
 use super::mesh;
@@ -49,7 +49,7 @@ fn to_bytes(c: DVec3) -> [u8; 3] {
 /// The normal the vertex stage passes on, before interpolation: the variant's `world_normal`
 /// with the normal matrix the renderer uploads.
 fn world_normal(normals: NormalTransform, model: Mat4, n: DVec3) -> DVec3 {
-    let cpu = Model::new(model).normal_mat3().as_dmat3();
+    let cpu = Model::new(model).normal_matrix.as_dmat3();
     reference::world_normal(normals, DMat3::from_mat4(model.as_dmat4()), cpu, n)
 }
 
@@ -71,7 +71,7 @@ pub struct Probe<'a> {
     height: u32,
     eye: DVec3,
     /// The scene's light sources as the twin takes them, specialised and as a list.
-    sources: Option<(reference::Lights, reference::LightList)>,
+    sources: Option<(reference::DLights, reference::DLightList)>,
     triangles: Vec<Triangle>,
     /// For each [`TILE`]-pixel square, row by row, the triangles within [`NEAR`] of it.
     tiles: Vec<Vec<usize>>,
@@ -86,7 +86,7 @@ impl<'a> Probe<'a> {
     pub fn new(scene: &'a Scene, width: u32, height: u32) -> Self {
         let aspect = width as f32 / height.max(1) as f32;
         let camera = scene.camera.uniform(aspect);
-        let view_proj = Mat4::from_cols_array_2d(&camera.view_proj).as_dmat4();
+        let view_proj = camera.view_proj.as_dmat4();
         let to_pixels = |clip: DVec4| {
             DVec2::new(
                 (clip.x / clip.w + 1.0) * 0.5 * f64::from(width),
@@ -133,7 +133,7 @@ impl<'a> Probe<'a> {
                 });
             }
         }
-        let eye = Vec3::from(camera.position).as_dvec3();
+        let eye = camera.position.as_dvec3();
         let columns = (f64::from(width) / TILE).ceil().max(1.0) as usize;
         let rows = (f64::from(height) / TILE).ceil().max(1.0) as usize;
         let mut tiles = vec![Vec::new(); columns * rows];

@@ -340,15 +340,15 @@ impl Renderer {
         let aspect = viewport.width as f32 / viewport.height as f32;
         let frame = &self.frame;
         let camera = scene.camera.uniform(aspect);
-        queue.write_buffer(&frame.camera, 0, bytemuck::bytes_of(&camera));
-        queue.write_buffer(&frame.light, 0, bytemuck::bytes_of(&scene.light));
+        queue.write_buffer(&frame.camera, 0, &camera.to_bytes());
+        queue.write_buffer(&frame.light, 0, &scene.light.to_bytes());
         let wave = Wave { phase: scene.phase };
-        queue.write_buffer(&frame.wave, 0, bytemuck::bytes_of(&wave));
+        queue.write_buffer(&frame.wave, 0, &wave.to_bytes());
         self.sources.write(device, queue, scene)?;
         for (object, slot) in scene.objects.iter().zip(&self.objects) {
-            queue.write_buffer(&slot.material, 0, bytemuck::bytes_of(&object.material));
+            queue.write_buffer(&slot.material, 0, &object.material.to_bytes());
             let model = Model::new(object.model);
-            queue.write_buffer(&slot.model, 0, bytemuck::bytes_of(&model));
+            queue.write_buffer(&slot.model, 0, &model.to_bytes());
         }
         let depth = self.depth_view(device, size);
         let [r, g, b, a] = scene.clear;

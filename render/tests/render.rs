@@ -198,8 +198,7 @@ fn the_centre_of_the_cubes_front_face_is_the_lectures_colour() {
     // The coral cube's +z face centre, (0, 0, 0.5) with normal +z, lit as in Basic Lighting.
     let scene = lecture::basic_lighting(&lecture::BasicLighting::default());
     let camera = scene.camera.uniform(W as f32 / H as f32);
-    let clip =
-        glam::Mat4::from_cols_array_2d(&camera.view_proj) * glam::Vec4::new(0.0, 0.0, 0.5, 1.0);
+    let clip = camera.view_proj * glam::Vec4::new(0.0, 0.0, 0.5, 1.0);
     let x = ((clip.x / clip.w + 1.0) * 0.5 * W as f32) as u32;
     let y = ((1.0 - clip.y / clip.w) * 0.5 * H as f32) as u32;
     let image = draw(&scene);
@@ -212,7 +211,7 @@ fn the_centre_of_the_cubes_front_face_is_the_lectures_colour() {
     // The lecture's formula at that point, written out.
     let n = glam::DVec3::Z;
     let l = (candela::stages::LIGHT_POS - e.position).normalize();
-    let v = (glam::Vec3::from(camera.position).as_dvec3() - e.position).normalize();
+    let v = (camera.position.as_dvec3() - e.position).normalize();
     let diff = n.dot(l).max(0.0);
     let spec = v.dot(-l + 2.0 * n.dot(l) * n).max(0.0).powf(32.0);
     let lecture = (0.1 + diff + 0.5 * spec) * candela::stages::CORAL;

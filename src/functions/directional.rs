@@ -2,42 +2,29 @@
 //! ([`twin`]), the error bound WGSL's rules give it ([`bound`]) and its GPU cases.
 
 pub mod twin {
+    pub use crate::layout::DDirectionalLight;
     use glam::{DVec3, DVec4};
 
     use crate::defs::Lobe;
     use crate::functions::light::twin::shade_from_with;
-    use crate::reference::{Material, normalize_or_zero};
+    use crate::reference::{DMaterial, normalize_or_zero};
 
-    /// Twin of the WGSL `candela::directional::DirectionalLight`, in f64. See
-    /// [`crate::layout::DirectionalLight`].
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct DirectionalLight {
-        /// The direction the light shines in (any length).
-        pub direction: DVec3,
-        /// Ambient intensity.
-        pub ambient: DVec3,
-        /// Diffuse intensity.
-        pub diffuse: DVec3,
-        /// Specular intensity.
-        pub specular: DVec3,
-    }
-
-    impl DirectionalLight {
+    impl DDirectionalLight {
         pub(crate) fn intensities(&self) -> [DVec3; 3] {
             [self.ambient, self.diffuse, self.specular]
         }
     }
 
     /// `(normalize_or_zero(-direction), 1)`. Twin of `candela::directional::directional_incidence`.
-    pub fn directional_incidence(light: DirectionalLight) -> DVec4 {
+    pub fn directional_incidence(light: DDirectionalLight) -> DVec4 {
         normalize_or_zero(-light.direction).extend(1.0)
     }
 
     /// `shade_from` with the light's intensities from its direction. Twin of
     /// `candela::directional::directional_light` without defs.
     pub fn directional_light(
-        material: Material,
-        light: DirectionalLight,
+        material: DMaterial,
+        light: DDirectionalLight,
         normal: DVec3,
         view_dir: DVec3,
     ) -> DVec3 {
@@ -46,8 +33,8 @@ pub mod twin {
 
     pub(crate) fn directional_light_with(
         lobe: Lobe,
-        material: Material,
-        light: DirectionalLight,
+        material: DMaterial,
+        light: DDirectionalLight,
         normal: DVec3,
         view_dir: DVec3,
     ) -> DVec3 {
@@ -61,38 +48,6 @@ pub mod twin {
                 incidence.truncate(),
                 view_dir,
             )
-    }
-
-    /// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
-    /// exact one way, rounding each member to the nearest f32 the other.
-    mod from_layout {
-        use crate::layout::*;
-        use crate::layout::{to_f32, to_f64};
-        use crate::reference;
-
-        impl From<DirectionalLight> for reference::DirectionalLight {
-            fn from(l: DirectionalLight) -> Self {
-                Self {
-                    direction: to_f64(l.direction),
-                    ambient: to_f64(l.ambient),
-                    diffuse: to_f64(l.diffuse),
-                    specular: to_f64(l.specular),
-                }
-            }
-        }
-
-        impl From<reference::DirectionalLight> for DirectionalLight {
-            /// Rounds each member to the nearest f32.
-            fn from(l: reference::DirectionalLight) -> Self {
-                Self {
-                    direction: to_f32(l.direction),
-                    ambient: to_f32(l.ambient),
-                    diffuse: to_f32(l.diffuse),
-                    specular: to_f32(l.specular),
-                    ..Self::default()
-                }
-            }
-        }
     }
 }
 
@@ -118,7 +73,7 @@ pub mod bound {
         light: &DirectionalLight,
         range: NumericRange,
     ) -> (BVec3, Bounded) {
-        let direction = -BVec3::input(Vec3::from(light.direction));
+        let direction = -BVec3::input(light.direction);
         (
             normalize_zero_bounded(direction, range),
             Bounded::exact(1.0),
@@ -153,8 +108,7 @@ pub mod bound {
         range: NumericRange,
     ) -> BVec3 {
         let (dir, w) = directional_incidence_bounded(light, range);
-        let intensities =
-            [light.ambient, light.diffuse, light.specular].map(|v| BVec3::input(v.into()));
+        let intensities = [light.ambient, light.diffuse, light.specular].map(BVec3::input);
         shade_from_bounded(lobe, material, intensities, normal, dir, view_dir, range).scale(w)
     }
 }
@@ -213,7 +167,7 @@ pub(crate) mod cases {
                 } else {
                     unit(rng)
                 };
-                let l = -Vec3::from(light.direction).normalize();
+                let l = -light.direction.normalize();
                 let v = near_mirror(rng, n, l);
                 args(&m, &light, n, v)
             },
@@ -267,11 +221,10 @@ pub(crate) mod cases {
     /// A white light (0.2, 0.5, 1) shining along `direction`.
     pub(crate) fn with_direction(direction: Vec3) -> DirectionalLight {
         DirectionalLight {
-            direction: direction.into(),
-            ambient: [0.2; 3],
-            diffuse: [0.5; 3],
-            specular: [1.0; 3],
-            ..Default::default()
+            direction,
+            ambient: [0.2; 3].into(),
+            diffuse: [0.5; 3].into(),
+            specular: [1.0; 3].into(),
         }
     }
 

@@ -5,14 +5,14 @@ pub mod twin {
     use glam::DVec3;
 
     use crate::defs::Lobe;
-    use crate::reference::{Material, lambert};
+    use crate::reference::{DMaterial, lambert};
 
     /// `light_ambient * m.ambient + light_diffuse * diff * m.diffuse + light_specular * spec *
     /// m.specular` with `diff = lambert(n, l)` and `spec = phong(n, l, v, m.shininess)` where
     /// `diff > 0`, 0 elsewhere; the directions are taken as given. Twin of
     /// `candela::light::shade_from` without defs.
     pub fn shade_from(
-        material: Material,
+        material: DMaterial,
         light_ambient: DVec3,
         light_diffuse: DVec3,
         light_specular: DVec3,
@@ -34,7 +34,7 @@ pub mod twin {
     /// [`shade_from`] with the given lobe, the intensities as (ambient, diffuse, specular).
     pub(crate) fn shade_from_with(
         lobe: Lobe,
-        material: Material,
+        material: DMaterial,
         [ambient, diffuse, specular]: [DVec3; 3],
         normal: DVec3,
         light_dir: DVec3,
@@ -100,7 +100,7 @@ pub mod bound {
         view_dir: BVec3,
         range: NumericRange,
     ) -> BVec3 {
-        let colour = |v: [f32; 3]| BVec3::input(Vec3::from(v));
+        let colour = |v: Vec3| BVec3::input(v);
         let cosine = normal.dot(light_dir);
         let diff = lambert_bounded(normal, light_dir);
         let specular_of = || lobe.bounded(normal, light_dir, view_dir, material.shininess, range);

@@ -2,49 +2,24 @@
 //! ([`twin`]), the error bound WGSL's rules give it ([`bound`]) and its GPU cases.
 
 pub mod twin {
+    pub use crate::layout::{DLightList, DPackedLight};
     use glam::{DVec3, DVec4};
 
     use crate::defs::Lobe;
     use crate::defs::Terms;
     use crate::functions::light::twin::shade_from_with;
     use crate::reference::{
-        DirectionalLight, Material, PointLight, SpotLight, directional_incidence,
+        DDirectionalLight, DMaterial, DPointLight, DSpotLight, directional_incidence,
         normalize_or_zero, point_incidence, spot_incidence,
     };
 
     /// `PackedLight.kind` of a directional light (`LIGHT_DIRECTIONAL` in `candela::light_list`).
     pub use crate::defs::{LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT};
 
-    /// Twin of the WGSL `candela::light_list::PackedLight`, in f64. See
-    /// [`crate::layout::PackedLight`].
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct PackedLight {
-        /// World-space position.
-        pub position: DVec3,
-        /// Where the light ends; <= 0 for nowhere.
-        pub range: f64,
-        /// The direction the light shines in.
-        pub direction: DVec3,
-        /// Cosine of the inner cone's half-angle.
-        pub cos_inner: f64,
-        /// `(Kc, Kl, Kq)`.
-        pub attenuation: DVec3,
-        /// Cosine of the outer cone's half-angle.
-        pub cos_outer: f64,
-        /// Ambient intensity.
-        pub ambient: DVec3,
-        /// [`LIGHT_DIRECTIONAL`], [`LIGHT_POINT`], [`LIGHT_SPOT`], or another value for no light.
-        pub kind: u32,
-        /// Diffuse intensity.
-        pub diffuse: DVec3,
-        /// Specular intensity.
-        pub specular: DVec3,
-    }
-
-    impl PackedLight {
+    impl DPackedLight {
         /// The light as a spotlight (all of its members).
-        pub fn spot(&self) -> SpotLight {
-            SpotLight {
+        pub fn spot(&self) -> DSpotLight {
+            DSpotLight {
                 position: self.position,
                 range: self.range,
                 direction: self.direction,
@@ -58,13 +33,13 @@ pub mod twin {
         }
 
         /// The light as a point light.
-        pub fn point(&self) -> PointLight {
+        pub fn point(&self) -> DPointLight {
             self.spot().point()
         }
 
         /// The light as a directional light.
-        pub fn directional(&self) -> DirectionalLight {
-            DirectionalLight {
+        pub fn directional(&self) -> DDirectionalLight {
+            DDirectionalLight {
                 direction: self.direction,
                 ambient: self.ambient,
                 diffuse: self.diffuse,
@@ -75,7 +50,7 @@ pub mod twin {
 
     /// The kind's incidence, (0, 0, 0, 0) for an unknown kind. Twin of
     /// `candela::light_list::packed_incidence`.
-    pub fn packed_incidence(light: PackedLight, frag_pos: DVec3) -> DVec4 {
+    pub fn packed_incidence(light: DPackedLight, frag_pos: DVec3) -> DVec4 {
         match light.kind {
             LIGHT_DIRECTIONAL => directional_incidence(light.directional()),
             LIGHT_POINT => point_incidence(light.point(), frag_pos),
@@ -87,8 +62,8 @@ pub mod twin {
     /// The incidence's strength times `shade_from` with the light's intensities. Twin of
     /// `candela::light_list::packed_light` without defs.
     pub fn packed_light(
-        material: Material,
-        light: PackedLight,
+        material: DMaterial,
+        light: DPackedLight,
         normal: DVec3,
         frag_pos: DVec3,
         view_dir: DVec3,
@@ -98,8 +73,8 @@ pub mod twin {
 
     fn packed_light_with(
         lobe: Lobe,
-        material: Material,
-        light: PackedLight,
+        material: DMaterial,
+        light: DPackedLight,
         normal: DVec3,
         frag_pos: DVec3,
         view_dir: DVec3,
@@ -117,27 +92,17 @@ pub mod twin {
             )
     }
 
-    /// Twin of the buffer `candela::light_list::light_list`: its ambient light and the lights in
-    /// use (`min(count, lights the buffer holds)` of them).
-    #[derive(Clone, Debug, Default, PartialEq)]
-    pub struct LightList {
-        /// The scene's ambient light.
-        pub ambient: DVec3,
-        /// The lights in use.
-        pub lights: Vec<PackedLight>,
-    }
-
     /// `list.ambient * m.ambient` plus the contributions of lights `first..first + count`, cut to
     /// the list. Twin of `candela::light_list::shade_light_range` without defs, the module's buffer
     /// passed as `list`.
     pub fn shade_light_range(
-        material: Material,
+        material: DMaterial,
         normal: DVec3,
         frag_pos: DVec3,
         view_pos: DVec3,
         first: u32,
         count: u32,
-        list: &LightList,
+        list: &DLightList,
     ) -> DVec3 {
         shade_light_range_with(
             Terms::COMPLETE,
@@ -155,13 +120,13 @@ pub mod twin {
     #[allow(clippy::too_many_arguments)]
     pub fn shade_light_range_with(
         terms: Terms,
-        material: Material,
+        material: DMaterial,
         normal: DVec3,
         frag_pos: DVec3,
         view_pos: DVec3,
         first: u32,
         count: u32,
-        list: &LightList,
+        list: &DLightList,
     ) -> DVec3 {
         let (lobe, material) = terms.apply(material);
         let norm = normalize_or_zero(normal);
@@ -178,66 +143,13 @@ pub mod twin {
     /// [`shade_light_range`] over the whole list. Twin of `candela::light_list::shade_light_list`
     /// without defs.
     pub fn shade_light_list(
-        material: Material,
+        material: DMaterial,
         normal: DVec3,
         frag_pos: DVec3,
         view_pos: DVec3,
-        list: &LightList,
+        list: &DLightList,
     ) -> DVec3 {
         shade_light_range(material, normal, frag_pos, view_pos, 0, u32::MAX, list)
-    }
-
-    /// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
-    /// exact one way, rounding each member to the nearest f32 the other.
-    mod from_layout {
-        use crate::layout::*;
-        use crate::layout::{to_f32, to_f64};
-        use crate::reference;
-
-        impl From<PackedLight> for reference::PackedLight {
-            fn from(l: PackedLight) -> Self {
-                Self {
-                    position: to_f64(l.position),
-                    range: f64::from(l.range),
-                    direction: to_f64(l.direction),
-                    cos_inner: f64::from(l.cos_inner),
-                    attenuation: to_f64(l.attenuation),
-                    cos_outer: f64::from(l.cos_outer),
-                    ambient: to_f64(l.ambient),
-                    kind: l.kind,
-                    diffuse: to_f64(l.diffuse),
-                    specular: to_f64(l.specular),
-                }
-            }
-        }
-
-        impl From<reference::PackedLight> for PackedLight {
-            /// Rounds each member to the nearest f32.
-            fn from(l: reference::PackedLight) -> Self {
-                Self {
-                    position: to_f32(l.position),
-                    range: l.range as f32,
-                    direction: to_f32(l.direction),
-                    cos_inner: l.cos_inner as f32,
-                    attenuation: to_f32(l.attenuation),
-                    cos_outer: l.cos_outer as f32,
-                    ambient: to_f32(l.ambient),
-                    kind: l.kind,
-                    diffuse: to_f32(l.diffuse),
-                    specular: to_f32(l.specular),
-                    ..Self::default()
-                }
-            }
-        }
-
-        impl From<&LightList> for reference::LightList {
-            fn from(l: &LightList) -> Self {
-                Self {
-                    ambient: glam::Vec3::from(l.ambient).as_dvec3(),
-                    lights: l.lights.iter().map(|&x| x.into()).collect(),
-                }
-            }
-        }
     }
 }
 
@@ -400,7 +312,7 @@ pub mod bound {
         let norm = normalize_zero_bounded(BVec3::input(normal), range);
         let view_dir = direction_to_bounded(BVec3::input(view_pos), BVec3::input(frag_pos), range);
         let frag = BVec3::input(frag_pos);
-        let colour = |v: [f32; 3]| BVec3::input(Vec3::from(v));
+        let colour = |v: Vec3| BVec3::input(v);
         let len = list.lights.len();
         let begin = (first as usize).min(len);
         let end = begin + (count as usize).min(len - begin);
@@ -519,7 +431,7 @@ pub(crate) mod cases {
                 .collect();
             lights.extend(degenerate_lights(GATHER));
             LightList {
-                ambient: [0.02, 0.03, 0.04],
+                ambient: [0.02, 0.03, 0.04].into(),
                 lights,
             }
         })
@@ -542,7 +454,7 @@ pub(crate) mod cases {
             let degenerate = degenerate_lights(GATHER);
             lights.extend([degenerate[0], degenerate[2]]);
             LightList {
-                ambient: [0.05, 0.05, 0.05],
+                ambient: [0.05, 0.05, 0.05].into(),
                 lights,
             }
         })
@@ -596,7 +508,7 @@ pub(crate) mod cases {
                 let frag = point(rng, 10.0);
                 let light = random_light(rng, frag);
                 let n = unit(rng);
-                let l = (Vec3::from(light.position) - frag).normalize_or_zero();
+                let l = (light.position - frag).normalize_or_zero();
                 light_args(&material(rng), &light, n, frag, near_mirror(rng, n, l))
             },
             edges: || {

@@ -2,38 +2,25 @@
 //! ([`twin`]), the error bound WGSL's rules give it ([`bound`]) and its GPU cases.
 
 pub mod twin {
+    pub use crate::layout::DLights;
     use glam::DVec3;
 
     use crate::defs::Terms;
     use crate::functions::directional::twin::directional_light_with;
     use crate::functions::point::twin::point_light_with;
     use crate::functions::spot::twin::spot_light_with;
-    use crate::reference::{DirectionalLight, Material, PointLight, SpotLight, normalize_or_zero};
-
-    /// Twin of the WGSL `candela::lights::Lights` for the counts it holds, in f64. See
-    /// [`crate::layout::Lights`].
-    #[derive(Clone, Debug, Default, PartialEq)]
-    pub struct Lights {
-        /// The scene's ambient light.
-        pub ambient: DVec3,
-        /// The directional lights.
-        pub directional: Vec<DirectionalLight>,
-        /// The point lights.
-        pub point: Vec<PointLight>,
-        /// The spotlights.
-        pub spot: Vec<SpotLight>,
-    }
+    use crate::reference::{DMaterial, normalize_or_zero};
 
     /// `lights.ambient * m.ambient` plus every light's contribution, with the normal and the view
     /// direction normalized once (zero where undefined). Twin of `candela::lights::shade_lights`
     /// without term defs, composed for `lights`' counts; `lights` is the module's uniform, which
     /// the twin takes last, as [`crate::reference::shade_light_list`] takes the list.
     pub fn shade_lights(
-        material: Material,
+        material: DMaterial,
         normal: DVec3,
         frag_pos: DVec3,
         view_pos: DVec3,
-        lights: &Lights,
+        lights: &DLights,
     ) -> DVec3 {
         shade_lights_with(
             Terms::COMPLETE,
@@ -49,11 +36,11 @@ pub mod twin {
     /// [`crate::variant::Variant::light_defs`]): each term left out is zero, the lobe is the terms'.
     pub fn shade_lights_with(
         terms: Terms,
-        material: Material,
+        material: DMaterial,
         normal: DVec3,
         frag_pos: DVec3,
         view_pos: DVec3,
-        lights: &Lights,
+        lights: &DLights,
     ) -> DVec3 {
         let (lobe, material) = terms.apply(material);
         let norm = normalize_or_zero(normal);
@@ -69,24 +56,6 @@ pub mod twin {
             color += spot_light_with(lobe, material, *light, norm, frag_pos, view_dir);
         }
         color
-    }
-
-    /// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
-    /// exact one way, rounding each member to the nearest f32 the other.
-    mod from_layout {
-        use crate::layout::*;
-        use crate::reference;
-
-        impl From<&Lights> for reference::Lights {
-            fn from(l: &Lights) -> Self {
-                Self {
-                    ambient: glam::Vec3::from(l.ambient).as_dvec3(),
-                    directional: l.directional.iter().map(|&x| x.into()).collect(),
-                    point: l.point.iter().map(|&x| x.into()).collect(),
-                    spot: l.spot.iter().map(|&x| x.into()).collect(),
-                }
-            }
-        }
     }
 }
 
@@ -140,7 +109,7 @@ pub mod bound {
         let norm = normalize_zero_bounded(BVec3::input(normal), range);
         let view_dir = direction_to_bounded(BVec3::input(view_pos), BVec3::input(frag_pos), range);
         let frag = BVec3::input(frag_pos);
-        let colour = |v: [f32; 3]| BVec3::input(Vec3::from(v));
+        let colour = |v: Vec3| BVec3::input(v);
         let mut terms = vec![colour(lights.ambient).zip(colour(material.ambient), |a, b| a * b)];
         for light in &lights.directional {
             terms.push(directional_light_bounded(
@@ -188,13 +157,13 @@ pub mod bound {
     pub(crate) fn with_terms(terms: Terms, material: &Material) -> (Lobe, Material) {
         let mut material = *material;
         if !terms.ambient {
-            material.ambient = [0.0; 3];
+            material.ambient = [0.0; 3].into();
         }
         if !terms.diffuse {
-            material.diffuse = [0.0; 3];
+            material.diffuse = [0.0; 3].into();
         }
         if terms.specular.is_none() {
-            material.specular = [0.0; 3];
+            material.specular = [0.0; 3].into();
         }
         (terms.specular.unwrap_or(Lobe::Phong), material)
     }
@@ -250,7 +219,7 @@ pub(crate) mod cases {
         SCENE.get_or_init(|| {
             let mut rng = StdRng::seed_from_u64(8);
             let mut lights = lecture_lights(Vec3::ZERO);
-            lights.ambient = color(&mut rng, -0.1, 0.1).into();
+            lights.ambient = color(&mut rng, -0.1, 0.1);
             lights.directional.push(directional_light(&mut rng));
             lights.point.push(point_light(&mut rng));
             lights.point.push(point_light(&mut rng));
@@ -294,10 +263,10 @@ pub(crate) mod cases {
             ];
             // Each light at the fragment, and the torch's own axis.
             for p in lights.point.iter().map(|l| l.position) {
-                out.push(shade_args(&coral(), Vec3::Z, p.into(), eye));
+                out.push(shade_args(&coral(), Vec3::Z, p, eye));
             }
             for l in &lights.spot {
-                let (p, d) = (Vec3::from(l.position), Vec3::from(l.direction));
+                let (p, d) = (l.position, l.direction);
                 out.push(shade_args(&coral(), Vec3::Z, p, eye));
                 out.push(shade_args(&coral(), -d, p + d, eye));
             }
@@ -342,7 +311,7 @@ pub(crate) mod cases {
         let lecture = ([1.0, 0.09, 0.032], 0.0);
         let torch = at(Vec3::new(0.0, 0.0, 3.0), lecture);
         Lights {
-            ambient: [0.0; 3],
+            ambient: [0.0; 3].into(),
             directional: vec![with_direction(Vec3::new(-0.2, -1.0, -0.3))],
             point: vec![
                 at(Vec3::new(0.7, 0.2, 2.0), lecture),

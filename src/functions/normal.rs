@@ -79,10 +79,9 @@ pub mod twin {
             } else {
                 n
             };
-            let column = |c: glam::DVec3| [c.x as f32, c.y as f32, c.z as f32, 0.0];
             Self {
-                model: model.to_cols_array_2d(),
-                normal_matrix: [column(n.x_axis), column(n.y_axis), column(n.z_axis)],
+                model,
+                normal_matrix: n.as_mat3(),
             }
         }
     }

@@ -5,7 +5,7 @@ pub mod twin {
     use glam::DVec3;
 
     use crate::defs::{Lobe, Terms};
-    use crate::reference::{Light, Material, lambert, normalize_or_zero};
+    use crate::reference::{DLight, DMaterial, lambert, normalize_or_zero};
 
     /// The lecture's final model:
     /// `light.ambient * material.ambient + light.diffuse * diff * material.diffuse
@@ -13,8 +13,8 @@ pub mod twin {
     /// `spec = phong(n, l, v, material.shininess)` where `diff > 0` and 0 elsewhere, and n, l, v
     /// normalized (zero where undefined). Twin of `candela::phong::shade` without defs.
     pub fn shade(
-        material: Material,
-        light: Light,
+        material: DMaterial,
+        light: DLight,
         normal: DVec3,
         frag_pos: DVec3,
         view_pos: DVec3,
@@ -24,8 +24,8 @@ pub mod twin {
 
     /// [`shade`] without its ambient term. Twin of `candela::phong::direct_light` without defs.
     pub fn direct_light(
-        material: Material,
-        light: Light,
+        material: DMaterial,
+        light: DLight,
         normal: DVec3,
         frag_pos: DVec3,
         view_pos: DVec3,
@@ -36,8 +36,8 @@ pub mod twin {
     /// [`shade`] with Blinn-Phong's specular term: the twin of `candela::phong::shade` under
     /// `CANDELA_BLINN_PHONG`.
     pub fn shade_blinn_phong(
-        material: Material,
-        light: Light,
+        material: DMaterial,
+        light: DLight,
         normal: DVec3,
         frag_pos: DVec3,
         view_pos: DVec3,
@@ -57,8 +57,8 @@ pub mod twin {
     /// evaluate it at the vertices and interpolate the colour.
     pub fn shade_with(
         terms: Terms,
-        material: Material,
-        light: Light,
+        material: DMaterial,
+        light: DLight,
         normal: DVec3,
         frag_pos: DVec3,
         view_pos: DVec3,
@@ -70,8 +70,8 @@ pub mod twin {
 
     fn direct_light_lobe(
         lobe: Lobe,
-        material: Material,
-        light: Light,
+        material: DMaterial,
+        light: DLight,
         normal: DVec3,
         frag_pos: DVec3,
         view_pos: DVec3,
@@ -91,7 +91,7 @@ pub mod twin {
     impl Terms {
         /// The lobe these terms shade with and `material` with the colours of the terms they leave
         /// out zero: the complete model then computes what the specialised shader does.
-        pub fn apply(self, mut material: Material) -> (Lobe, Material) {
+        pub fn apply(self, mut material: DMaterial) -> (Lobe, DMaterial) {
             if !self.ambient {
                 material.ambient = DVec3::ZERO;
             }
@@ -208,7 +208,7 @@ pub mod bound {
         range: NumericRange,
     ) -> [BVec3; 3] {
         let geometry = Geometry {
-            light_pos: BVec3::input(Vec3::from(light.position)),
+            light_pos: BVec3::input(light.position),
             normal: BVec3::input(normal),
             frag_pos: BVec3::input(frag_pos),
             view_pos: BVec3::input(view_pos),
@@ -233,7 +233,7 @@ pub mod bound {
         g: &Geometry,
         range: NumericRange,
     ) -> [BVec3; 3] {
-        let input = |v: [f32; 3]| BVec3::input(Vec3::from(v));
+        let input = |v: Vec3| BVec3::input(v);
         let norm = normalize_zero_bounded(g.normal, range);
         let light_dir = direction_to_bounded(g.light_pos, g.frag_pos, range);
         let view_dir = direction_to_bounded(g.view_pos, g.frag_pos, range);
@@ -376,7 +376,7 @@ pub(crate) mod cases {
             // The lit face of the lecture's cube, seen from the front.
             at(z, front, eye),
             // The light exactly at the fragment: no direction, ambient only.
-            at(z, Vec3::from(light.position), eye),
+            at(z, light.position, eye),
             // The camera exactly at the fragment.
             at(z, front, front),
             // A zero normal.

@@ -2,30 +2,14 @@
 //! ([`twin`]), the error bound WGSL's rules give it ([`bound`]) and its GPU cases.
 
 pub mod twin {
+    pub use crate::layout::DPointLight;
     use glam::{DVec3, DVec4};
 
     use crate::defs::Lobe;
     use crate::functions::light::twin::shade_from_with;
-    use crate::reference::{Material, attenuation, normalize_or_zero, range_window};
+    use crate::reference::{DMaterial, attenuation, normalize_or_zero, range_window};
 
-    /// Twin of the WGSL `candela::point::PointLight`, in f64. See [`crate::layout::PointLight`].
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct PointLight {
-        /// World-space position.
-        pub position: DVec3,
-        /// Where the light ends; <= 0 for nowhere.
-        pub range: f64,
-        /// `(Kc, Kl, Kq)`.
-        pub attenuation: DVec3,
-        /// Ambient intensity.
-        pub ambient: DVec3,
-        /// Diffuse intensity.
-        pub diffuse: DVec3,
-        /// Specular intensity.
-        pub specular: DVec3,
-    }
-
-    impl PointLight {
+    impl DPointLight {
         pub(crate) fn intensities(&self) -> [DVec3; 3] {
             [self.ambient, self.diffuse, self.specular]
         }
@@ -33,7 +17,7 @@ pub mod twin {
 
     /// `(normalize_or_zero(p - frag), attenuation(k, d) * range_window(d, range))` with
     /// `d = |p - frag|`. Twin of `candela::point::point_incidence`.
-    pub fn point_incidence(light: PointLight, frag_pos: DVec3) -> DVec4 {
+    pub fn point_incidence(light: DPointLight, frag_pos: DVec3) -> DVec4 {
         let to_light = light.position - frag_pos;
         let d = to_light.length();
         let falloff = attenuation(light.attenuation, d) * range_window(d, light.range);
@@ -43,8 +27,8 @@ pub mod twin {
     /// The falloff times `shade_from` with the light's intensities. Twin of
     /// `candela::point::point_light` without defs.
     pub fn point_light(
-        material: Material,
-        light: PointLight,
+        material: DMaterial,
+        light: DPointLight,
         normal: DVec3,
         frag_pos: DVec3,
         view_dir: DVec3,
@@ -54,8 +38,8 @@ pub mod twin {
 
     pub(crate) fn point_light_with(
         lobe: Lobe,
-        material: Material,
-        light: PointLight,
+        material: DMaterial,
+        light: DPointLight,
         normal: DVec3,
         frag_pos: DVec3,
         view_dir: DVec3,
@@ -70,42 +54,6 @@ pub mod twin {
                 incidence.truncate(),
                 view_dir,
             )
-    }
-
-    /// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
-    /// exact one way, rounding each member to the nearest f32 the other.
-    mod from_layout {
-        use crate::layout::*;
-        use crate::layout::{to_f32, to_f64};
-        use crate::reference;
-
-        impl From<PointLight> for reference::PointLight {
-            fn from(l: PointLight) -> Self {
-                Self {
-                    position: to_f64(l.position),
-                    range: f64::from(l.range),
-                    attenuation: to_f64(l.attenuation),
-                    ambient: to_f64(l.ambient),
-                    diffuse: to_f64(l.diffuse),
-                    specular: to_f64(l.specular),
-                }
-            }
-        }
-
-        impl From<reference::PointLight> for PointLight {
-            /// Rounds each member to the nearest f32.
-            fn from(l: reference::PointLight) -> Self {
-                Self {
-                    position: to_f32(l.position),
-                    range: l.range as f32,
-                    attenuation: to_f32(l.attenuation),
-                    ambient: to_f32(l.ambient),
-                    diffuse: to_f32(l.diffuse),
-                    specular: to_f32(l.specular),
-                    ..Self::default()
-                }
-            }
-        }
     }
 }
 
@@ -142,7 +90,7 @@ pub mod bound {
         frag_pos: BVec3,
         range: NumericRange,
     ) -> (BVec3, Bounded) {
-        let position = BVec3::input(Vec3::from(light.position));
+        let position = BVec3::input(light.position);
         let (dir, distance) = match range {
             NumericRange::Ordinary => ordinary_incidence(position - frag_pos),
             NumericRange::Full => {
@@ -158,7 +106,7 @@ pub mod bound {
                 (dir, distance)
             }
         };
-        let k = BVec3::input(Vec3::from(light.attenuation));
+        let k = BVec3::input(light.attenuation);
         let falloff =
             attenuation_bounded(k, distance) * range_window_bounded(distance, light.range);
         (dir, falloff)
@@ -215,8 +163,7 @@ pub mod bound {
         range: NumericRange,
     ) -> BVec3 {
         let (dir, w) = point_incidence_bounded(light, frag_pos, range);
-        let intensities =
-            [light.ambient, light.diffuse, light.specular].map(|v| BVec3::input(v.into()));
+        let intensities = [light.ambient, light.diffuse, light.specular].map(BVec3::input);
         shade_from_bounded(lobe, material, intensities, normal, dir, view_dir, range).scale(w)
     }
 }
@@ -279,7 +226,7 @@ pub(crate) mod cases {
                 let m = material(rng);
                 let (light, frag) = light_and_fragment(rng);
                 let n = unit(rng);
-                let l = (Vec3::from(light.position) - frag).normalize_or_zero();
+                let l = (light.position - frag).normalize_or_zero();
                 args(&m, &light, n, frag, near_mirror(rng, n, l))
             },
             edges: || {
@@ -294,7 +241,7 @@ pub(crate) mod cases {
             stress: || {
                 let mut out = Vec::new();
                 for (i, (light, frag)) in stress_lights().into_iter().enumerate() {
-                    let l = (Vec3::from(light.position) - frag).normalize_or_zero();
+                    let l = (light.position - frag).normalize_or_zero();
                     let n = if l == Vec3::ZERO { Vec3::Z } else { l };
                     let shininess = STRESS_SHININESS[i % STRESS_SHININESS.len()];
                     let m = Material {
@@ -323,7 +270,7 @@ pub(crate) mod cases {
     pub(crate) fn light_and_fragment(rng: &mut StdRng) -> (PointLight, Vec3) {
         let light = point_light(rng);
         let frag = if rng.random_bool(0.1) {
-            Vec3::from(light.position) + unit(rng) * log_uniform(rng, 1e-6, 0.1) as f32
+            light.position + unit(rng) * log_uniform(rng, 1e-6, 0.1) as f32
         } else {
             point(rng, 10.0)
         };
@@ -333,13 +280,12 @@ pub(crate) mod cases {
     /// A white light (0.2, 0.5, 1) at `position` with the falloff `(k, range)`.
     pub(crate) fn at(position: Vec3, (k, range): ([f32; 3], f32)) -> PointLight {
         PointLight {
-            position: position.into(),
+            position,
             range,
-            attenuation: k,
-            ambient: [0.2; 3],
-            diffuse: [0.5; 3],
-            specular: [1.0; 3],
-            ..Default::default()
+            attenuation: k.into(),
+            ambient: [0.2; 3].into(),
+            diffuse: [0.5; 3].into(),
+            specular: [1.0; 3].into(),
         }
     }
 

@@ -2,28 +2,18 @@
 //! ([`twin`]), the error bound WGSL's rules give it ([`bound`]) and its GPU cases.
 
 pub mod twin {
-    use glam::{DMat4, DVec3};
+    pub use crate::layout::DCamera;
+    use glam::DVec3;
 
-    use crate::reference::{Light, Material, shade};
-
-    /// Twin of the WGSL `candela::scene::Camera`, in f64.
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct Camera {
-        /// `projection * view`.
-        pub view_proj: DMat4,
-        /// The view matrix.
-        pub view: DMat4,
-        /// The camera's world-space position.
-        pub position: DVec3,
-    }
+    use crate::reference::{DLight, DMaterial, shade};
 
     /// `shade(material, light, world_normal, world_pos, camera.position)`: the lit colour in world
     /// space. Twin of `candela::scene::lit` (which under `CANDELA_VIEW_SPACE` computes the same colour
     /// in view space).
     pub fn lit(
-        material: Material,
-        light: Light,
-        camera: Camera,
+        material: DMaterial,
+        light: DLight,
+        camera: DCamera,
         world_pos: DVec3,
         world_normal: DVec3,
     ) -> DVec3 {
@@ -32,7 +22,7 @@ pub mod twin {
 }
 
 pub mod bound {
-    use glam::{Mat4, Vec3, Vec4};
+    use glam::{Vec3, Vec4};
 
     use crate::accuracy::{BVec3, Bounded, sum};
     use crate::defs::NumericRange;
@@ -55,7 +45,7 @@ pub mod bound {
             light,
             world_normal,
             world_pos,
-            Vec3::from(camera.position),
+            camera.position,
             range,
         )
     }
@@ -71,7 +61,7 @@ pub mod bound {
         world_normal: Vec3,
         range: NumericRange,
     ) -> BVec3 {
-        let view = Mat4::from_cols_array_2d(&camera.view);
+        let view = camera.view;
         let columns = [view.x_axis, view.y_axis, view.z_axis, view.w_axis]
             .map(|c: Vec4| [c.x, c.y, c.z].map(Bounded::input));
         let transform = |v: Vec3, w: f32| {
@@ -82,7 +72,7 @@ pub mod bound {
             }))
         };
         let geometry = Geometry {
-            light_pos: transform(Vec3::from(light.position), 1.0),
+            light_pos: transform(light.position, 1.0),
             normal: transform(world_normal, 0.0),
             frag_pos: transform(world_pos, 1.0),
             view_pos: BVec3::exact(glam::DVec3::ZERO),
@@ -122,11 +112,7 @@ pub(crate) mod cases {
                 edges: || scene_edges().iter().map(lit_args).collect(),
                 stress: || stress_scenes().iter().map(lit_args).collect(),
                 check: |(m, l, camera, world_pos, world_normal), g, range| {
-                    let twin_camera = reference::Camera {
-                        view_proj: glam::Mat4::from_cols_array_2d(&camera.view_proj).as_dmat4(),
-                        view: glam::Mat4::from_cols_array_2d(&camera.view).as_dmat4(),
-                        position: glam::Vec3::from(camera.position).as_dvec3(),
-                    };
+                    let twin_camera = reference::DCamera::from(camera);
                     three(
                         g,
                         reference::lit(

@@ -2,43 +2,23 @@
 //! ([`twin`]), the error bound WGSL's rules give it ([`bound`]) and its GPU cases.
 
 pub mod twin {
+    pub use crate::layout::DSpotLight;
     use glam::{DVec3, DVec4};
 
     use crate::defs::Lobe;
     use crate::functions::light::twin::shade_from_with;
-    use crate::reference::{MIN_NORMAL, Material, PointLight, normalize_or_zero, point_incidence};
+    use crate::reference::{
+        DMaterial, DPointLight, MIN_NORMAL, normalize_or_zero, point_incidence,
+    };
 
-    /// Twin of the WGSL `candela::spot::SpotLight`, in f64. See [`crate::layout::SpotLight`].
-    #[derive(Clone, Copy, Debug, PartialEq)]
-    pub struct SpotLight {
-        /// World-space position.
-        pub position: DVec3,
-        /// Where the light ends; <= 0 for nowhere.
-        pub range: f64,
-        /// The cone's axis (any length).
-        pub direction: DVec3,
-        /// Cosine of the inner cone's half-angle.
-        pub cos_inner: f64,
-        /// `(Kc, Kl, Kq)`.
-        pub attenuation: DVec3,
-        /// Cosine of the outer cone's half-angle.
-        pub cos_outer: f64,
-        /// Ambient intensity.
-        pub ambient: DVec3,
-        /// Diffuse intensity.
-        pub diffuse: DVec3,
-        /// Specular intensity.
-        pub specular: DVec3,
-    }
-
-    impl SpotLight {
+    impl DSpotLight {
         pub(crate) fn intensities(&self) -> [DVec3; 3] {
             [self.ambient, self.diffuse, self.specular]
         }
 
         /// The point light with the same position, range, attenuation and intensities.
-        pub fn point(&self) -> PointLight {
-            PointLight {
+        pub fn point(&self) -> DPointLight {
+            DPointLight {
                 position: self.position,
                 range: self.range,
                 attenuation: self.attenuation,
@@ -67,7 +47,7 @@ pub mod twin {
     /// The point light's incidence with its falloff times
     /// `spot_cone(dot(l, normalize_or_zero(-direction)), cos_inner, cos_outer)`. Twin of
     /// `candela::spot::spot_incidence`.
-    pub fn spot_incidence(light: SpotLight, frag_pos: DVec3) -> DVec4 {
+    pub fn spot_incidence(light: DSpotLight, frag_pos: DVec3) -> DVec4 {
         let incidence = point_incidence(light.point(), frag_pos);
         let light_dir = incidence.truncate();
         let cos_theta = light_dir.dot(normalize_or_zero(-light.direction));
@@ -77,8 +57,8 @@ pub mod twin {
     /// The incidence's strength times `shade_from` with the light's intensities. Twin of
     /// `candela::spot::spot_light` without defs.
     pub fn spot_light(
-        material: Material,
-        light: SpotLight,
+        material: DMaterial,
+        light: DSpotLight,
         normal: DVec3,
         frag_pos: DVec3,
         view_dir: DVec3,
@@ -88,8 +68,8 @@ pub mod twin {
 
     pub(crate) fn spot_light_with(
         lobe: Lobe,
-        material: Material,
-        light: SpotLight,
+        material: DMaterial,
+        light: DSpotLight,
         normal: DVec3,
         frag_pos: DVec3,
         view_dir: DVec3,
@@ -104,48 +84,6 @@ pub mod twin {
                 incidence.truncate(),
                 view_dir,
             )
-    }
-
-    /// Conversions between the uniform layouts (f32, [`crate::layout`]) and these twins (f64):
-    /// exact one way, rounding each member to the nearest f32 the other.
-    mod from_layout {
-        use crate::layout::*;
-        use crate::layout::{to_f32, to_f64};
-        use crate::reference;
-
-        impl From<SpotLight> for reference::SpotLight {
-            fn from(l: SpotLight) -> Self {
-                Self {
-                    position: to_f64(l.position),
-                    range: f64::from(l.range),
-                    direction: to_f64(l.direction),
-                    cos_inner: f64::from(l.cos_inner),
-                    attenuation: to_f64(l.attenuation),
-                    cos_outer: f64::from(l.cos_outer),
-                    ambient: to_f64(l.ambient),
-                    diffuse: to_f64(l.diffuse),
-                    specular: to_f64(l.specular),
-                }
-            }
-        }
-
-        impl From<reference::SpotLight> for SpotLight {
-            /// Rounds each member to the nearest f32.
-            fn from(l: reference::SpotLight) -> Self {
-                Self {
-                    position: to_f32(l.position),
-                    range: l.range as f32,
-                    direction: to_f32(l.direction),
-                    cos_inner: l.cos_inner as f32,
-                    attenuation: to_f32(l.attenuation),
-                    cos_outer: l.cos_outer as f32,
-                    ambient: to_f32(l.ambient),
-                    diffuse: to_f32(l.diffuse),
-                    specular: to_f32(l.specular),
-                    ..Self::default()
-                }
-            }
-        }
     }
 }
 
@@ -227,10 +165,9 @@ pub mod bound {
             ambient: light.ambient,
             diffuse: light.diffuse,
             specular: light.specular,
-            ..PointLight::default()
         };
         let (dir, falloff) = point_incidence_bounded(&point, frag_pos, range);
-        let axis = normalize_zero_bounded(-BVec3::input(Vec3::from(light.direction)), range);
+        let axis = normalize_zero_bounded(-BVec3::input(light.direction), range);
         let cone = spot_cone_bounded(dir.dot(axis), light.cos_inner, light.cos_outer);
         (dir, falloff * clamp(cone, 0.0, 1.0))
     }
@@ -266,8 +203,7 @@ pub mod bound {
         range: NumericRange,
     ) -> BVec3 {
         let (dir, w) = spot_incidence_bounded(light, frag_pos, range);
-        let intensities =
-            [light.ambient, light.diffuse, light.specular].map(|v| BVec3::input(v.into()));
+        let intensities = [light.ambient, light.diffuse, light.specular].map(BVec3::input);
         shade_from_bounded(lobe, material, intensities, normal, dir, view_dir, range).scale(w)
     }
 }
@@ -379,7 +315,7 @@ pub(crate) mod cases {
                 let m = material(rng);
                 let (light, frag) = spot_and_fragment(rng);
                 let n = unit(rng);
-                let l = (Vec3::from(light.position) - frag).normalize_or_zero();
+                let l = (light.position - frag).normalize_or_zero();
                 args(&m, &light, n, frag, near_mirror(rng, n, l))
             },
             edges: || {
@@ -393,7 +329,7 @@ pub(crate) mod cases {
             stress: || {
                 let mut out = Vec::new();
                 for (i, (light, frag)) in stress_spots().into_iter().enumerate() {
-                    let l = (Vec3::from(light.position) - frag).normalize_or_zero();
+                    let l = (light.position - frag).normalize_or_zero();
                     let n = if l == Vec3::ZERO { Vec3::Z } else { l };
                     let m = Material {
                         shininess: STRESS_SHININESS[i % STRESS_SHININESS.len()],
@@ -431,14 +367,13 @@ pub(crate) mod cases {
         SpotLight {
             position: p.position,
             range: p.range,
-            direction: direction.into(),
+            direction,
             cos_inner,
             attenuation: p.attenuation,
             cos_outer,
             ambient: p.ambient,
             diffuse: p.diffuse,
             specular: p.specular,
-            ..Default::default()
         }
     }
 
@@ -446,11 +381,11 @@ pub(crate) mod cases {
     /// outside; the light at the fragment; a zero axis; every stress cone.
     fn edge_spots() -> Vec<(SpotLight, Vec3)> {
         let lamp = PointLight {
-            position: [0.0, 0.0, 3.0],
-            attenuation: [1.0, 0.09, 0.032],
-            ambient: [0.1; 3],
-            diffuse: [0.8; 3],
-            specular: [1.0; 3],
+            position: [0.0, 0.0, 3.0].into(),
+            attenuation: [1.0, 0.09, 0.032].into(),
+            ambient: [0.1; 3].into(),
+            diffuse: [0.8; 3].into(),
+            specular: [1.0; 3].into(),
             ..Default::default()
         };
         let c = |deg: f64| deg.to_radians().cos() as f32;
@@ -463,7 +398,7 @@ pub(crate) mod cases {
             (torch, Vec3::ZERO),
             (torch, at_angle(15.0)),
             (torch, at_angle(30.0)),
-            (torch, Vec3::from(lamp.position)),
+            (torch, lamp.position),
             (spot_from(&lamp, Vec3::ZERO, (c(12.5), c(17.5))), Vec3::ZERO),
         ];
         for cone in stress_cones() {
@@ -482,7 +417,7 @@ pub(crate) mod cases {
             .into_iter()
             .enumerate()
             .map(|(i, (p, frag))| {
-                let towards = frag - Vec3::from(p.position);
+                let towards = frag - p.position;
                 let axis = if i % 3 == 0 {
                     towards
                 } else {

@@ -6,14 +6,14 @@ pub mod twin {
 
     use crate::defs::Terms;
     pub use crate::defs::{UBER_AMBIENT, UBER_BLINN_PHONG, UBER_DIFFUSE, UBER_SPECULAR};
-    use crate::reference::{Light, Material, shade_with};
+    use crate::reference::{DLight, DMaterial, shade_with};
 
     /// `shade` with each term whose flag is clear set to zero, and Blinn-Phong's lobe under
     /// [`UBER_BLINN_PHONG`]: [`shade_with`] of the terms the flags switch on
     /// ([`Terms::from_uber_flags`]; [`Terms::uber_flags`] is the inverse). Twin of `candela::uber::shade_uber`.
     pub fn shade_uber(
-        material: Material,
-        light: Light,
+        material: DMaterial,
+        light: DLight,
         normal: DVec3,
         frag_pos: DVec3,
         view_pos: DVec3,
@@ -25,7 +25,7 @@ pub mod twin {
 
     /// The material with the colours of the terms whose flags are clear set to zero: the complete
     /// model then computes exactly what the switched-off shader does.
-    pub fn uber_material(material: Material, flags: u32) -> Material {
+    pub fn uber_material(material: DMaterial, flags: u32) -> DMaterial {
         Terms::from_uber_flags(flags).apply(material).1
     }
 }

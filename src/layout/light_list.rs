@@ -1,41 +1,45 @@
-//! `candela::light_list`'s `PackedLight` and `LightList` as buffer bytes.
+//! `candela::light_list`'s `PackedLight` and `LightList`.
 
+use glam::{DVec3, Vec3};
+
+use super::declare::uniform;
 use super::{DirectionalLight, PointLight, SpotLight};
 use crate::Error;
 
-/// The WGSL `candela::light_list::PackedLight`, a light of any kind in one layout: `position` at
-/// byte 0, `range` at 12, `direction` at 16, `cos_inner` at 28, `attenuation` at 32, `cos_outer`
-/// at 44, `ambient` at 48, `kind` at 60, `diffuse` at 64, `specular` at 80; 96 bytes.
-///
-/// `kind` is [`crate::defs::LIGHT_DIRECTIONAL`], [`crate::defs::LIGHT_POINT`] or
-/// [`crate::defs::LIGHT_SPOT`]; the members a kind does not read are 0 when built with `From`.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct PackedLight {
-    /// World-space position (point and spot lights).
-    pub position: [f32; 3],
-    /// Where the light ends; 0 for nowhere (point and spot lights).
-    pub range: f32,
-    /// The direction the light shines in (directional and spot lights).
-    pub direction: [f32; 3],
-    /// Cosine of the inner cone's half-angle (spotlights).
-    pub cos_inner: f32,
-    /// `(Kc, Kl, Kq)` (point and spot lights).
-    pub attenuation: [f32; 3],
-    /// Cosine of the outer cone's half-angle (spotlights).
-    pub cos_outer: f32,
-    /// Ambient intensity.
-    pub ambient: [f32; 3],
-    /// The kind: 0 directional, 1 point, 2 spot; any other value gives no light.
-    pub kind: u32,
-    /// Diffuse intensity.
-    pub diffuse: [f32; 3],
-    /// vec3's 16-byte alignment.
-    pub _pad0: f32,
-    /// Specular intensity.
-    pub specular: [f32; 3],
-    /// vec3's 16-byte alignment (the struct's size is a multiple of 16).
-    pub _pad1: f32,
+uniform! {
+    /// The WGSL `candela::light_list::PackedLight`, a light of any kind in one layout:
+    /// `position` at byte 0, `range` at 12, `direction` at 16, `cos_inner` at 28, `attenuation`
+    /// at 32, `cos_outer` at 44, `ambient` at 48, `kind` at 60, `diffuse` at 64, `specular` at
+    /// 80; 96 bytes.
+    ///
+    /// `kind` is [`crate::defs::LIGHT_DIRECTIONAL`], [`crate::defs::LIGHT_POINT`] or
+    /// [`crate::defs::LIGHT_SPOT`]; the members a kind does not read are 0 when built with
+    /// `From`.
+    pub struct PackedLight;
+    /// Twin of [`PackedLight`] in f64.
+    pub struct DPackedLight;
+    {
+        /// World-space position (point and spot lights).
+        position: Vec3,
+        /// Where the light ends; 0 for nowhere (point and spot lights).
+        range: f32,
+        /// The direction the light shines in (directional and spot lights).
+        direction: Vec3,
+        /// Cosine of the inner cone's half-angle (spotlights).
+        cos_inner: f32,
+        /// `(Kc, Kl, Kq)` (point and spot lights).
+        attenuation: Vec3,
+        /// Cosine of the outer cone's half-angle (spotlights).
+        cos_outer: f32,
+        /// Ambient intensity.
+        ambient: Vec3,
+        /// The kind: 0 directional, 1 point, 2 spot; any other value gives no light.
+        kind: u32,
+        /// Diffuse intensity.
+        diffuse: Vec3,
+        /// Specular intensity.
+        specular: Vec3,
+    }
 }
 
 impl From<DirectionalLight> for PackedLight {
@@ -79,62 +83,38 @@ impl From<SpotLight> for PackedLight {
             kind: crate::defs::LIGHT_SPOT,
             diffuse: l.diffuse,
             specular: l.specular,
-            ..Self::default()
         }
     }
 }
 
+// One projection per kind, the twin's: f32 to f64 and back is exact.
 impl PackedLight {
     /// The light as a spotlight (all of its members), whatever its kind.
     pub fn spot(&self) -> SpotLight {
-        SpotLight {
-            position: self.position,
-            range: self.range,
-            direction: self.direction,
-            cos_inner: self.cos_inner,
-            attenuation: self.attenuation,
-            cos_outer: self.cos_outer,
-            ambient: self.ambient,
-            diffuse: self.diffuse,
-            specular: self.specular,
-            ..SpotLight::default()
-        }
+        DPackedLight::from(*self).spot().into()
     }
 
     /// The light as a point light: its position, range, attenuation and intensities.
     pub fn point(&self) -> PointLight {
-        PointLight {
-            position: self.position,
-            range: self.range,
-            attenuation: self.attenuation,
-            ambient: self.ambient,
-            diffuse: self.diffuse,
-            specular: self.specular,
-            ..PointLight::default()
-        }
+        DPackedLight::from(*self).point().into()
     }
 
     /// The light as a directional light: its direction and intensities.
     pub fn directional(&self) -> DirectionalLight {
-        DirectionalLight {
-            direction: self.direction,
-            ambient: self.ambient,
-            diffuse: self.diffuse,
-            specular: self.specular,
-            ..DirectionalLight::default()
-        }
+        DPackedLight::from(*self).directional().into()
     }
 }
 
-/// The header of the WGSL `candela::light_list::LightList`: `ambient` at byte 0, `count` at 12;
-/// the lights follow from byte 16.
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct LightListHeader {
-    /// The scene's ambient light.
-    pub ambient: [f32; 3],
-    /// How many of the lights are in use.
-    pub count: u32,
+uniform! {
+    /// The header of the WGSL `candela::light_list::LightList`: `ambient` at byte 0, `count` at
+    /// 12; the lights follow from byte 16.
+    pub struct LightListHeader;
+    {
+        /// The scene's ambient light.
+        ambient: Vec3,
+        /// How many of the lights are in use.
+        count: u32,
+    }
 }
 
 /// The dynamic light list, `candela::light_list::LightList`, as buffer bytes: the header, then
@@ -143,9 +123,29 @@ pub struct LightListHeader {
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct LightList {
     /// The scene's ambient light.
-    pub ambient: [f32; 3],
+    pub ambient: Vec3,
     /// The lights, of any kinds.
     pub lights: Vec<PackedLight>,
+}
+
+/// Twin of the buffer `candela::light_list::light_list` in f64: its ambient light and the lights
+/// in use (`min(count, lights the buffer holds)` of them).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct DLightList {
+    /// The scene's ambient light.
+    pub ambient: DVec3,
+    /// The lights in use.
+    pub lights: Vec<DPackedLight>,
+}
+
+impl From<&LightList> for DLightList {
+    /// Each light in f64 (exact).
+    fn from(list: &LightList) -> Self {
+        Self {
+            ambient: list.ambient.as_dvec3(),
+            lights: list.lights.iter().map(|&light| light.into()).collect(),
+        }
+    }
 }
 
 /// The uniform form's capacity without `CANDELA_LIGHT_LIST_CAPACITY`: 16 + 512 * 96 = 49168
@@ -164,10 +164,10 @@ impl LightList {
     /// still holds one (unused) light, because a runtime-sized array binds with one element at
     /// least: `16 + 96 max(n, 1)` bytes.
     pub fn storage_bytes(&self) -> Vec<u8> {
-        let mut bytes = bytemuck::bytes_of(&self.header()).to_vec();
-        bytes.extend_from_slice(bytemuck::cast_slice(&self.lights));
+        let mut bytes = self.header().to_bytes();
+        bytes.extend(self.lights.iter().flat_map(PackedLight::to_bytes));
         if self.lights.is_empty() {
-            bytes.extend_from_slice(bytemuck::bytes_of(&PackedLight::default()));
+            bytes.extend(PackedLight::default().to_bytes());
         }
         bytes
     }
@@ -194,8 +194,8 @@ impl LightList {
                 self.lights.len()
             )));
         }
-        let mut bytes = bytemuck::bytes_of(&self.header()).to_vec();
-        bytes.extend_from_slice(bytemuck::cast_slice(&self.lights));
+        let mut bytes = self.header().to_bytes();
+        bytes.extend(self.lights.iter().flat_map(PackedLight::to_bytes));
         bytes.resize(16 + 96 * capacity as usize, 0);
         Ok(bytes)
     }
@@ -203,17 +203,14 @@ impl LightList {
     /// The lights and header from a buffer's bytes: `count` lights after the header (the rest of
     /// the buffer is ignored, as by the shader). An [`Error::Input`] if the bytes are no list.
     pub fn from_bytes(bytes: &[u8]) -> Result<Self, Error> {
-        let header: LightListHeader = bytes
-            .get(..16)
-            .map(bytemuck::pod_read_unaligned)
-            .ok_or_else(|| {
-                Error::Input(format!("{} bytes hold no light list header", bytes.len()))
-            })?;
-        let available = (bytes.len() - 16) / 96;
-        let n = (header.count as usize).min(available);
+        let header = LightListHeader::from_bytes(bytes)?;
+        let lights = bytes[LightListHeader::SIZE..].chunks_exact(PackedLight::SIZE);
         Ok(Self {
             ambient: header.ambient,
-            lights: bytemuck::pod_collect_to_vec(&bytes[16..16 + 96 * n]),
+            lights: lights
+                .take(header.count as usize)
+                .map(PackedLight::from_bytes)
+                .collect::<Result<_, _>>()?,
         })
     }
 }

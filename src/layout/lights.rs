@@ -1,6 +1,8 @@
-//! `candela::lights::Lights`, the specialised light list, as uniform-buffer bytes.
+//! `candela::lights::Lights`, the specialised light list.
 
-use super::{DirectionalLight, PointLight, SpotLight};
+use glam::{DVec3, Vec3};
+
+use super::{DDirectionalLight, DPointLight, DSpotLight, DirectionalLight, PointLight, SpotLight};
 use crate::Error;
 use crate::defs::LightCounts;
 
@@ -14,13 +16,38 @@ use crate::defs::LightCounts;
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Lights {
     /// The scene's ambient light, reflected by every material's ambient colour.
-    pub ambient: [f32; 3],
+    pub ambient: Vec3,
     /// The directional lights.
     pub directional: Vec<DirectionalLight>,
     /// The point lights.
     pub point: Vec<PointLight>,
     /// The spotlights.
     pub spot: Vec<SpotLight>,
+}
+
+/// Twin of [`Lights`] in f64, for the counts it holds.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct DLights {
+    /// The scene's ambient light.
+    pub ambient: DVec3,
+    /// The directional lights.
+    pub directional: Vec<DDirectionalLight>,
+    /// The point lights.
+    pub point: Vec<DPointLight>,
+    /// The spotlights.
+    pub spot: Vec<DSpotLight>,
+}
+
+impl From<&Lights> for DLights {
+    /// Each light in f64 (exact).
+    fn from(lights: &Lights) -> Self {
+        Self {
+            ambient: lights.ambient.as_dvec3(),
+            directional: lights.directional.iter().map(|&l| l.into()).collect(),
+            point: lights.point.iter().map(|&l| l.into()).collect(),
+            spot: lights.spot.iter().map(|&l| l.into()).collect(),
+        }
+    }
 }
 
 /// Bytes before the first array: `ambient` and its padding to the arrays' 16-byte alignment.
@@ -39,19 +66,19 @@ impl Lights {
     /// The uniform's size in bytes for `counts`: `16 + 64 nd + 80 np + 96 ns`.
     pub fn size(counts: LightCounts) -> usize {
         LIGHTS_HEADER
-            + counts.directional as usize * size_of::<DirectionalLight>()
-            + counts.point as usize * size_of::<PointLight>()
-            + counts.spot as usize * size_of::<SpotLight>()
+            + counts.directional as usize * DirectionalLight::SIZE
+            + counts.point as usize * PointLight::SIZE
+            + counts.spot as usize * SpotLight::SIZE
     }
 
     /// The uniform's bytes, [`Lights::size`] of them.
     pub fn to_bytes(&self) -> Vec<u8> {
         let mut bytes = Vec::with_capacity(Self::size(self.counts()));
-        bytes.extend_from_slice(bytemuck::cast_slice(&self.ambient));
-        bytes.extend_from_slice(&[0; 4]);
-        bytes.extend_from_slice(bytemuck::cast_slice(&self.directional));
-        bytes.extend_from_slice(bytemuck::cast_slice(&self.point));
-        bytes.extend_from_slice(bytemuck::cast_slice(&self.spot));
+        bytes.extend(self.ambient.to_array().iter().flat_map(|x| x.to_le_bytes()));
+        bytes.resize(LIGHTS_HEADER, 0);
+        bytes.extend(self.directional.iter().flat_map(DirectionalLight::to_bytes));
+        bytes.extend(self.point.iter().flat_map(PointLight::to_bytes));
+        bytes.extend(self.spot.iter().flat_map(SpotLight::to_bytes));
         bytes
     }
 
@@ -69,13 +96,20 @@ impl Lights {
         let mut take = |n: u32, each: usize| {
             let part = &bytes[at..at + n as usize * each];
             at += part.len();
-            part
+            part.chunks_exact(each)
         };
-        let directional = bytemuck::pod_collect_to_vec(take(counts.directional, 64));
-        let point = bytemuck::pod_collect_to_vec(take(counts.point, 80));
-        let spot = bytemuck::pod_collect_to_vec(take(counts.spot, 96));
+        let directional = take(counts.directional, DirectionalLight::SIZE)
+            .map(DirectionalLight::from_bytes)
+            .collect::<Result<_, _>>()?;
+        let point = take(counts.point, PointLight::SIZE)
+            .map(PointLight::from_bytes)
+            .collect::<Result<_, _>>()?;
+        let spot = take(counts.spot, SpotLight::SIZE)
+            .map(SpotLight::from_bytes)
+            .collect::<Result<_, _>>()?;
+        let float = |i: usize| f32::from_le_bytes([0, 1, 2, 3].map(|b| bytes[4 * i + b]));
         Ok(Self {
-            ambient: bytemuck::pod_read_unaligned(&bytes[..12]),
+            ambient: Vec3::new(float(0), float(1), float(2)),
             directional,
             point,
             spot,

@@ -1,9 +1,11 @@
 //! The uniform-buffer layouts of candela's WGSL structs, byte for byte as naga lays them out:
 //! one file per WGSL module that declares them (`material.rs` for `candela::material`,
-//! `scene.rs` for `candela::scene`, `point.rs` for `candela::point`, ...). Upload with
-//! `bytemuck::bytes_of`, or for the light lists with their `to_bytes`, `storage_bytes` and
-//! `uniform_bytes`.
+//! `scene.rs` for `candela::scene`, `point.rs` for `candela::point`, ...). Each struct is
+//! declared once, with its f64 twin beside it (`DMaterial` for `Material`, as glam names
+//! `DVec3` for `Vec3`); upload a struct's `to_bytes`, or for the light lists their `to_bytes`,
+//! `storage_bytes` and `uniform_bytes`.
 
+mod declare;
 mod directional;
 mod light_list;
 mod lights;
@@ -12,13 +14,16 @@ mod point;
 mod scene;
 mod spot;
 
-pub use directional::DirectionalLight;
-pub use light_list::{DEFAULT_LIGHT_LIST_CAPACITY, LightList, LightListHeader, PackedLight};
-pub use lights::{LIGHTS_HEADER, Lights};
-pub use material::{Light, Material};
-pub use point::PointLight;
-pub use scene::{Camera, Model, Wave, phase, phase_angle};
-pub use spot::SpotLight;
+pub use declare::WgslLayout;
+pub use directional::{DDirectionalLight, DirectionalLight};
+pub use light_list::{
+    DEFAULT_LIGHT_LIST_CAPACITY, DLightList, DPackedLight, LightList, LightListHeader, PackedLight,
+};
+pub use lights::{DLights, LIGHTS_HEADER, Lights};
+pub use material::{DLight, DMaterial, Light, Material};
+pub use point::{DPointLight, PointLight};
+pub use scene::{Camera, DCamera, Model, Wave, phase, phase_angle};
+pub use spot::{DSpotLight, SpotLight};
 
 /// WebGPU's default `maxUniformBufferBindingSize`, 64 KiB: the largest uniform binding a device
 /// created with the default limits (`wgpu::Limits::default()`, every browser's baseline)
@@ -26,11 +31,3 @@ pub use spot::SpotLight;
 /// ([`crate::Error::UniformTooLarge`]); the storage light list (`candela::light_list`) has no
 /// such bound.
 pub const MAX_UNIFORM_BINDING_SIZE: u64 = 65_536;
-
-pub(crate) fn to_f64(v: [f32; 3]) -> glam::DVec3 {
-    glam::Vec3::from(v).as_dvec3()
-}
-
-pub(crate) fn to_f32(v: glam::DVec3) -> [f32; 3] {
-    v.as_vec3().into()
-}

@@ -3,7 +3,7 @@
 use glam::{Mat3, Mat4, Vec2, Vec3, Vec4};
 
 use crate::gpu::ArgType;
-use crate::layout::Camera;
+use crate::layout::{Camera, WgslLayout};
 use crate::{Error, Light, Material};
 
 /// A cursor over one element's packed arguments, driven by the [`crate::gpu::Call`]'s argument
@@ -141,13 +141,13 @@ impl<'a> Args<'a> {
 
     /// The next argument, a struct, as the Rust type `T` whose bytes are the struct's buffer
     /// layout (see [`ArgType::unpack`]); a `T` of another size is a mistake.
-    pub fn uniform<T: bytemuck::Pod>(&mut self) -> T {
+    pub fn uniform<T: WgslLayout + Default>(&mut self) -> T {
         let ty = self.types.get(self.next).cloned();
         match ty {
             Some(ty @ ArgType::Struct { .. }) => self.uniform_of(&ty),
             _ => {
                 self.take(|_| false, "struct");
-                T::zeroed()
+                T::default()
             }
         }
     }
@@ -169,28 +169,28 @@ impl<'a> Args<'a> {
         })
     }
 
-    fn uniform_of<T: bytemuck::Pod>(&mut self, ty: &ArgType) -> T {
+    fn uniform_of<T: WgslLayout + Default>(&mut self, ty: &ArgType) -> T {
         let ArgType::Struct { path, .. } = ty else {
             self.fail(format!("{ty:?} is not a struct"));
-            return T::zeroed();
+            return T::default();
         };
         let Some(floats) = self.exact(ty.clone(), path) else {
-            return T::zeroed();
+            return T::default();
         };
         match ty.unpack(floats) {
-            Ok(bytes) if bytes.len() == size_of::<T>() => bytemuck::pod_read_unaligned(&bytes),
+            Ok(bytes) if bytes.len() == T::SIZE => T::from_bytes(&bytes).unwrap_or_default(),
             Ok(bytes) => {
                 self.fail(format!(
                     "{path} is {} bytes, the Rust type {} is {}",
                     bytes.len(),
                     std::any::type_name::<T>(),
-                    size_of::<T>()
+                    T::SIZE
                 ));
-                T::zeroed()
+                T::default()
             }
             Err(e) => {
                 self.fail(e.to_string());
-                T::zeroed()
+                T::default()
             }
         }
     }

@@ -103,8 +103,8 @@ pub(crate) fn three(gpu: Vec3, twin: DVec3, bound: BVec3) -> Measure {
 
 /// A struct argument's floats from the Rust value whose bytes are its buffer layout. Empty if
 /// the sizes disagree, which the sweep reports as a sample or edge case of the wrong length.
-pub(crate) fn packed<T: bytemuck::Pod>(ty: &ArgType, value: &T) -> Vec<f32> {
-    ty.pack(bytemuck::bytes_of(value)).unwrap_or_default()
+pub(crate) fn packed<T: crate::layout::WgslLayout>(ty: &ArgType, value: &T) -> Vec<f32> {
+    ty.pack(&value.to_bytes()).unwrap_or_default()
 }
 
 /// A random direction scaled by a length log-uniform in [1e-30, 1e30].

@@ -337,11 +337,10 @@ pub fn directional_light(rng: &mut StdRng) -> crate::layout::DirectionalLight {
     let direction = unit(rng) * uniform(rng, 0.1, 10.0);
     let [ambient, diffuse, specular] = intensities(rng);
     crate::layout::DirectionalLight {
-        direction: direction.into(),
-        ambient: ambient.into(),
-        diffuse: diffuse.into(),
-        specular: specular.into(),
-        ..Default::default()
+        direction,
+        ambient,
+        diffuse,
+        specular,
     }
 }
 
@@ -351,13 +350,12 @@ pub fn point_light(rng: &mut StdRng) -> crate::layout::PointLight {
     let (attenuation, range) = falloff(rng);
     let [ambient, diffuse, specular] = intensities(rng);
     crate::layout::PointLight {
-        position: position.into(),
+        position,
         range,
-        attenuation,
-        ambient: ambient.into(),
-        diffuse: diffuse.into(),
-        specular: specular.into(),
-        ..Default::default()
+        attenuation: attenuation.into(),
+        ambient,
+        diffuse,
+        specular,
     }
 }
 
@@ -365,7 +363,7 @@ pub fn point_light(rng: &mut StdRng) -> crate::layout::PointLight {
 /// and an outer one up to 25 degrees wider (sometimes equal), and a random [`falloff`].
 pub fn spot_light(rng: &mut StdRng, target: Vec3) -> crate::layout::SpotLight {
     let point = point_light(rng);
-    let aim = target - Vec3::from(point.position) + unit(rng) * uniform(rng, 0.0, 3.0);
+    let aim = target - point.position + unit(rng) * uniform(rng, 0.0, 3.0);
     let direction = if aim.length() > 1e-3 { aim } else { unit(rng) };
     let inner = uniform(rng, 0.0, 0.6);
     let outer = if rng.random_bool(0.1) {
@@ -376,13 +374,12 @@ pub fn spot_light(rng: &mut StdRng, target: Vec3) -> crate::layout::SpotLight {
     crate::layout::SpotLight {
         position: point.position,
         range: point.range,
-        direction: direction.into(),
+        direction,
         cos_inner: f64::from(inner).cos() as f32,
         attenuation: point.attenuation,
         cos_outer: f64::from(outer).cos() as f32,
         ambient: point.ambient,
         diffuse: point.diffuse,
         specular: point.specular,
-        ..Default::default()
     }
 }

@@ -35,9 +35,82 @@ pub fn run(call: &candela::gpu::Call, inputs: &[f32]) -> Vec<f32> {
     kernel.run(gpu(), inputs).expect("the kernel runs")
 }
 
+/// A member's first 32-bit word, to find where encase placed it.
+pub trait FirstWord {
+    /// The bits of the member's first scalar.
+    fn first_word(&self) -> u32;
+}
+
+impl FirstWord for f32 {
+    fn first_word(&self) -> u32 {
+        self.to_bits()
+    }
+}
+impl FirstWord for u32 {
+    fn first_word(&self) -> u32 {
+        *self
+    }
+}
+impl FirstWord for glam::Vec3 {
+    fn first_word(&self) -> u32 {
+        self.x.to_bits()
+    }
+}
+impl FirstWord for glam::Mat3 {
+    fn first_word(&self) -> u32 {
+        self.x_axis.x.to_bits()
+    }
+}
+impl FirstWord for glam::Mat4 {
+    fn first_word(&self) -> u32 {
+        self.x_axis.x.to_bits()
+    }
+}
+impl FirstWord for candela::Material {
+    fn first_word(&self) -> u32 {
+        self.ambient.first_word()
+    }
+}
+impl FirstWord for candela::Light {
+    fn first_word(&self) -> u32 {
+        self.position.first_word()
+    }
+}
+
+/// A member's name and how to read its first word.
+pub type Member<T> = (&'static str, fn(&T) -> u32);
+
+/// The size of an encase layout and the byte offset of each member as encase places it: the
+/// struct read from a buffer whose word `i` holds `i + 1` tells where each member starts.
+pub fn encase_offsets<T>(members: &[Member<T>]) -> (usize, Vec<(&'static str, usize)>)
+where
+    T: encase::ShaderType + encase::ShaderSize + encase::internal::CreateFrom,
+{
+    let size = T::SHADER_SIZE.get() as usize;
+    let counting: Vec<u8> = (1..=size as u32 / 4).flat_map(u32::to_le_bytes).collect();
+    let value: T = encase::StorageBuffer::new(counting.as_slice())
+        .create()
+        .unwrap();
+    let offsets = members
+        .iter()
+        .map(|(name, first_word)| (*name, 4 * (first_word(&value) as usize - 1)))
+        .collect();
+    (size, offsets)
+}
+
+/// `(size, [(member, offset)])` of the encase layout `$ty` for the members listed, in order.
+#[macro_export]
+macro_rules! encase_layout {
+    ($ty:ty: $($field:ident),* $(,)?) => {
+        $crate::common::encase_offsets::<$ty>(&[$((stringify!($field), |v: &$ty| {
+            $crate::common::FirstWord::first_word(&v.$field)
+        })),*])
+    };
+}
+
 /// The size and member offsets of the struct whose name starts with `name` in the composed
 /// `source`, from naga's layouter, equal the Rust ones.
-pub fn assert_layout(source: &str, name: &str, rust_size: usize, rust: &[(&str, usize)]) {
+pub fn assert_layout(source: &str, name: &str, (rust_size, rust): (usize, Vec<(&str, usize)>)) {
     let composed = candela::Shaders::new()
         .unwrap()
         .compose("layout.wgsl", source, &[])
@@ -55,7 +128,7 @@ pub fn assert_layout(source: &str, name: &str, rust_size: usize, rust: &[(&str, 
     };
     assert_eq!(layouter[handle].size as usize, rust_size, "size of {name}");
     assert_eq!(members.len(), rust.len(), "members of {name}");
-    for (member, (rust_name, rust_offset)) in members.iter().zip(rust) {
+    for (member, (rust_name, rust_offset)) in members.iter().zip(&rust) {
         let member_name = member.name.clone().unwrap_or_default();
         assert_eq!(
             (member_name.as_str(), member.offset as usize),

@@ -299,7 +299,7 @@ pub mod labels {
     /// Where each labelled object's origin lands, in logical pixels of a `size` viewport.
     pub fn positions(scene: &Scene, size: (f32, f32)) -> Vec<(egui::Pos2, String)> {
         let camera = scene.camera.uniform(size.0 / size.1.max(1.0));
-        let view_proj = glam::Mat4::from_cols_array_2d(&camera.view_proj);
+        let view_proj = camera.view_proj;
         scene
             .objects
             .iter()
