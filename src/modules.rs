@@ -18,6 +18,58 @@ pub struct Module {
 
 include!(concat!(env!("OUT_DIR"), "/modules.rs"));
 
+impl Module {
+    /// The candela modules this one imports directly (its `#import candela::...` lines).
+    pub fn imports(&self) -> Vec<&'static Module> {
+        imported_modules(self.source)
+    }
+
+    /// Every shader def this module reads, with those of the modules it imports: the names
+    /// after `#ifdef`, `#ifndef` and `#if`, sorted, each once.
+    ///
+    /// ```
+    /// let point = candela::find_module("point").unwrap();
+    /// assert!(point.defs().iter().any(|d| d == "CANDELA_FULL_RANGE"));
+    /// assert!(!point.defs().iter().any(|d| d == "CANDELA_POINT_LIGHTS"));
+    /// ```
+    pub fn defs(&self) -> Vec<String> {
+        let mut defs = std::collections::BTreeSet::new();
+        crate::compose::collect_defs(self.source, &mut defs);
+        for module in self.imports() {
+            defs.extend(module.defs());
+        }
+        defs.into_iter().collect()
+    }
+}
+
+/// The candela modules that a WGSL source imports (`#import candela::x`, with or without items
+/// or braces), each once, in the order of their first import.
+pub(crate) fn imported_modules(source: &str) -> Vec<&'static Module> {
+    let mut modules: Vec<&'static Module> = Vec::new();
+    for line in source.lines() {
+        let Some(path) = line.trim_start().strip_prefix("#import ") else {
+            continue;
+        };
+        let path = path.trim();
+        // The longest registered module path the import starts with: `candela::phong::shade`
+        // and `candela::phong::{shade, lit}` import `candela::phong`.
+        let found = MODULES
+            .iter()
+            .filter(|m| {
+                path.strip_prefix(m.import_path).is_some_and(|rest| {
+                    rest.is_empty() || rest.starts_with("::") || rest.starts_with(' ')
+                })
+            })
+            .max_by_key(|m| m.import_path.len());
+        if let Some(module) = found
+            && !modules.contains(&module)
+        {
+            modules.push(module);
+        }
+    }
+    modules
+}
+
 /// The module with this import path (`candela::diffuse`) or short name (`diffuse`).
 pub fn find(name: &str) -> Option<&'static Module> {
     MODULES

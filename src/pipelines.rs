@@ -58,15 +58,15 @@ impl PipelineShaders {
     /// form, [`Variant::canonical_lights`]) with [`Variant::light_pipeline_defs`], composed on
     /// first use and compacted.
     pub fn lights(&mut self, variant: Variant) -> Result<Arc<Composed>, Error> {
-        self.lights_on(Pipeline::Lit, variant)
+        self.lights_with(Pipeline::Lit, variant)
     }
 
     /// The light pipeline drawing `pipeline`'s geometry: a mesh with normals ([`Pipeline::Lit`],
     /// as [`PipelineShaders::lights`]) or the lecture's ripple on a grid ([`Pipeline::Surface`],
-    /// with [`Variant::light_pipeline_defs_on`]), `variant` taken in its canonical form
-    /// ([`Variant::canonical_lights_on`]). The light pipeline lights in world space and is not
+    /// with [`Variant::light_pipeline_defs_with`]), `variant` taken in its canonical form
+    /// ([`Variant::canonical_lights_with`]). The light pipeline lights in world space and is not
     /// the lamp: other pipelines are an [`Error::Input`].
-    pub fn lights_on(
+    pub fn lights_with(
         &mut self,
         pipeline: Pipeline,
         variant: Variant,
@@ -77,14 +77,14 @@ impl PipelineShaders {
                 pipeline.name()
             )));
         }
-        let key = (pipeline, variant.canonical_lights_on(pipeline));
+        let key = (pipeline, variant.canonical_lights_with(pipeline));
         if let Some(composed) = self.lights.get(&key) {
             return Ok(composed.clone());
         }
         let file = "lights.wgsl";
         let composed =
             self.shaders
-                .compose(file, LIGHTS, &key.1.light_pipeline_defs_on(pipeline))?;
+                .compose(file, LIGHTS, &key.1.light_pipeline_defs_with(pipeline))?;
         let composed = Arc::new(crate::compact(file, composed)?);
         self.lights.insert(key, composed.clone());
         Ok(composed)

@@ -197,7 +197,7 @@ impl Variant {
 
     /// [`Variant::canonical_lights`] for the light pipeline drawing `pipeline`'s geometry: the
     /// surface ([`Pipeline::Surface`]) keeps whether it moves.
-    pub fn canonical_lights_on(self, pipeline: Pipeline) -> Variant {
+    pub fn canonical_lights_with(self, pipeline: Pipeline) -> Variant {
         let mut v = self.canonical_lights();
         if pipeline == Pipeline::Surface {
             v.animated = self.animated;
@@ -236,12 +236,7 @@ impl Variant {
             if v.shading == Shading::PerVertex {
                 names.push(defs::PER_VERTEX);
             }
-            match v.normals {
-                NormalTransform::None => names.push(defs::NORMALS_NONE),
-                NormalTransform::Rigid => names.push(defs::NORMALS_RIGID),
-                NormalTransform::CpuMatrix => names.push(defs::NORMALS_CPU_MATRIX),
-                NormalTransform::Cofactor => {}
-            }
+            names.extend(v.normals_def());
             if v.range == NumericRange::Full {
                 names.push(defs::FULL_RANGE);
             }
@@ -413,6 +408,59 @@ impl Variant {
         out
     }
 
+    /// Every def of this variant that candela's modules read, for any shader that imports them:
+    /// the terms and the lobe, the numeric path, the lights ([`Variant::light_defs`]) and the
+    /// normal transform. Nothing of candela's own pipelines (their space, the surface, the
+    /// shading rate): a shader of one's own decides those.
+    pub fn module_defs(&self) -> Vec<(String, ShaderDefValue)> {
+        let mut out = self.light_defs();
+        out.extend(
+            self.normals_def()
+                .map(|d| (d.to_string(), ShaderDefValue::Bool(true))),
+        );
+        out
+    }
+
+    /// [`Variant::module_defs`] that a shader of one's own reads: those of the candela modules
+    /// its `source` imports (and theirs), and those its own `#ifdef`s name. Pass them to
+    /// [`crate::Shaders::compose`] with the same source.
+    ///
+    /// ```
+    /// use candela::variant::Variant;
+    /// use candela::defs::Lobe;
+    ///
+    /// let source = "#import candela::phong::shade\n\
+    ///               @fragment fn fs() -> @location(0) vec4<f32> { return vec4<f32>(1.0); }";
+    /// let blinn = Variant { specular: Some(Lobe::BlinnPhong), ..Variant::COMPLETE };
+    /// let defs = blinn.defs_for_source(source);
+    /// let names: Vec<&str> = defs.iter().map(|(name, _)| name.as_str()).collect();
+    /// // candela::phong reads the lobe, not the light counts of candela::lights.
+    /// assert_eq!(names, ["CANDELA_BLINN_PHONG"]);
+    /// let shader = candela::Shaders::new()?.compose("mine.wgsl", source, &defs)?;
+    /// # Ok::<(), candela::Error>(())
+    /// ```
+    pub fn defs_for_source(&self, source: &str) -> Vec<(String, ShaderDefValue)> {
+        let mut read = std::collections::BTreeSet::new();
+        crate::compose::collect_defs(source, &mut read);
+        for module in crate::modules::imported_modules(source) {
+            read.extend(module.defs());
+        }
+        self.module_defs()
+            .into_iter()
+            .filter(|(name, _)| read.contains(name))
+            .collect()
+    }
+
+    /// The normal transform's def; none for the in-shader cofactor.
+    fn normals_def(&self) -> Option<&'static str> {
+        match self.normals {
+            NormalTransform::None => Some(defs::NORMALS_NONE),
+            NormalTransform::Rigid => Some(defs::NORMALS_RIGID),
+            NormalTransform::CpuMatrix => Some(defs::NORMALS_CPU_MATRIX),
+            NormalTransform::Cofactor => None,
+        }
+    }
+
     /// The defs of the light pipeline (`wgsl/pipelines/lights.wgsl`): [`Variant::light_defs`],
     /// `CANDELA_LIGHT_LIST` for a dynamic layout or the specialised lights' place in the frame's
     /// group (group 0, binding 1), and the normal transform's def.
@@ -427,20 +475,17 @@ impl Variant {
                 out.push((defs::LIGHTS_BINDING.to_string(), ShaderDefValue::UInt(1)));
             }
         }
-        let normals = match self.normals {
-            NormalTransform::None => Some(defs::NORMALS_NONE),
-            NormalTransform::Rigid => Some(defs::NORMALS_RIGID),
-            NormalTransform::CpuMatrix => Some(defs::NORMALS_CPU_MATRIX),
-            NormalTransform::Cofactor => None,
-        };
-        out.extend(normals.map(|d| (d.to_string(), ShaderDefValue::Bool(true))));
+        out.extend(
+            self.normals_def()
+                .map(|d| (d.to_string(), ShaderDefValue::Bool(true))),
+        );
         out
     }
 
     /// The defs of the light pipeline drawing `pipeline`'s geometry: [`Variant::light_pipeline_defs`],
     /// and for the surface `CANDELA_SURFACE` (with `CANDELA_STATIC_SURFACE` where it does not
-    /// move). Take the variant in its canonical form ([`Variant::canonical_lights_on`]).
-    pub fn light_pipeline_defs_on(&self, pipeline: Pipeline) -> Vec<(String, ShaderDefValue)> {
+    /// move). Take the variant in its canonical form ([`Variant::canonical_lights_with`]).
+    pub fn light_pipeline_defs_with(&self, pipeline: Pipeline) -> Vec<(String, ShaderDefValue)> {
         let mut out = self.light_pipeline_defs();
         if pipeline == Pipeline::Surface {
             out.push((defs::SURFACE.to_string(), ShaderDefValue::Bool(true)));

@@ -199,13 +199,13 @@ pub fn run_case(gpu: &Gpu, case: &Case, samples: usize, seed: u64) -> Result<Vec
         .collect();
     let [ordinary, full] = [&calls[0], &calls[1]].map(|call| gpu.composed_wgsl(call));
     if ordinary? == full? {
-        let mut report = run_on(gpu, case, NumericRange::Ordinary, samples, seed)?;
+        let mut report = run_with(gpu, case, NumericRange::Ordinary, samples, seed)?;
         report.range = None;
         return Ok(vec![report]);
     }
     NumericRange::ALL
         .iter()
-        .map(|&range| run_on(gpu, case, range, samples, seed))
+        .map(|&range| run_with(gpu, case, range, samples, seed))
         .collect()
 }
 
@@ -217,7 +217,7 @@ fn on_path(call: &Call, range: NumericRange) -> Call {
 }
 
 /// Runs `case` composed for `range`, its samples drawn from that path's domain.
-pub fn run_on(
+pub fn run_with(
     gpu: &Gpu,
     case: &Case,
     range: NumericRange,

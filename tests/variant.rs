@@ -834,3 +834,58 @@ fn a_uniform_light_list_past_webgpus_default_binding_is_refused_when_composed() 
         Ok(())
     );
 }
+
+/// A shader of one's own composed with the defs it and its imports read
+/// ([`Variant::defs_for_source`]) is the shader composed with every module def of the variant:
+/// the defs left out change nothing, so none that matters is missed. Each module's own text,
+/// composed as a top-level shader, stands for a user's shader that uses all of it.
+#[test]
+fn a_users_shader_gets_the_defs_its_imports_read() {
+    let variants = [
+        Variant::COMPLETE,
+        Variant {
+            ambient: false,
+            specular: Some(Lobe::BlinnPhong),
+            normals: NormalTransform::Rigid,
+            range: NumericRange::Full,
+            lights: LightLayout::Specialised(LightCounts {
+                directional: 2,
+                point: 0,
+                spot: 3,
+            }),
+            ..Variant::COMPLETE
+        },
+        Variant {
+            diffuse: false,
+            specular: None,
+            normals: NormalTransform::CpuMatrix,
+            lights: LightLayout::Dynamic(ListBuffer::Uniform { capacity: 7 }),
+            ..Variant::COMPLETE
+        },
+    ];
+    let mut shaders = Shaders::new().unwrap();
+    for module in candela::MODULES {
+        let source: String = module
+            .source
+            .lines()
+            .filter(|l| !l.starts_with("#define_import_path"))
+            .map(|l| format!("{l}\n"))
+            .collect();
+        for variant in variants {
+            let some = variant.defs_for_source(&source);
+            let read = module.defs();
+            assert!(some.iter().all(|(name, _)| read.contains(name)));
+            let all = shaders.compose("mine.wgsl", &source, &variant.module_defs());
+            let ours = shaders.compose("mine.wgsl", &source, &some);
+            match (all, ours) {
+                (Ok(all), Ok(ours)) => assert_eq!(ours.wgsl, all.wgsl, "{}", module.import_path),
+                (all, ours) => panic!(
+                    "{} {variant:?}: {:?} against {:?}",
+                    module.import_path,
+                    all.err(),
+                    ours.err()
+                ),
+            }
+        }
+    }
+}

@@ -20,11 +20,11 @@ fn naive() -> &'static candela::gpu::Gpu {
 }
 
 fn run(function: &str, args: &[ArgType], ret: ArgType, inputs: &[f32]) -> Vec<f32> {
-    run_on(NumericRange::Ordinary, function, args, ret, inputs)
+    run_with(NumericRange::Ordinary, function, args, ret, inputs)
 }
 
 /// [`run`] with candela's modules composed for the numeric path `range`.
-fn run_on(
+fn run_with(
     range: NumericRange,
     function: &str,
     args: &[ArgType],
@@ -40,7 +40,7 @@ fn run_on(
 /// The normal of `n` under `M = s R` by each method, as unit vectors (NaN where not finite).
 fn normals(range: NumericRange, function: &str, matrices: &[Mat3], n: Vec3) -> Vec<DVec3> {
     let inputs: Vec<f32> = matrices.iter().flat_map(|m| m.to_cols_array()).collect();
-    let out = run_on(
+    let out = run_with(
         range,
         function,
         &[ArgType::Mat3x3],
@@ -232,7 +232,7 @@ fn naive_normalize_fails_on_zero_and_huge_vectors_and_ours_does_not() {
         ArgType::Vec3,
         &inputs,
     );
-    let ours = run_on(
+    let ours = run_with(
         NumericRange::Full,
         "candela::vector::normalize_or_zero",
         &[ArgType::Vec3],

@@ -68,10 +68,10 @@ impl Object {
     }
 
     /// The variant its shader is composed for: [`Variant::canonical`] for its pipeline, or for
-    /// the light pipeline [`Variant::canonical_lights_on`] its geometry.
+    /// the light pipeline [`Variant::canonical_lights_with`] its geometry.
     pub fn drawn_variant(&self) -> Variant {
         if self.lit_by_sources() {
-            self.variant.canonical_lights_on(self.pipeline)
+            self.variant.canonical_lights_with(self.pipeline)
         } else {
             self.variant.canonical(self.pipeline)
         }

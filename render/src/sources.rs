@@ -156,7 +156,7 @@ impl Sources {
         if self.pipelines.contains_key(&key) {
             return Ok(());
         }
-        let composed = shaders.lights_on(key.0, key.1)?;
+        let composed = shaders.lights_with(key.0, key.1)?;
         let source = Source::of(key.1.lights);
         if source != Source::Specialised {
             self.list(device, source)?;
