@@ -131,6 +131,7 @@ pub const UBER_BLINN_PHONG: u32 = 8;
 /// ([`crate::reference`]'s `Lobe::twin`), the bound (`Lobe::bound`) and the uber-shader's flag.
 /// A new lobe is its WGSL function, its declaration and a variant here.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[non_exhaustive]
 pub enum Lobe {
     /// Phong's, `pow(max(dot(v, reflect(-l, n)), 0), s)`: the lecture's.
     Phong,
@@ -220,6 +221,7 @@ impl Terms {
 
 /// Where the lighting is computed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[non_exhaustive]
 pub enum Shading {
     /// Per fragment: Phong shading.
     PerFragment,
@@ -229,6 +231,7 @@ pub enum Shading {
 
 /// How normals reach world space.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[non_exhaustive]
 pub enum NormalTransform {
     /// Not at all: the model matrix is a translation (or the identity).
     None,
@@ -243,6 +246,7 @@ pub enum NormalTransform {
 /// The numeric path: the range of magnitudes over which the guards keep every result within its
 /// bound. Both paths are finite for every finite input.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[non_exhaustive]
 pub enum NumericRange {
     /// The default: vectors with components below 2^63 and lengths of 2^-50 or more (or 0),
     /// model scales from 2^-20 to 2^20; `v * inverseSqrt(max(dot(v, v), 2^-126))` after a clamp.
@@ -284,6 +288,7 @@ pub const ORDINARY_SCALES: (f64, f64) = (1.0 / 1_048_576.0, 1_048_576.0);
 
 /// The kinds of light.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[non_exhaustive]
 pub enum LightKind {
     /// A direction, no position, no fade (`candela::directional`).
     Directional,

@@ -42,6 +42,7 @@ use crate::{Composed, Error};
 
 /// A shading language that candela writes a composed shader in.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum Lang {
     /// WGSL, as [`Composed::wgsl`] has it.
     #[default]
@@ -167,6 +168,7 @@ fn list(versions: &[u16]) -> String {
 
 /// A translated shader: text, or SPIR-V's binary.
 #[derive(Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Translated {
     /// WGSL, GLSL, MSL or HLSL source.
     Text(String),

@@ -14,14 +14,15 @@
 //!   against; [`accuracy`] gives each function's error bound from WGSL's accuracy rules.
 //! - [`lights`] describes a scene's light sources, checks them, and gives the buffers of both
 //!   light lists.
-//! - [`Material`] and [`Light`] (and the rest of [`layout`]) are the uniform-buffer layouts;
+//! - [`Material`] and [`Light`] (and the rest of [`layout`]) are the uniform-buffer layouts,
+//!   each declared once with its f64 twin ([`layout::DMaterial`]);
 //!   [`material_table`] is the lecture's table; [`variant`] and [`pipelines`] compile for each
 //!   scene only what it uses, with the shader defs of [`defs`] (which also holds the choices
 //!   they encode: the numeric path, the lobe and terms, the light counts); [`stages`] rebuilds the
 //!   lecture's earlier steps from the one final model.
 //!
 //! That is the core, and all a shader library needs: it depends on naga, naga_oil, glam,
-//! bytemuck and thiserror, not on wgpu. The rest is opt-in, by feature:
+//! encase, bytemuck and thiserror, not on wgpu. The rest is opt-in, by feature:
 //!
 //! | feature | adds |
 //! |---|---|

@@ -185,6 +185,7 @@ impl Falloff {
 /// [`LightSource::spot`], which check every parameter; a light built by hand is checked when it
 /// joins a [`SceneLights`].
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[non_exhaustive]
 pub enum LightSource {
     /// A directional light (the sun).
     Directional {

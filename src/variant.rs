@@ -25,6 +25,7 @@ use crate::{Light, Material, defs};
 
 /// The pipeline shaders of `wgsl/pipelines/`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[non_exhaustive]
 pub enum Pipeline {
     /// The lit object (`lit.wgsl`), lit in world space.
     Lit,
@@ -65,6 +66,7 @@ impl Pipeline {
 /// `candela::light_list` is composed for. The lecture's pipelines (one
 /// `candela::material::Light`) do not read it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[non_exhaustive]
 pub enum LightLayout {
     /// Specialised (`candela::lights`): the count of each kind fixed when the shader is
     /// composed; a kind with none compiles to nothing. Its uniform must fit WebGPU's default
@@ -77,6 +79,7 @@ pub enum LightLayout {
 
 /// Where the dynamic light list lives.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[non_exhaustive]
 pub enum ListBuffer {
     /// A read-only storage buffer of any length (the default).
     Storage,

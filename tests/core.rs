@@ -1,5 +1,5 @@
 //! The core is the shader library alone: without features, candela depends on naga, naga_oil,
-//! glam, bytemuck and thiserror, and nothing in its tree is wgpu, a window, a plot or a CLI
+//! glam, encase, bytemuck and thiserror, and nothing in its tree is wgpu, a window, a plot or a CLI
 //! parser. With `gpu`, what a user adds for the harness, it gains wgpu and no more of the
 //! workspace's programs than that: no window, panel, plot, progress bar or CLI parser. (CI also
 //! checks the core on its own: `cargo check --lib -p candela`.)
@@ -50,7 +50,14 @@ fn the_core_depends_on_the_shader_stack_only() {
         .collect();
     assert_eq!(
         direct,
-        BTreeSet::from(["bytemuck", "glam", "naga", "naga_oil", "thiserror"]),
+        BTreeSet::from([
+            "bytemuck",
+            "encase",
+            "glam",
+            "naga",
+            "naga_oil",
+            "thiserror"
+        ]),
         "{tree:?}"
     );
     for (_, name) in &tree {

@@ -124,7 +124,7 @@ fn translated(name: &str, composed: &Composed, lang: Lang, options: &Options) ->
 fn check_spirv(name: &str, composed: &Composed, spirv_val: Option<&str>) -> naga::Module {
     let bytes = match translated(name, composed, Lang::Spirv, &Options::default()) {
         Translated::Binary(bytes) => bytes,
-        Translated::Text(_) => panic!("SPIR-V came back as text"),
+        _ => panic!("SPIR-V came back as text"),
     };
     assert_eq!(bytes[..4], 0x0723_0203u32.to_le_bytes(), "SPIR-V magic");
     let module = naga::front::spv::parse_u8_slice(&bytes, &Default::default())

@@ -683,9 +683,7 @@ fn angle_bound(normals: NormalTransform, m: Mat3, cpu_normal: Mat3, n: Vec3) -> 
         NormalTransform::None => return 1e-12,
         NormalTransform::Rigid => product(m, 0.0),
         NormalTransform::CpuMatrix => product(cpu_normal, U),
-        NormalTransform::Cofactor => {
-            candela::accuracy::world_normal(normals, m, cpu_normal, n, NumericRange::Ordinary)
-        }
+        _ => candela::accuracy::world_normal(normals, m, cpu_normal, n, NumericRange::Ordinary),
     };
     let turn = v.error_norm() / v.value().length();
     turn + if normals == NormalTransform::Rigid {

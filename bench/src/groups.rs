@@ -441,8 +441,7 @@ pub(crate) fn term_defs(variant: Variant) -> Vec<&'static str> {
     }
     match variant.specular {
         None => out.push(defs::NO_SPECULAR),
-        Some(Lobe::BlinnPhong) => out.push(defs::BLINN_PHONG),
-        Some(Lobe::Phong) => {}
+        Some(lobe) => out.extend(lobe.def()),
     }
     out
 }

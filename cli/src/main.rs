@@ -367,9 +367,11 @@ fn compose(
             })?
         }
         (None, Translated::Text(text)) => emit(text.trim_end()),
-        (None, Translated::Binary(bytes)) => {
+        (None, binary) => {
             let mut stdout = std::io::stdout().lock();
-            if let Err(e) = stdout.write_all(&bytes).and_then(|()| stdout.flush())
+            if let Err(e) = stdout
+                .write_all(binary.bytes())
+                .and_then(|()| stdout.flush())
                 && e.kind() != std::io::ErrorKind::BrokenPipe
             {
                 eprintln!("error: cannot write to stdout: {e}");
@@ -395,10 +397,7 @@ fn verify(
     }
     let gpu = candela::gpu::Gpu::new()?;
     let adapter = gpu.describe();
-    let composer_name = match composer {
-        candela::gpu::Composer::NagaOil => "naga_oil",
-        candela::gpu::Composer::Wesl => "wesl",
-    };
+    let composer_name = composer.name();
     out!("adapter: {adapter}, kernels composed by {composer_name}");
     out!("samples per function: {samples} random + edge and stress cases, seed {seed}\n");
     out!("{}", contract::TABLE_HEADER);

@@ -222,9 +222,10 @@ impl<'a> Probe<'a> {
         } else {
             let variant = object.drawn_variant();
             let shade = |p: DVec3, n: DVec3| self.shade(object, &variant, p, n);
-            match variant.shading {
-                Shading::PerFragment => shade(position, interpolate(&|i| t.normal[i])),
-                Shading::PerVertex => interpolate(&|i| shade(t.world[i], t.normal[i])),
+            if variant.shading == Shading::PerVertex {
+                interpolate(&|i| shade(t.world[i], t.normal[i]))
+            } else {
+                shade(position, interpolate(&|i| t.normal[i]))
             }
         };
         Expected {
@@ -257,7 +258,8 @@ impl<'a> Probe<'a> {
                     self.eye,
                     lights,
                 ),
-                LightLayout::Dynamic(_) => reference::shade_light_range_with(
+                // The dynamic list, and any layout to come: every light in the scene.
+                _ => reference::shade_light_range_with(
                     variant.terms(),
                     material,
                     normal,

@@ -27,8 +27,9 @@ impl Source {
     fn of(layout: LightLayout) -> Self {
         match layout {
             LightLayout::Specialised(_) => Source::Specialised,
-            LightLayout::Dynamic(ListBuffer::Storage) => Source::Storage,
             LightLayout::Dynamic(ListBuffer::Uniform { .. }) => Source::Uniform,
+            // The storage list, and any layout to come (refused before it is drawn, in `write`).
+            _ => Source::Storage,
         }
     }
 }
@@ -261,6 +262,13 @@ impl Sources {
                             limits.max_uniform_buffer_binding_size,
                             wgpu::BufferUsages::UNIFORM,
                         ),
+                        _ => {
+                            return Err(Error::Input(format!(
+                                "{} uses a light list buffer this renderer does not draw \
+                                 ({buffer_type:?})",
+                                name()
+                            )));
+                        }
                     };
                     let entry = self.list(device, Source::of(layout))?;
                     let fitted = fit(device, &mut entry.bound, bytes.len(), limit, usage).map_err(
@@ -282,6 +290,12 @@ impl Sources {
                         );
                     }
                     queue.write_buffer(&entry.bound.buffer, 0, &bytes);
+                }
+                _ => {
+                    return Err(Error::Input(format!(
+                        "{} uses a light layout this renderer does not draw ({layout:?})",
+                        name()
+                    )));
                 }
             }
             written.push(layout);

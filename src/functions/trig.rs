@@ -62,6 +62,7 @@ pub mod bound {
 
     /// Where sine and cosine come from in a function that takes them: the bound of each.
     #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    #[non_exhaustive]
     pub enum Trig {
         /// WGSL's `sin` and `cos`: 2^-11 absolute on [-pi, pi], nothing outside.
         Builtin,

@@ -11,6 +11,7 @@ use crate::Error;
 
 /// The WGSL type of one argument or of the result, packed as consecutive f32s in the buffers.
 #[derive(Clone, Debug, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum ArgType {
     /// `f32`: 1 float.
     F32,

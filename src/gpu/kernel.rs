@@ -14,6 +14,7 @@ const CHUNK_BYTES: u64 = 32 << 20;
 /// needs the feature `wesl`). Both must give the same results: `candela verify --composer wesl`
 /// checks the second against the same twins and bounds.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum Composer {
     /// naga_oil, as [`crate::Shaders`] composes.
     #[default]
@@ -21,6 +22,16 @@ pub enum Composer {
     /// wesl, as [`crate::wesl::compose`] compiles (an error without the feature `wesl`). It
     /// sees candela's package only, not modules added with [`Gpu::add_module`].
     Wesl,
+}
+
+impl Composer {
+    /// The composer's name as `candela verify --composer` takes it: `naga_oil` or `wesl`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Composer::NagaOil => "naga_oil",
+            Composer::Wesl => "wesl",
+        }
+    }
 }
 
 impl std::str::FromStr for Composer {
