@@ -412,7 +412,7 @@ impl Shaders {
             let Some(set) = self.composer.module_sets.get(&name) else {
                 continue;
             };
-            collect_defs(&set.sanitized_source, &mut defs);
+            modules::collect_defs(&set.sanitized_source, &mut defs);
             pending.extend(
                 get_preprocessor_data(&set.sanitized_source)
                     .1
@@ -469,7 +469,7 @@ impl Shaders {
             .chain(self.extra_sources.iter().map(String::as_str))
             .chain(std::iter::once(source));
         for text in sources {
-            collect_defs(text, &mut defs);
+            modules::collect_defs(text, &mut defs);
         }
         defs
     }
@@ -985,29 +985,6 @@ fn is_import(line: &str) -> bool {
         .is_some_and(|rest| rest.starts_with(char::is_whitespace))
 }
 
-pub(crate) fn collect_defs(source: &str, defs: &mut BTreeSet<String>) {
-    for line in source.lines() {
-        let line = line.trim_start();
-        let Some(directive) = line.strip_prefix('#') else {
-            continue;
-        };
-        let directive = directive.trim_start_matches("else").trim_start();
-        let rest = ["ifdef", "ifndef", "if"]
-            .iter()
-            .find_map(|d| directive.strip_prefix(d).filter(|r| r.starts_with(' ')));
-        if let Some(rest) = rest {
-            let name: String = rest
-                .trim_start()
-                .chars()
-                .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
-                .collect();
-            if !name.is_empty() {
-                defs.insert(name);
-            }
-        }
-    }
-}
-
 /// Parses a def given as `NAME`, `NAME=true|false`, `NAME=<i32>` or `NAME=<u32>u`
 /// (`NAME` alone means `NAME=true`).
 ///
@@ -1138,7 +1115,7 @@ mod tests {
     #[test]
     fn defs_are_collected_from_conditionals_only() {
         let mut defs = BTreeSet::new();
-        collect_defs(
+        modules::collect_defs(
             "#ifdef A_1\n  #ifndef B\n#if C == 3\n#else ifdef D\n#define_import_path x::y\n#import q\n",
             &mut defs,
         );

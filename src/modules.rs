@@ -3,6 +3,8 @@
 
 use naga_oil::compose::{ComposableModuleDescriptor, Composer, ShaderLanguage};
 
+use std::collections::BTreeSet;
+
 use crate::Error;
 
 /// One of candela's WGSL modules, embedded in the crate so that a downstream crate needs no files.
@@ -33,8 +35,8 @@ impl Module {
     /// assert!(!point.defs().iter().any(|d| d == "CANDELA_POINT_LIGHTS"));
     /// ```
     pub fn defs(&self) -> Vec<String> {
-        let mut defs = std::collections::BTreeSet::new();
-        crate::compose::collect_defs(self.source, &mut defs);
+        let mut defs = BTreeSet::new();
+        collect_defs(self.source, &mut defs);
         for module in self.imports() {
             defs.extend(module.defs());
         }
@@ -158,4 +160,29 @@ pub fn items(module: &Module) -> Vec<Item> {
         }
     }
     items
+}
+
+/// Adds to `defs` every shader def that `source` tests: the names after `#ifdef`, `#ifndef` and
+/// `#if` (and their `#else` forms).
+pub(crate) fn collect_defs(source: &str, defs: &mut BTreeSet<String>) {
+    for line in source.lines() {
+        let line = line.trim_start();
+        let Some(directive) = line.strip_prefix('#') else {
+            continue;
+        };
+        let directive = directive.trim_start_matches("else").trim_start();
+        let rest = ["ifdef", "ifndef", "if"]
+            .iter()
+            .find_map(|d| directive.strip_prefix(d).filter(|r| r.starts_with(' ')));
+        if let Some(rest) = rest {
+            let name: String = rest
+                .trim_start()
+                .chars()
+                .take_while(|c| c.is_ascii_alphanumeric() || *c == '_')
+                .collect();
+            if !name.is_empty() {
+                defs.insert(name);
+            }
+        }
+    }
 }

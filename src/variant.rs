@@ -444,7 +444,7 @@ impl Variant {
     /// ```
     pub fn defs_for_source(&self, source: &str) -> Vec<(String, ShaderDefValue)> {
         let mut read = std::collections::BTreeSet::new();
-        crate::compose::collect_defs(source, &mut read);
+        crate::modules::collect_defs(source, &mut read);
         for module in crate::modules::imported_modules(source) {
             read.extend(module.defs());
         }

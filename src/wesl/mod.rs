@@ -88,7 +88,7 @@ fn settings<'d>(
 ) -> Result<Vec<(&'d str, Option<Constant>)>, Error> {
     let mut known = features_tested(root);
     for module in crate::MODULES {
-        crate::compose::collect_defs(module.source, &mut known);
+        crate::modules::collect_defs(module.source, &mut known);
     }
     defs.iter()
         .map(|(name, value)| {
