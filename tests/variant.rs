@@ -727,19 +727,15 @@ fn specialised_counts_past_webgpus_default_uniform_binding_are_refused_when_comp
     for (kind, each, def) in [
         (
             LightKind::Directional,
-            size_of::<layout::DirectionalLight>(),
+            layout::DirectionalLight::SIZE,
             defs::DIRECTIONAL_LIGHTS,
         ),
         (
             LightKind::Point,
-            size_of::<layout::PointLight>(),
+            layout::PointLight::SIZE,
             defs::POINT_LIGHTS,
         ),
-        (
-            LightKind::Spot,
-            size_of::<layout::SpotLight>(),
-            defs::SPOT_LIGHTS,
-        ),
+        (LightKind::Spot, layout::SpotLight::SIZE, defs::SPOT_LIGHTS),
     ] {
         // The most lights of this kind whose uniform fits, by the Rust layout.
         let fits = ((MAX_UNIFORM_BINDING_SIZE as usize - layout::LIGHTS_HEADER) / each) as u32;
@@ -792,7 +788,7 @@ import candela::material::Material;
         point: 0,
         ..LightCounts::ONE_EACH
     });
-    let fits = (MAX_UNIFORM_BINDING_SIZE as usize - others) / size_of::<layout::PointLight>();
+    let fits = (MAX_UNIFORM_BINDING_SIZE as usize - others) / layout::PointLight::SIZE;
     let point = |n: usize| {
         [(
             defs::POINT_LIGHTS.to_string(),
@@ -809,8 +805,8 @@ import candela::material::Material;
 
 #[test]
 fn a_uniform_light_list_past_webgpus_default_binding_is_refused_when_composed() {
-    let fits = ((MAX_UNIFORM_BINDING_SIZE as usize - size_of::<layout::LightListHeader>())
-        / size_of::<layout::PackedLight>()) as u32;
+    let fits = ((MAX_UNIFORM_BINDING_SIZE as usize - layout::LightListHeader::SIZE)
+        / layout::PackedLight::SIZE) as u32;
     let uniform = |capacity| LightLayout::Dynamic(ListBuffer::Uniform { capacity });
     assert_eq!(light_pipeline(uniform(fits)), Ok(()));
     let (size, counts) = light_pipeline(uniform(fits + 1)).unwrap_err();

@@ -121,11 +121,14 @@ impl Viewport {
     }
 }
 
-/// A uniform buffer of `T`'s size that frames write into.
-fn uniform_buffer<T>(device: &wgpu::Device, label: &str) -> wgpu::Buffer {
+/// A uniform buffer of `T`'s size as WGSL lays it out, that frames write into.
+fn uniform_buffer<T: candela::layout::WgslLayout>(
+    device: &wgpu::Device,
+    label: &str,
+) -> wgpu::Buffer {
     device.create_buffer(&wgpu::BufferDescriptor {
         label: Some(label),
-        size: std::mem::size_of::<T>() as u64,
+        size: T::SIZE as u64,
         usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     })
