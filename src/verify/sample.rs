@@ -383,3 +383,29 @@ pub fn spot_light(rng: &mut StdRng, target: Vec3) -> crate::layout::SpotLight {
         specular: point.specular,
     }
 }
+
+/// Cosines of the stress inputs: 0, subnormal, tiny, grazing, half, one ulp below 1, 1, and
+/// outside [0, 1] (a back face, a vector longer than 1, huge).
+pub const STRESS_COSINES: [f32; 11] = [
+    0.0, 1e-40, 1e-20, 1e-7, 0.01, 0.5, 0.99999994, 1.0, -0.5, 2.0, 1e20,
+];
+
+/// GGX roughnesses of the stress inputs: 0 (a mirror), subnormal, tiny, the clamp's
+/// smallest, smooth, half, 1, and outside [0, 1].
+pub const STRESS_ROUGHNESS: [f32; 9] = [0.0, 1e-40, 1e-20, 0.002025, 0.01, 0.5, 1.0, -1.0, 2.0];
+
+/// A cosine in [0, 1]: uniform, or within 1e-3 of either end (grazing and head-on).
+pub fn cosine(rng: &mut StdRng) -> f32 {
+    match rng.random_range(0..4) {
+        0 => uniform(rng, 0.0, 1e-3),
+        1 => uniform(rng, 0.999, 1.0),
+        _ => uniform(rng, 0.0, 1.0),
+    }
+}
+
+/// A GGX roughness as materials give it: a perceptual roughness uniform in [0.045, 1],
+/// squared in f64 and rounded.
+pub fn roughness(rng: &mut StdRng) -> f32 {
+    let p = f64::from(uniform(rng, 0.045, 1.0));
+    (p * p) as f32
+}

@@ -1,0 +1,71 @@
+// generated from wgsl/microfacet.wgsl by candela::wesl::convert; do not edit (UPDATE_WESL=1 cargo test --test wesl rewrites it)
+
+import package::vector::MIN_NORMAL;
+
+// The microfacet terms of the physically based specular lobe (Cook-Torrance, as Filament, Bevy
+// and three.js write it):
+//   f_spec(v, l) = D(h) V(v, l) F(v, h)
+//   D: how many microfacets face the half vector h = normalize(v + l) (GGX, Trowbridge-Reitz)
+//   V: the share of them neither shadowed nor masked, with Cook-Torrance's 1 / (4 n.v n.l)
+//      folded in (height-correlated Smith-GGX)
+//   F: how much each reflects (candela::fresnel)
+// Both terms take the GGX roughness alpha, the square of the perceptual roughness an artist
+// paints; roughness_from_perceptual is the one place it is squared.
+
+// The smallest perceptual roughness a material takes (Filament's MIN_PERCEPTUAL_ROUGHNESS):
+// alpha >= 0.045^2 = 0.002025, so D stays below 1 / (pi alpha^2) = 7.8e4, within a half float.
+const MIN_PERCEPTUAL_ROUGHNESS: f32 = 0.045;
+
+// Every denominator of this module is at least 2^-40, so no term exceeds 2^40 times its
+// numerator, even where the geometry degenerates (v and l both in the tangent plane).
+const MIN_DENOMINATOR: f32 = 9.094947e-13;
+
+// 1 / pi, rounded to f32.
+const INV_PI: f32 = 0.31830987;
+
+// The GGX roughness from the perceptual one:
+//   alpha = clamp(perceptual, MIN_PERCEPTUAL_ROUGHNESS, 1)^2
+//   perceptual: the material's roughness, 0 (a mirror) to 1 (fully rough)
+// In [0.002025, 1]: a perfect mirror would make D a delta, which no sampled light can hit.
+fn roughness_from_perceptual(perceptual: f32) -> f32 {
+    let p = clamp(perceptual, MIN_PERCEPTUAL_ROUGHNESS, 1.0);
+    return p * p;
+}
+
+// The GGX (Trowbridge-Reitz) normal distribution:
+//   D(h) = alpha^2 / (pi ((n.h)^2 (alpha^2 - 1) + 1)^2)
+// written as Filament does, with k = alpha / ((1 - (n.h)^2) + (n.h alpha)^2) and D = k^2 / pi:
+// the same quotient, without the product alpha^2 - 1 that loses alpha^2 for small alpha.
+//   n_dot_h:   cosine between the normal and the half vector, clamped to [0, 1]
+//   roughness: alpha, clamped to [0, 1]
+// The peak, at n.h = 1, is 1 / (pi alpha^2). Defined everywhere: the denominator is at least
+// 2^-40, so alpha = 0 gives 0 (a mirror's delta is nowhere finite) and D <= 2^80 / pi never
+// overflows. Near n.h = 1 the difference 1 - (n.h)^2 cancels: its error, u relative to 1, is
+// large against alpha^2 when alpha is small (the bound says how large).
+fn distribution_ggx(n_dot_h: f32, roughness: f32) -> f32 {
+    let c = clamp(n_dot_h, 0.0, 1.0);
+    let a = clamp(roughness, 0.0, 1.0);
+    let ca = c * a;
+    let k = a / max((1.0 - c * c) + ca * ca, MIN_DENOMINATOR);
+    return k * k * INV_PI;
+}
+
+// The height-correlated Smith-GGX visibility, with Cook-Torrance's 1 / (4 n.v n.l) folded in
+// (Heitz 2014; Filament's V_SmithGGXCorrelated):
+//   V = 0.5 / (n.l sqrt((n.v)^2 (1 - alpha^2) + alpha^2) + n.v sqrt((n.l)^2 (1 - alpha^2) + alpha^2))
+//   n_dot_v:   cosine between the normal and the view direction, clamped to [0, 1]
+//   n_dot_l:   cosine between the normal and the light direction, clamped to [0, 1]
+//   roughness: alpha, clamped to [0, 1]
+// 0.5 at n.v = n.l = 1 for any alpha. Defined everywhere: the denominator is at least 2^-40, so
+// V <= 2^39, also for v and l in the tangent plane (where the lit colour, times n.l, is 0).
+fn visibility_smith_ggx(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> f32 {
+    let nv = clamp(n_dot_v, 0.0, 1.0);
+    let nl = clamp(n_dot_l, 0.0, 1.0);
+    let a = clamp(roughness, 0.0, 1.0);
+    let a2 = a * a;
+    let one_minus_a2 = 1.0 - a2;
+    // sqrt's argument is kept normal: WGSL promises nothing of sqrt (1 / inverseSqrt) at 0.
+    let view = nl * sqrt(max(nv * nv * one_minus_a2 + a2, MIN_NORMAL));
+    let light = nv * sqrt(max(nl * nl * one_minus_a2 + a2, MIN_NORMAL));
+    return 0.5 / max(view + light, MIN_DENOMINATOR);
+}
