@@ -198,8 +198,8 @@ async fn run(wgsl: &str) -> Result<Report, String> {
     };
     let (m, l) = (material(), light());
     let buffers = [
-        uniform("material", bytemuck::bytes_of(&m)),
-        uniform("light", bytemuck::bytes_of(&l)),
+        uniform("material", &m.to_bytes()),
+        uniform("light", &l.to_bytes()),
         uniform("view_pos", bytemuck::bytes_of(&VIEW_POS)),
     ];
     let layout = pipeline.get_bind_group_layout(0);

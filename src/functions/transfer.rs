@@ -1,0 +1,230 @@
+//! `candela::transfer` (`wgsl/transfer.wgsl`) on the Rust side: the f64 twin of each of its
+//! functions ([`twin`]), the error bound WGSL's rules give it ([`bound`]) and its GPU cases.
+
+pub mod twin {
+    use glam::DVec3;
+
+    /// Where the sRGB curve turns from its toe to the power law (`SRGB_TOE`, 0.0031308 as the
+    /// f32 the shader holds, so both pick the same branch for every input).
+    pub const SRGB_TOE: f64 = 0.0031308f32 as f64;
+
+    /// The brightest light the tone maps take, 2^60 (`MAX_RADIANCE`).
+    pub const MAX_RADIANCE: f64 = 1_152_921_504_606_846_976.0;
+
+    /// The sRGB curve, per channel clamped to [0, 1]: `12.92 c` up to the toe, else
+    /// `1.055 c^(1 / 2.4) - 0.055`. Twin of `candela::transfer::linear_to_srgb`.
+    pub fn linear_to_srgb(linear: DVec3) -> DVec3 {
+        linear.clamp(DVec3::ZERO, DVec3::ONE).map(|c| {
+            if c <= SRGB_TOE {
+                12.92 * c
+            } else {
+                1.055 * c.powf(1.0 / 2.4) - 0.055
+            }
+        })
+    }
+
+    /// Reinhard's `c / (1 + c)`, per channel clamped to [0, 2^60]. Twin of
+    /// `candela::transfer::tonemap_reinhard`.
+    pub fn tonemap_reinhard(color: DVec3) -> DVec3 {
+        color
+            .clamp(DVec3::ZERO, DVec3::splat(MAX_RADIANCE))
+            .map(|c| c / (1.0 + c))
+    }
+
+    /// Narkowicz's ACES fit, `saturate(c (2.51 c + 0.03) / (c (2.43 c + 0.59) + 0.14))`, per
+    /// channel clamped to [0, 2^60]. Twin of `candela::transfer::tonemap_aces`.
+    pub fn tonemap_aces(color: DVec3) -> DVec3 {
+        color
+            .clamp(DVec3::ZERO, DVec3::splat(MAX_RADIANCE))
+            .map(|c| (c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14)).clamp(0.0, 1.0))
+    }
+}
+
+pub mod bound {
+    use glam::Vec3;
+
+    use crate::accuracy::order::clamp;
+    use crate::accuracy::{BVec3, Bounded, U, ULP};
+    use crate::reference::{MAX_RADIANCE, SRGB_TOE};
+
+    /// `pow(x, y)` for an exact x in [2^-126, 2] and an f32 constant's exact value `y` (the
+    /// shader holds it rounded to f32): WGSL's `exp2(y log2 x)`, with `log2` 2^-21 absolute on
+    /// [0.5, 2] and 3 ULP elsewhere, the product u, the constant's rounding, and `exp2`
+    /// 3 + 2|p| ULP of its argument p.
+    fn pow_exact_base(x: f64, y: f64) -> Bounded {
+        let y32 = f64::from(y as f32);
+        let log = x.log2();
+        let log_error = if (0.5..=2.0).contains(&x) {
+            2f64.powi(-21)
+        } else {
+            3.0 * ULP * log.abs()
+        };
+        let p = y * log;
+        let p_error =
+            (y32 - y).abs() * log.abs() + y32 * log_error + U * y32 * (log.abs() + log_error);
+        let value = 2f64.powf(p);
+        let spread = 2f64.powf(p_error);
+        let propagated = value * (spread - 1.0);
+        let own = (3.0 + 2.0 * (p.abs() + p_error)) * ULP * value * spread;
+        Bounded::exact(value).with_error(propagated + own)
+    }
+
+    /// `linear_to_srgb(c)` per channel: the clamp exact; up to the toe `12.92 c`, one product
+    /// and the constant's rounding; above it `pow(c, 1 / 2.4)` by pow's rule, then `1.055 p -
+    /// 0.055` a product, a difference and both constants' rounding. The toe is compared as the
+    /// same f32 in the shader and the twin, so the branch never differs.
+    pub fn linear_to_srgb(linear: Vec3) -> BVec3 {
+        BVec3::input(linear).map(|c| {
+            let c = clamp(c, 0.0, 1.0);
+            if c.value <= SRGB_TOE {
+                Bounded::constant(12.92) * c
+            } else {
+                Bounded::constant(1.055) * pow_exact_base(c.value, 1.0 / 2.4)
+                    - Bounded::constant(0.055)
+            }
+        })
+    }
+
+    /// `tonemap_reinhard(c)` per channel: the clamp exact, `1 + c` u, the quotient 2.5 ULP.
+    pub fn tonemap_reinhard(color: Vec3) -> BVec3 {
+        BVec3::input(color).map(|c| {
+            let c = clamp(c, 0.0, MAX_RADIANCE);
+            c / (Bounded::exact(1.0) + c)
+        })
+    }
+
+    /// `tonemap_aces(c)` per channel: the clamp exact; numerator and denominator two products
+    /// and two sums each (u each) and the constants' rounding; the quotient 2.5 ULP; the
+    /// saturate exact.
+    pub fn tonemap_aces(color: Vec3) -> BVec3 {
+        BVec3::input(color).map(|c| {
+            let c = clamp(c, 0.0, MAX_RADIANCE);
+            let numerator = c * (Bounded::constant(2.51) * c + Bounded::constant(0.03));
+            let denominator = c * (Bounded::constant(2.43) * c + Bounded::constant(0.59))
+                + Bounded::constant(0.14);
+            clamp(numerator / denominator, 0.0, 1.0)
+        })
+    }
+}
+
+#[cfg(feature = "gpu")]
+pub(crate) mod cases {
+    //! `candela::transfer`: linear_to_srgb, tonemap_reinhard, tonemap_aces.
+
+    use glam::Vec3;
+    use rand::Rng;
+    use rand::rngs::StdRng;
+
+    use crate::verify::cases::three;
+    use crate::verify::sample::{log_uniform, uniform};
+    use crate::verify::{Case, Declaration};
+    use crate::{accuracy, reference};
+
+    /// A linear channel for the sRGB curve: uniform in [-0.25, 1.25), or log-uniform from 1e-6
+    /// to 1 (the toe and the dark end of the power law).
+    fn linear(rng: &mut StdRng) -> f32 {
+        if rng.random_bool(0.5) {
+            uniform(rng, -0.25, 1.25)
+        } else {
+            log_uniform(rng, 1e-6, 1.0) as f32
+        }
+    }
+
+    /// A radiance for the tone maps: log-uniform from 1e-6 to 1e4, with some exact zeros.
+    fn radiance(rng: &mut StdRng) -> f32 {
+        if rng.random_bool(0.05) {
+            0.0
+        } else {
+            log_uniform(rng, 1e-6, 1e4) as f32
+        }
+    }
+
+    fn channels(rng: &mut StdRng, f: fn(&mut StdRng) -> f32) -> Vec3 {
+        Vec3::new(f(rng), f(rng), f(rng))
+    }
+
+    /// Channels of the stress inputs: negative, subnormal, tiny, around the toe, 1, beyond 1,
+    /// the clamp's largest, past it, the f32 maximum.
+    const STRESS: [f32; 12] = [
+        -1.0,
+        1e-40,
+        1e-20,
+        0.0031308,
+        0.003130801,
+        0.5,
+        1.0,
+        1.0000001,
+        7.2416573,
+        1.1529215e18,
+        1e20,
+        3e38,
+    ];
+
+    fn stress() -> Vec<(Vec3,)> {
+        STRESS
+            .iter()
+            .flat_map(|&a| STRESS.map(|b| (Vec3::new(a, b, 0.0),)))
+            .collect()
+    }
+
+    pub(crate) fn cases() -> Vec<Case> {
+        vec![
+            Declaration {
+                function: "candela::transfer::linear_to_srgb",
+                domain: "channels uniform in [-0.25, 1.25) or log-uniform in [1e-6, 1)",
+                rule: "toe: one product u; above: pow as exp2(y log2 x) (log2 2^-21 abs on [0.5, 2] else 3 ULP, exp2 3 + 2|p| ULP, the product u), then a product and a difference u; constants rounded",
+                sample: |rng, _| (channels(rng, linear),),
+                edges: || {
+                    [0.0, 0.0031308, 0.04, 0.18, 0.5, 1.0]
+                        .map(|c| (Vec3::splat(c),))
+                        .to_vec()
+                },
+                stress,
+                check: |(c,), g, _| {
+                    three(
+                        g,
+                        reference::linear_to_srgb(c.as_dvec3()),
+                        accuracy::linear_to_srgb(c),
+                    )
+                },
+            }
+            .case(),
+            Declaration {
+                function: "candela::transfer::tonemap_reinhard",
+                domain: "channels log-uniform in [1e-6, 1e4), 5% exactly 0",
+                rule: "1 + c u, quotient 2.5 ULP; the clamp exact",
+                sample: |rng, _| (channels(rng, radiance),),
+                edges: || [0.0, 0.18, 1.0, 16.0].map(|c| (Vec3::splat(c),)).to_vec(),
+                stress,
+                check: |(c,), g, _| {
+                    three(
+                        g,
+                        reference::tonemap_reinhard(c.as_dvec3()),
+                        accuracy::tonemap_reinhard(c),
+                    )
+                },
+            }
+            .case(),
+            Declaration {
+                function: "candela::transfer::tonemap_aces",
+                domain: "channels log-uniform in [1e-6, 1e4), 5% exactly 0",
+                rule: "two products and two sums each side u, constants rounded, quotient 2.5 ULP; clamp and saturate exact",
+                sample: |rng, _| (channels(rng, radiance),),
+                edges: || {
+                    [0.0, 0.18, 1.0, 7.2416573, 16.0]
+                        .map(|c| (Vec3::splat(c),))
+                        .to_vec()
+                },
+                stress,
+                check: |(c,), g, _| {
+                    three(
+                        g,
+                        reference::tonemap_aces(c.as_dvec3()),
+                        accuracy::tonemap_aces(c),
+                    )
+                },
+            }
+            .case(),
+        ]
+    }
+}

@@ -1,0 +1,47 @@
+// generated from wgsl/transfer.wgsl by candela::wesl::convert; do not edit (UPDATE_WESL=1 cargo test --test wesl rewrites it)
+
+// From the linear light a shader computes to what a display shows: tone maps that bring any
+// radiance into [0, 1], and the sRGB curve that encodes it.
+//
+// Which one a pipeline applies depends on its target: an `...UnormSrgb` target encodes sRGB by
+// itself when written, so a shader writing to it outputs linear values; a plain `...Unorm`
+// target stores what it is given, so the shader encodes with linear_to_srgb. Encoding twice
+// washes the image out, not encoding leaves it too dark.
+
+// The linear value where the sRGB curve turns from its linear toe to the power law.
+const SRGB_TOE: f32 = 0.0031308;
+
+// The brightest light the tone maps take, 2^60: c^2 stays far inside f32's range.
+const MAX_RADIANCE: f32 = 1.1529215e18;
+
+// Linear to sRGB, the exact piecewise curve of IEC 61966-2-1 (not a plain power of 1 / 2.2):
+//   srgb = 12.92 c                    for c <= 0.0031308
+//          1.055 c^(1 / 2.4) - 0.055  above
+//   linear: a linear colour, each channel clamped to [0, 1]
+// In [0, 1]; 0 at 0 and 1 at 1 (up to the constants' rounding). pow's argument stays at the toe
+// or above, where WGSL promises its accuracy, also in the branch that select drops.
+fn linear_to_srgb(linear: vec3<f32>) -> vec3<f32> {
+    let c = clamp(linear, vec3<f32>(0.0), vec3<f32>(1.0));
+    let toe = 12.92 * c;
+    let power = 1.055 * pow(max(c, vec3<f32>(SRGB_TOE)), vec3<f32>(1.0 / 2.4)) - 0.055;
+    return select(power, toe, c <= vec3<f32>(SRGB_TOE));
+}
+
+// Reinhard's tone map, per channel:
+//   mapped = c / (1 + c)
+//   color: a linear colour, each channel clamped to [0, 2^60] (negative light counts as 0)
+// In [0, 1]: 0.5 at 1, approaching 1 for bright light without a clip (f32 rounds it to 1 from
+// c = 2^24 on).
+fn tonemap_reinhard(color: vec3<f32>) -> vec3<f32> {
+    let c = clamp(color, vec3<f32>(0.0), vec3<f32>(MAX_RADIANCE));
+    return c / (1.0 + c);
+}
+
+// Narkowicz's fit of the ACES filmic curve (the "ACES fitted" of many engines), per channel:
+//   mapped = saturate(c (2.51 c + 0.03) / (c (2.43 c + 0.59) + 0.14))
+//   color: a linear colour, each channel clamped to [0, 2^60]
+// In [0, 1]: a toe that darkens the shadows, a shoulder that reaches 1 at c = 7.24.
+fn tonemap_aces(color: vec3<f32>) -> vec3<f32> {
+    let c = clamp(color, vec3<f32>(0.0), vec3<f32>(MAX_RADIANCE));
+    return saturate(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14));
+}
