@@ -112,6 +112,30 @@ fn generate(root: &Path) -> Result<(String, String), String> {
     )
     .unwrap();
     writeln!(rust, "#[allow(unused_macros)]\nmacro_rules! with_module_names {{\n    ($m:ident) => {{\n        $m!({})\n    }};\n}}", order.join(", ")).unwrap();
+    // A new module's WESL file does not exist until `candela generate` writes it, and generate
+    // is built from this crate: a missing file reads as empty (which `generate --check` and the
+    // WESL tests report as stale) instead of failing the build.
+    println!("cargo:rerun-if-changed=wesl/candela");
+    writeln!(
+        rust,
+        "\n/// The committed `wesl/candela/<name>.wesl` of a module, empty where generate has not written it yet."
+    )
+    .unwrap();
+    writeln!(rust, "#[allow(unused_macros)]\nmacro_rules! wesl_source {{").unwrap();
+    for name in &order {
+        let file = root.join("wesl/candela").join(format!("{name}.wesl"));
+        if file.exists() {
+            writeln!(
+                rust,
+                "    ({name}) => {{ include_str!(\"{}\") }};",
+                path(&file)
+            )
+            .unwrap();
+        } else {
+            writeln!(rust, "    ({name}) => {{ \"\" }};").unwrap();
+        }
+    }
+    writeln!(rust, "}}").unwrap();
     for part in ["twins", "bounds", "cases"] {
         writeln!(
             rust,

@@ -43,7 +43,7 @@ macro_rules! submodules {
     ($($name:ident),*) => {
         &[$(&CodegenModule {
             name: stringify!($name),
-            source: include_str!(concat!("../../wesl/candela/", stringify!($name), ".wesl")),
+            source: wesl_source!($name),
             submodules: &[],
         }),*]
     };
