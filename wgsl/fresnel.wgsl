@@ -1,5 +1,7 @@
 #define_import_path candela::fresnel
 
+#import candela::vector::MIN_NORMAL
+
 // How much light a surface reflects rather than refracts, by the angle it arrives at: the F of
 // the physically based specular lobe (candela::microfacet).
 
@@ -17,4 +19,24 @@ fn fresnel_schlick(f0: vec3<f32>, f90: f32, v_dot_h: f32) -> vec3<f32> {
     let m2 = m * m;
     let m5 = m2 * m2 * m;
     return f0 + (vec3<f32>(f90) - f0) * m5;
+}
+
+// The exact Fresnel reflectance of a dielectric for unpolarized light (Walter et al. 2007, the
+// average of the s and p reflectances), the reference Schlick's approximation is measured
+// against:
+//   g = sqrt(eta^2 - 1 + c^2)
+//   F = 1/2 ((g - c) / (g + c))^2 (1 + ((c (g + c) - 1) / (c (g - c) + 1))^2)
+//   cos_theta: cosine of the angle of incidence, its magnitude clamped to [0, 1]
+//   eta:       the relative index of refraction, inside over outside (1.5 for glass in air),
+//              clamped to [2^-20, 2^20]
+// 1 under total internal reflection (eta^2 - 1 + c^2 <= 0, only where eta < 1); ((eta - 1) /
+// (eta + 1))^2 at normal incidence (0.04 for glass), 1 at grazing incidence; 0 at eta = 1.
+fn fresnel_dielectric(cos_theta: f32, eta: f32) -> f32 {
+    let c = min(abs(cos_theta), 1.0);
+    let n = clamp(eta, 9.536743e-7, 1048576.0);
+    let g2 = n * n - 1.0 + c * c;
+    let g = sqrt(max(g2, MIN_NORMAL));
+    let a = (g - c) / (g + c);
+    let b = (c * (g + c) - 1.0) / (c * (g - c) + 1.0);
+    return select(0.5 * a * a * (1.0 + b * b), 1.0, g2 <= 0.0);
 }

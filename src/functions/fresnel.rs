@@ -10,13 +10,36 @@ pub mod twin {
         let m = 1.0 - v_dot_h.clamp(0.0, 1.0);
         f0 + (DVec3::splat(f90) - f0) * m.powi(5)
     }
+
+    /// The exact unpolarized dielectric Fresnel, with `c = min(|cos_theta|, 1)`, eta clamped to
+    /// [2^-20, 2^20], `g = sqrt(max(eta^2 - 1 + c^2, 2^-126))`:
+    /// `1/2 ((g - c) / (g + c))^2 (1 + ((c (g + c) - 1) / (c (g - c) + 1))^2)`, and 1 under total
+    /// internal reflection (`eta^2 - 1 + c^2 <= 0`). Twin of `candela::fresnel::fresnel_dielectric`.
+    pub fn fresnel_dielectric(cos_theta: f64, eta: f64) -> f64 {
+        let c = cos_theta.abs().min(1.0);
+        let n = eta.clamp(MIN_ETA, MAX_ETA);
+        let g2 = n * n - 1.0 + c * c;
+        if g2 <= 0.0 {
+            return 1.0;
+        }
+        let g = g2.max(crate::reference::MIN_NORMAL).sqrt();
+        let a = (g - c) / (g + c);
+        let b = (c * (g + c) - 1.0) / (c * (g - c) + 1.0);
+        0.5 * a * a * (1.0 + b * b)
+    }
+
+    /// The smallest relative index `fresnel_dielectric` takes, 2^-20.
+    pub const MIN_ETA: f64 = 1.0 / 1_048_576.0;
+    /// The largest relative index `fresnel_dielectric` takes, 2^20.
+    pub const MAX_ETA: f64 = 1_048_576.0;
 }
 
 pub mod bound {
     use glam::Vec3;
 
-    use crate::accuracy::order::clamp;
-    use crate::accuracy::{BVec3, Bounded};
+    use crate::accuracy::order::{clamp, select, sqrt_of_max};
+    use crate::accuracy::{BVec3, Bounded, sum};
+    use crate::reference::{MAX_ETA, MIN_ETA, MIN_NORMAL};
 
     /// `fresnel_schlick(f0, f90, v.h)`: the clamp exact; `1 - v.h`, two squarings and a
     /// product (u each); per channel `f90 - f0`, its product with the power and the sum u
@@ -28,16 +51,39 @@ pub mod bound {
         let f90 = Bounded::input(f90);
         BVec3::input(f0).map(|f0| f0 + (f90 - f0) * m5)
     }
+
+    /// `fresnel_dielectric(cos_theta, eta)`: the clamps exact; `eta^2 - 1 + c^2` two products
+    /// and a sum of three (γ(2)); g by sqrt's rule (1 / inverseSqrt) over every argument the max
+    /// allows; the two quotients' sums, differences and products u each and the quotients
+    /// 2.5 ULP; then three products and a sum. Where the sign of `eta^2 - 1 + c^2` is within its
+    /// error, the select may take either side.
+    pub fn fresnel_dielectric(cos_theta: f32, eta: f32) -> Bounded {
+        let c = clamp(Bounded::input(cos_theta.abs()), 0.0, 1.0);
+        let n = clamp(Bounded::input(eta), MIN_ETA, MAX_ETA);
+        let g2 = sum(&[n * n, Bounded::exact(-1.0), c * c]);
+        let g = sqrt_of_max(g2, MIN_NORMAL);
+        let a = (g - c) / (g + c);
+        let b = (c * (g + c) - Bounded::exact(1.0)) / (c * (g - c) + Bounded::exact(1.0));
+        let reflected = Bounded::exact(0.5) * a * a * (Bounded::exact(1.0) + b * b);
+        let total = Bounded::exact(1.0);
+        let uncertain = g2.lo() <= 0.0 && g2.hi() > 0.0;
+        if g2.value <= 0.0 {
+            select(total, reflected, uncertain)
+        } else {
+            select(reflected, total, uncertain)
+        }
+    }
 }
 
 #[cfg(feature = "gpu")]
 pub(crate) mod cases {
-    //! `candela::fresnel`: fresnel_schlick.
+    //! `candela::fresnel`: fresnel_schlick, fresnel_dielectric.
 
     use glam::Vec3;
+    use rand::Rng;
 
-    use crate::verify::cases::three_scaled;
-    use crate::verify::sample::{STRESS_COSINES, color, cosine, uniform};
+    use crate::verify::cases::{one, three_scaled};
+    use crate::verify::sample::{STRESS_COSINES, color, cosine, log_uniform, uniform};
     use crate::verify::{Case, Declaration};
     use crate::{accuracy, reference};
 
@@ -75,6 +121,43 @@ pub(crate) mod cases {
                         g,
                         reference::fresnel_schlick(f0.as_dvec3(), f64::from(f90), f64::from(vh)),
                         accuracy::fresnel_schlick(f0, f90, vh),
+                    )
+                },
+            }
+            .case(),
+            Declaration {
+                function: "candela::fresnel::fresnel_dielectric",
+                domain: "cos_theta in [-1, 1] (a quarter near 0 and 1 each), eta log-uniform in [1/3, 3] (total internal reflection below 1)",
+                rule: "eta^2 - 1 + c^2 γ(2), sqrt as 1 / inverseSqrt, sums, products u and quotients 2.5 ULP; the select either way where the sign is within the error",
+                sample: |rng, _| {
+                    let c = cosine(rng);
+                    let sign = if rng.random_bool(0.25) { -1.0 } else { 1.0 };
+                    (sign * c, log_uniform(rng, 1.0 / 3.0, 3.0) as f32)
+                },
+                edges: || {
+                    vec![
+                        (1.0, 1.5),
+                        (0.0, 1.5),
+                        (0.5, 1.0),
+                        (0.5, 0.5),
+                        (1.0, 1.0 / 1.5),
+                        (-0.8, 1.33),
+                        (0.2, 0.9),
+                    ]
+                },
+                stress: || {
+                    let cosines = [0.0, 1e-40, 1e-20, 0.5, 1.0, -1.0, 2.0, 1e20];
+                    let etas = [0.0, -1.0, 1e-40, 1e-7, 0.5, 1.0, 1.5, 1e7, 1e20];
+                    cosines
+                        .iter()
+                        .flat_map(|&c| etas.map(|n| (c, n)))
+                        .collect()
+                },
+                check: |(c, n), g, _| {
+                    one(
+                        g,
+                        reference::fresnel_dielectric(f64::from(c), f64::from(n)),
+                        accuracy::fresnel_dielectric(c, n),
                     )
                 },
             }

@@ -22,14 +22,14 @@ pub mod twin {
     }
 
     /// GGX, `D = alpha^2 / (pi max((n.h)^2 (alpha^2 - 1) + 1, 2^-40)^2)`, with n.h and alpha
-    /// clamped to [0, 1]. Twin of `candela::microfacet::distribution_ggx` (the textbook form;
-    /// the shader's, Filament's, is the same quotient).
+    /// clamped to [0, 1]. Twin of `candela::microfacet::distribution_ggx`. The denominator is
+    /// evaluated as `(1 - c)(1 + c) + (c alpha)^2`, the same value without the cancellation
+    /// that costs the textbook arrangement digits in f64 too near the peak.
     pub fn distribution_ggx(n_dot_h: f64, roughness: f64) -> f64 {
         let c = n_dot_h.clamp(0.0, 1.0);
         let a = roughness.clamp(0.0, 1.0);
-        let a2 = a * a;
-        let d = (c * c * (a2 - 1.0) + 1.0).max(MICROFACET_MIN_DENOMINATOR);
-        a2 / (PI * d * d)
+        let d = ((1.0 - c) * (1.0 + c) + (c * a) * (c * a)).max(MICROFACET_MIN_DENOMINATOR);
+        a * a / (PI * d * d)
     }
 
     /// Height-correlated Smith-GGX with `1 / (4 n.v n.l)` folded in,
