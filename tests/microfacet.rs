@@ -32,6 +32,16 @@ fn the_twins_are_filaments_published_forms() {
             close(reference::distribution_ggx(nh, alpha), d),
             "D({nh}, {alpha})"
         );
+        // And the textbook arrangement, alpha^2 / (pi ((n.h)^2 (alpha^2 - 1) + 1)^2), away from
+        // the peak, where its own cancellation in f64 stays below the comparison.
+        if nh <= 0.9 {
+            let a2 = alpha * alpha;
+            let textbook = a2 / (PI * (nh * nh * (a2 - 1.0) + 1.0).powi(2));
+            assert!(
+                close(reference::distribution_ggx(nh, alpha), textbook),
+                "textbook D({nh}, {alpha})"
+            );
+        }
         // V_SmithGGXCorrelated: 0.5 / (NoL sqrt(NoV^2 (1 - a2) + a2) + NoV sqrt(NoL^2 (1 - a2) + a2)).
         let a2 = alpha * alpha;
         let v = 0.5

@@ -55,12 +55,7 @@ pub struct Params {
 impl Params {
     /// The uniform's bytes as the kernels read them, padding zero.
     pub fn to_bytes(&self) -> Vec<u8> {
-        let mut buffer = encase::UniformBuffer::new(Vec::new());
-        // Writing into a Vec cannot fail: it grows to what the value needs.
-        match buffer.write(self) {
-            Ok(()) => buffer.into_inner(),
-            Err(_) => Vec::new(),
-        }
+        candela::layout::to_bytes(self)
     }
 }
 

@@ -99,8 +99,10 @@ pub trait WgslLayout: Sized {
     fn from_bytes(bytes: &[u8]) -> Result<Self, Error>;
 }
 
-/// A layout's bytes as the shader reads them, padding zero.
-pub(crate) fn to_bytes<T>(value: &T) -> Vec<u8>
+/// The bytes of any value that derives encase's `ShaderType`, as WGSL lays it out in a
+/// storage buffer (the same as a uniform for every struct of candela's), padding zero: for a
+/// struct of one's own that holds candela's layouts, as the benchmark's uniform does.
+pub fn to_bytes<T>(value: &T) -> Vec<u8>
 where
     T: encase::ShaderType + encase::internal::WriteInto,
 {

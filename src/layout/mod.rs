@@ -14,7 +14,7 @@ mod point;
 mod scene;
 mod spot;
 
-pub use declare::WgslLayout;
+pub use declare::{WgslLayout, to_bytes};
 pub use directional::{DDirectionalLight, DirectionalLight};
 pub use light_list::{
     DEFAULT_LIGHT_LIST_CAPACITY, DLightList, DPackedLight, LightList, LightListHeader, PackedLight,
