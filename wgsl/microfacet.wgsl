@@ -50,6 +50,27 @@ fn distribution_ggx(n_dot_h: f32, roughness: f32) -> f32 {
     return k * k * INV_PI;
 }
 
+// GGX from the normal and the half vector, with 1 - (n.h)^2 taken as |n x h|^2 (Filament's
+// D_GGX for half floats): the same D as distribution_ggx for unit vectors, without the
+// cancellation near the peak, where 1 - (n.h)^2 loses everything below n.h's rounding (u) and
+// the lobe of a smooth material (alpha^2 = 4e-6) moves by a few percent for one ulp of n.h.
+//   D(h) = alpha^2 / (pi (|n x h|^2 + (n.h alpha)^2)^2),  n.h clamped to [0, 1]
+//   normal:    unit surface normal, or zero
+//   h:         unit half vector normalize(l + v), or zero
+//   roughness: alpha, clamped to [0, 1]
+// Where n.h <= 0 (h below the surface, or a zero vector) |n x h|^2 counts as 1, as
+// distribution_ggx has it at n.h = 0: alpha^2 / pi. The denominator is at least 2^-40.
+fn distribution_ggx_cross(normal: vec3<f32>, h: vec3<f32>, roughness: f32) -> f32 {
+    let n_dot_h = dot(normal, h);
+    let c = clamp(n_dot_h, 0.0, 1.0);
+    let n_cross_h = cross(normal, h);
+    let sin2 = select(1.0, dot(n_cross_h, n_cross_h), n_dot_h > 0.0);
+    let a = clamp(roughness, 0.0, 1.0);
+    let ca = c * a;
+    let k = a / max(sin2 + ca * ca, MIN_DENOMINATOR);
+    return k * k * INV_PI;
+}
+
 // The height-correlated Smith-GGX visibility, with Cook-Torrance's 1 / (4 n.v n.l) folded in
 // (Heitz 2014; Filament's V_SmithGGXCorrelated):
 //   V = 0.5 / (n.l sqrt((n.v)^2 (1 - alpha^2) + alpha^2) + n.v sqrt((n.l)^2 (1 - alpha^2) + alpha^2))

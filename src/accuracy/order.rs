@@ -19,6 +19,11 @@ pub(crate) fn min(a: Bounded, b: Bounded) -> Bounded {
     Bounded::exact(value).with_error((value - low).max(high - value))
 }
 
+/// `max(a, b)`: 1-Lipschitz in each argument.
+pub(crate) fn max(a: Bounded, b: Bounded) -> Bounded {
+    -min(-a, -b)
+}
+
 /// `select(other, chosen, condition)` where the exact inputs choose `chosen`: if the computed
 /// condition could come out the other way (`uncertain`), the bound covers `other` too.
 pub(crate) fn select(chosen: Bounded, other: Bounded, uncertain: bool) -> Bounded {

@@ -40,8 +40,18 @@ pub mod bound {
     /// a difference, each `(1 - c)^5` a difference, two squarings and a product, each factor a
     /// product and a sum, and the final two products and the constant's rounding: u each.
     pub fn burley(n_dot_v: f32, n_dot_l: f32, l_dot_h: f32, roughness: f32) -> Bounded {
-        let [nv, nl, lh, a] =
-            [n_dot_v, n_dot_l, l_dot_h, roughness].map(|x| clamp(Bounded::input(x), 0.0, 1.0));
+        let [nv, nl, lh, a] = [n_dot_v, n_dot_l, l_dot_h, roughness].map(Bounded::input);
+        burley_bounded(nv, nl, lh, a)
+    }
+
+    /// [`burley`] of computed arguments.
+    pub(crate) fn burley_bounded(
+        n_dot_v: Bounded,
+        n_dot_l: Bounded,
+        l_dot_h: Bounded,
+        roughness: Bounded,
+    ) -> Bounded {
+        let [nv, nl, lh, a] = [n_dot_v, n_dot_l, l_dot_h, roughness].map(|x| clamp(x, 0.0, 1.0));
         let f90_minus_1 = Bounded::exact(2.0) * a * lh * lh - Bounded::exact(0.5);
         let scatter = |c: Bounded| {
             let m = Bounded::exact(1.0) - c;

@@ -45,11 +45,19 @@ pub mod bound {
     /// product (u each); per channel `f90 - f0`, its product with the power and the sum u
     /// each.
     pub fn fresnel_schlick(f0: Vec3, f90: f32, v_dot_h: f32) -> BVec3 {
-        let m = Bounded::exact(1.0) - clamp(Bounded::input(v_dot_h), 0.0, 1.0);
+        fresnel_schlick_bounded(
+            BVec3::input(f0),
+            Bounded::input(f90),
+            Bounded::input(v_dot_h),
+        )
+    }
+
+    /// [`fresnel_schlick`] of computed arguments.
+    pub(crate) fn fresnel_schlick_bounded(f0: BVec3, f90: Bounded, v_dot_h: Bounded) -> BVec3 {
+        let m = Bounded::exact(1.0) - clamp(v_dot_h, 0.0, 1.0);
         let m2 = m * m;
         let m5 = m2 * m2 * m;
-        let f90 = Bounded::input(f90);
-        BVec3::input(f0).map(|f0| f0 + (f90 - f0) * m5)
+        f0.map(|f0| f0 + (f90 - f0) * m5)
     }
 
     /// `fresnel_dielectric(cos_theta, eta)`: the clamps exact; `eta^2 - 1 + c^2` two products

@@ -416,7 +416,7 @@ pub(crate) mod cases {
     }
 
     /// The point the degenerate lights of the lists gather around.
-    const GATHER: Vec3 = Vec3::new(0.5, -0.25, 1.0);
+    pub(crate) const GATHER: Vec3 = Vec3::new(0.5, -0.25, 1.0);
 
     /// shade_light_range's list: 1024 lights of random kinds, then the degenerate ones.
     pub fn range_list() -> &'static LightList {
@@ -461,7 +461,7 @@ pub(crate) mod cases {
     }
 
     /// The call with `list` bound where `candela::light_list` reads it without defs.
-    fn with_list(call: Call, list: &LightList) -> Call {
+    pub(crate) fn with_list(call: Call, list: &LightList) -> Call {
         call.with_binding(Binding {
             group: 2,
             binding: 0,

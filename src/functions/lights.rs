@@ -229,7 +229,7 @@ pub(crate) mod cases {
     }
 
     /// The call with [`scene`] bound where `candela::lights` reads it without defs.
-    fn with_scene(call: Call) -> Call {
+    pub(crate) fn with_scene(call: Call) -> Call {
         call.with_binding(Binding {
             group: 2,
             binding: 0,

@@ -4,6 +4,8 @@
 pub mod twin {
     use std::f64::consts::PI;
 
+    use glam::DVec3;
+
     use crate::reference::MIN_NORMAL;
 
     /// The smallest perceptual roughness (`MIN_PERCEPTUAL_ROUGHNESS` in `candela::microfacet`,
@@ -32,6 +34,22 @@ pub mod twin {
         a * a / (PI * d * d)
     }
 
+    /// GGX of the vectors, `D = alpha^2 / (pi max(s + (c alpha)^2, 2^-40)^2)` with
+    /// `c = clamp(n.h, 0, 1)`, `s = |n x h|^2` where `n.h > 0` and 1 elsewhere, alpha clamped to
+    /// [0, 1]. Twin of `candela::microfacet::distribution_ggx_cross`.
+    pub fn distribution_ggx_cross(normal: DVec3, h: DVec3, roughness: f64) -> f64 {
+        let n_dot_h = normal.dot(h);
+        let c = n_dot_h.clamp(0.0, 1.0);
+        let sin2 = if n_dot_h > 0.0 {
+            normal.cross(h).length_squared()
+        } else {
+            1.0
+        };
+        let a = roughness.clamp(0.0, 1.0);
+        let d = (sin2 + (c * a) * (c * a)).max(MICROFACET_MIN_DENOMINATOR);
+        a * a / (PI * d * d)
+    }
+
     /// Height-correlated Smith-GGX with `1 / (4 n.v n.l)` folded in,
     /// `V = 0.5 / max(n.l sqrt((n.v)^2 (1 - a^2) + a^2) + n.v sqrt((n.l)^2 (1 - a^2) + a^2), 2^-40)`,
     /// with the cosines and alpha clamped to [0, 1] and each square root's argument at least
@@ -48,8 +66,10 @@ pub mod twin {
 pub mod bound {
     use std::f64::consts::FRAC_1_PI;
 
-    use crate::accuracy::Bounded;
-    use crate::accuracy::order::{clamp, div_by_max, sqrt_of_max};
+    use glam::Vec3;
+
+    use crate::accuracy::order::{clamp, div_by_max, select, sqrt_of_max};
+    use crate::accuracy::{BVec3, Bounded};
     use crate::reference::{MICROFACET_MIN_DENOMINATOR, MIN_NORMAL, MIN_PERCEPTUAL_ROUGHNESS};
 
     /// `roughness_from_perceptual(p)`: the clamp exact, one rounded square.
@@ -63,8 +83,13 @@ pub mod bound {
     /// over every denominator the max allows; `k k / pi` two more products and the constant's
     /// rounding. A zero alpha gives exactly 0.
     pub fn distribution_ggx(n_dot_h: f32, roughness: f32) -> Bounded {
-        let c = clamp(Bounded::input(n_dot_h), 0.0, 1.0);
-        let a = clamp(Bounded::input(roughness), 0.0, 1.0);
+        distribution_ggx_bounded(Bounded::input(n_dot_h), Bounded::input(roughness))
+    }
+
+    /// [`distribution_ggx`] of computed arguments.
+    pub(crate) fn distribution_ggx_bounded(n_dot_h: Bounded, roughness: Bounded) -> Bounded {
+        let c = clamp(n_dot_h, 0.0, 1.0);
+        let a = clamp(roughness, 0.0, 1.0);
         if a.value == 0.0 && a.error == 0.0 {
             return Bounded::exact(0.0);
         }
@@ -74,14 +99,69 @@ pub mod bound {
         k * k * Bounded::constant(FRAC_1_PI)
     }
 
+    /// `distribution_ggx_cross(n, h, alpha)`: n.h (dot γ(3)) and its clamp; `|n x h|^2` (each
+    /// component two products and a difference, then a dot, u each), the select covering 1 where
+    /// the sign of n.h is within its error; then as [`distribution_ggx`].
+    pub fn distribution_ggx_cross(normal: Vec3, h: Vec3, roughness: f32) -> Bounded {
+        distribution_ggx_cross_bounded(
+            BVec3::input(normal),
+            BVec3::input(h),
+            Bounded::input(roughness),
+        )
+    }
+
+    /// [`distribution_ggx_cross`] of computed arguments.
+    pub(crate) fn distribution_ggx_cross_bounded(
+        normal: BVec3,
+        h: BVec3,
+        roughness: Bounded,
+    ) -> Bounded {
+        let n_dot_h = normal.dot(h);
+        let c = clamp(n_dot_h, 0.0, 1.0);
+        let n_cross_h = normal.cross(h);
+        let sin2 = if n_dot_h.value > 0.0 {
+            select(
+                n_cross_h.dot(n_cross_h),
+                Bounded::exact(1.0),
+                n_dot_h.lo() <= 0.0,
+            )
+        } else {
+            select(
+                Bounded::exact(1.0),
+                n_cross_h.dot(n_cross_h),
+                n_dot_h.hi() > 0.0,
+            )
+        };
+        let a = clamp(roughness, 0.0, 1.0);
+        if a.value == 0.0 && a.error == 0.0 {
+            return Bounded::exact(0.0);
+        }
+        let ca = c * a;
+        let k = div_by_max(a, sin2 + ca * ca, MICROFACET_MIN_DENOMINATOR);
+        k * k * Bounded::constant(FRAC_1_PI)
+    }
+
     /// `visibility_smith_ggx(n.v, n.l, alpha)`: the clamps exact; `a2 = a a` and `1 - a2`
     /// rounded; each `c c (1 - a2) + a2` two products and a sum (u each), its square root by
     /// `1 / inverseSqrt` (2 ULP, then 2.5 ULP) over every argument the max allows; the products
     /// with the other cosine and their sum u each; `0.5 / max(., 2^-40)` 2.5 ULP.
     pub fn visibility_smith_ggx(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> Bounded {
-        let nv = clamp(Bounded::input(n_dot_v), 0.0, 1.0);
-        let nl = clamp(Bounded::input(n_dot_l), 0.0, 1.0);
-        let a = clamp(Bounded::input(roughness), 0.0, 1.0);
+        visibility_smith_ggx_bounded(
+            Bounded::input(n_dot_v),
+            Bounded::input(n_dot_l),
+            Bounded::input(roughness),
+        )
+    }
+
+    /// [`visibility_smith_ggx`] of computed arguments.
+    pub(crate) fn visibility_smith_ggx_bounded(
+        n_dot_v: Bounded,
+        n_dot_l: Bounded,
+        roughness: Bounded,
+    ) -> Bounded {
+        let nv = clamp(n_dot_v, 0.0, 1.0);
+        let nl = clamp(n_dot_l, 0.0, 1.0);
+        let a = clamp(roughness, 0.0, 1.0);
         let a2 = a * a;
         let one_minus_a2 = Bounded::exact(1.0) - a2;
         let lambda = |c: Bounded| sqrt_of_max(c * c * one_minus_a2 + a2, MIN_NORMAL);
@@ -94,8 +174,15 @@ pub mod bound {
 pub(crate) mod cases {
     //! `candela::microfacet`: roughness_from_perceptual, distribution_ggx, visibility_smith_ggx.
 
+    use glam::Vec3;
+    use rand::Rng;
+    use rand::rngs::StdRng;
+
     use crate::verify::cases::{one, one_scaled};
-    use crate::verify::sample::{STRESS_COSINES, STRESS_ROUGHNESS, cosine, roughness, uniform};
+    use crate::verify::sample::{
+        STRESS_COSINES, STRESS_ROUGHNESS, cosine, log_uniform, roughness, stress_pairs, uniform,
+        unit,
+    };
     use crate::verify::{Case, Declaration};
     use crate::{accuracy, reference};
 
@@ -151,6 +238,48 @@ pub(crate) mod cases {
             }
             .case(),
             Declaration {
+                function: "candela::microfacet::distribution_ggx_cross",
+                domain: "unit n, h within 1e-6..1.5 rad of n (a quarter within 1e-3), alpha = p^2 for p in [0.045, 1]",
+                rule: "dot γ(3), cross and its squared length u each, select covering both sides where n.h's sign is uncertain, then distribution_ggx's",
+                sample: |rng, _| {
+                    let n = unit(rng);
+                    let angle = if rng.random_bool(0.25) {
+                        log_uniform(rng, 1e-6, 1e-3)
+                    } else {
+                        log_uniform(rng, 1e-6, 1.5)
+                    };
+                    (n, tilted(rng, n, angle), roughness(rng))
+                },
+                edges: || {
+                    let (s, c) = (0.6f32, 0.8f32);
+                    let mut edges = Vec::new();
+                    for h in [Vec3::Z, Vec3::new(0.0, s, c), Vec3::X, Vec3::NEG_Z, Vec3::ZERO] {
+                        for a in [0.0, 0.002025, 0.25, 1.0] {
+                            edges.push((Vec3::Z, h, a));
+                            edges.push((Vec3::ZERO, h, a));
+                        }
+                    }
+                    edges
+                },
+                stress: || {
+                    let mut stress = Vec::new();
+                    for (n, h) in stress_pairs() {
+                        for a in STRESS_ROUGHNESS {
+                            stress.push((n, h, a));
+                        }
+                    }
+                    stress
+                },
+                check: |(n, h, a), g, _| {
+                    one_scaled(
+                        g,
+                        reference::distribution_ggx_cross(n.as_dvec3(), h.as_dvec3(), f64::from(a)),
+                        accuracy::distribution_ggx_cross(n, h, a),
+                    )
+                },
+            }
+            .case(),
+            Declaration {
                 function: "candela::microfacet::visibility_smith_ggx",
                 domain: "n.v and n.l in [0, 1] (a quarter near each end), alpha = p^2 for p in [0.045, 1]",
                 rule: "products and sums u, sqrt as 1 / inverseSqrt (2 then 2.5 ULP), quotient 2.5 ULP over the floored denominator",
@@ -185,5 +314,14 @@ pub(crate) mod cases {
             }
             .case(),
         ]
+    }
+
+    /// A unit vector `angle` radians from the unit vector `n`, about a random axis.
+    fn tilted(rng: &mut StdRng, n: Vec3, angle: f64) -> Vec3 {
+        let n = n.as_dvec3();
+        let axis = n
+            .cross(unit(rng).as_dvec3())
+            .normalize_or(n.any_orthonormal_vector());
+        (n * angle.cos() + axis * angle.sin()).normalize().as_vec3()
     }
 }

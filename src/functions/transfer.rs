@@ -31,6 +31,38 @@ pub mod twin {
             .map(|c| c / (1.0 + c))
     }
 
+    /// Where Khronos PBR Neutral starts to compress (`NEUTRAL_START`, 0.76 as the f32 the
+    /// shader holds, so both pick the same side for every input).
+    pub const NEUTRAL_START: f64 = 0.76f32 as f64;
+
+    /// Khronos PBR Neutral's desaturation (`NEUTRAL_DESATURATION`).
+    pub const NEUTRAL_DESATURATION: f64 = 0.15;
+
+    /// Khronos PBR Neutral, with the channels clamped to [0, 2^60]: the offset
+    /// `x - 6.25 x^2` (x < 0.08) or 0.04 of the smallest channel x taken off; below a peak of
+    /// 0.76 that is the result, above it the peak is compressed to
+    /// `1 - d^2 / (peak + d - 0.76)`, `d = 1 - 0.76`, and the colour mixed towards white by
+    /// `g = 1 - 1 / (0.15 (peak - new_peak) + 1)`. Twin of
+    /// `candela::transfer::tonemap_pbr_neutral`.
+    pub fn tonemap_pbr_neutral(color: DVec3) -> DVec3 {
+        let c = color.clamp(DVec3::ZERO, DVec3::splat(MAX_RADIANCE));
+        let x = c.min_element();
+        let offset = if x < 0.08f32 as f64 {
+            x - 6.25 * x * x
+        } else {
+            0.04
+        };
+        let s = c - offset;
+        let peak = s.max_element();
+        if peak < NEUTRAL_START {
+            return s;
+        }
+        let d = 1.0 - NEUTRAL_START;
+        let new_peak = 1.0 - d * d / (peak + d - NEUTRAL_START);
+        let g = 1.0 - 1.0 / (NEUTRAL_DESATURATION * (peak - new_peak) + 1.0);
+        (s * (new_peak / peak)).lerp(DVec3::splat(new_peak), g)
+    }
+
     /// Narkowicz's ACES fit, `saturate(c (2.51 c + 0.03) / (c (2.43 c + 0.59) + 0.14))`, per
     /// channel clamped to [0, 2^60]. Twin of `candela::transfer::tonemap_aces`.
     pub fn tonemap_aces(color: DVec3) -> DVec3 {
@@ -43,9 +75,9 @@ pub mod twin {
 pub mod bound {
     use glam::Vec3;
 
-    use crate::accuracy::order::clamp;
+    use crate::accuracy::order::{clamp, max, min, select};
     use crate::accuracy::{BVec3, Bounded, U, ULP};
-    use crate::reference::{MAX_RADIANCE, SRGB_TOE};
+    use crate::reference::{MAX_RADIANCE, NEUTRAL_DESATURATION, NEUTRAL_START, SRGB_TOE};
 
     /// `pow(x, y)` for an exact x in [2^-126, 2] and an f32 constant's exact value `y` (the
     /// shader holds it rounded to f32): WGSL's `exp2(y log2 x)`, with `log2` 2^-21 absolute on
@@ -91,6 +123,43 @@ pub mod bound {
             let c = clamp(c, 0.0, MAX_RADIANCE);
             c / (Bounded::exact(1.0) + c)
         })
+    }
+
+    /// `tonemap_pbr_neutral(c)`: the clamp, min and max exact; the offset two products, a
+    /// difference and 6.25 exact (u each), 0.04 rounded, a select that covers both sides where
+    /// `x < 0.08` may go either way; the shifted channels u; the compressed side's `d`, its
+    /// square, the sums and the quotients by WGSL's rules (u, 2.5 ULP), `mix` as
+    /// `a (1 - g) + b g` (u each); the last select covering the other side where
+    /// `peak < 0.76` may go either way (both sides meet there).
+    pub fn tonemap_pbr_neutral(color: Vec3) -> BVec3 {
+        let c = BVec3::input(color).map(|c| clamp(c, 0.0, MAX_RADIANCE));
+        let [r, g, b] = c.0;
+        let x = min(r, min(g, b));
+        let threshold = f64::from(0.08f32);
+        let curve = x - Bounded::exact(6.25) * x * x;
+        let flat = Bounded::constant(0.04);
+        let offset = if x.value < threshold {
+            select(curve, flat, x.hi() >= threshold)
+        } else {
+            select(flat, curve, x.lo() < threshold)
+        };
+        let s = c.map(|channel| channel - offset);
+        let [s0, s1, s2] = s.0;
+        let peak = max(s0, max(s1, s2));
+        let p = max(peak, Bounded::exact(NEUTRAL_START));
+        let d = Bounded::exact(1.0) - Bounded::exact(NEUTRAL_START);
+        let start = Bounded::exact(NEUTRAL_START);
+        let new_peak = Bounded::exact(1.0) - d * d / (p + d - start);
+        let one = Bounded::exact(1.0);
+        let g = one - one / (Bounded::constant(NEUTRAL_DESATURATION) * (p - new_peak) + one);
+        let ratio = new_peak / p;
+        let compressed = s.map(|channel| channel * ratio * (one - g) + new_peak * g);
+        let uncertain = peak.lo() < NEUTRAL_START && peak.hi() >= NEUTRAL_START;
+        if peak.value < NEUTRAL_START {
+            s.zip(compressed, |a, b| select(a, b, uncertain))
+        } else {
+            compressed.zip(s, |a, b| select(a, b, uncertain))
+        }
     }
 
     /// `tonemap_aces(c)` per channel: the clamp exact; numerator and denominator two products
@@ -201,6 +270,29 @@ pub(crate) mod cases {
                         g,
                         reference::tonemap_reinhard(c.as_dvec3()),
                         accuracy::tonemap_reinhard(c),
+                    )
+                },
+            }
+            .case(),
+            Declaration {
+                function: "candela::transfer::tonemap_pbr_neutral",
+                domain: "channels log-uniform in [1e-6, 1e4), 5% exactly 0",
+                rule: "min, max, clamp exact; offset and compression products, sums u, quotients 2.5 ULP, constants rounded, mix as a (1 - g) + b g; selects covering both sides near the seams",
+                sample: |rng, _| (channels(rng, radiance),),
+                edges: || {
+                    let seams = [0.0, 0.04, 0.08, 0.5, 0.8, 0.81, 1.0, 4.0, 1e3];
+                    let mut out: Vec<_> = seams.map(|c| (Vec3::splat(c),)).to_vec();
+                    out.push((Vec3::new(0.8, 0.08, 0.0),));
+                    out.push((Vec3::new(1.0, 0.5, 0.25),));
+                    out.push((Vec3::new(0.79999995, 0.04, 0.04),));
+                    out
+                },
+                stress,
+                check: |(c,), g, _| {
+                    three(
+                        g,
+                        reference::tonemap_pbr_neutral(c.as_dvec3()),
+                        accuracy::tonemap_pbr_neutral(c),
                     )
                 },
             }

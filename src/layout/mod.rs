@@ -10,6 +10,7 @@ mod directional;
 mod light_list;
 mod lights;
 mod material;
+mod pbr;
 mod point;
 mod scene;
 mod spot;
@@ -21,6 +22,7 @@ pub use light_list::{
 };
 pub use lights::{DLights, LIGHTS_HEADER, Lights};
 pub use material::{DLight, DMaterial, Light, Material};
+pub use pbr::{DPbrMaterial, PbrMaterial};
 pub use point::{DPointLight, PointLight};
 pub use scene::{Camera, DCamera, Model, Wave, phase, phase_angle};
 pub use spot::{DSpotLight, SpotLight};

@@ -68,6 +68,7 @@ macro_rules! struct_arg {
 
 struct_arg!(crate::layout::Material, "candela::material::Material");
 struct_arg!(crate::layout::Light, "candela::material::Light");
+struct_arg!(crate::layout::PbrMaterial, "candela::pbr::PbrMaterial");
 struct_arg!(crate::layout::Camera, "candela::scene::Camera");
 struct_arg!(
     crate::layout::DirectionalLight,

@@ -14,6 +14,13 @@ const SRGB_TOE: f32 = 0.0031308;
 // The brightest light the tone maps take, 2^60: c^2 stays far inside f32's range.
 const MAX_RADIANCE: f32 = 1.1529215e18;
 
+// Where Khronos PBR Neutral starts to compress: 0.8 - 0.04, the brightest base colour glTF
+// asks for after the offset of a black-level 0.04.
+const NEUTRAL_START: f32 = 0.76;
+
+// How much Khronos PBR Neutral desaturates the colours it compresses.
+const NEUTRAL_DESATURATION: f32 = 0.15;
+
 // Linear to sRGB, the exact piecewise curve of IEC 61966-2-1 (not a plain power of 1 / 2.2):
 //   srgb = 12.92 c                    for c <= 0.0031308
 //          1.055 c^(1 / 2.4) - 0.055  above
@@ -44,4 +51,30 @@ fn tonemap_reinhard(color: vec3<f32>) -> vec3<f32> {
 fn tonemap_aces(color: vec3<f32>) -> vec3<f32> {
     let c = clamp(color, vec3<f32>(0.0), vec3<f32>(MAX_RADIANCE));
     return saturate(c * (2.51 * c + 0.03) / (c * (2.43 * c + 0.59) + 0.14));
+}
+
+// Khronos PBR Neutral (the glTF viewers' tone map): base colours up to 0.8 under white light
+// of 1 come out as they went in, up to a small offset that keeps the black level; brighter
+// light is compressed towards 1 and desaturated towards white:
+//   x        = min(r, g, b),   offset = x - 6.25 x^2 for x < 0.08, else 0.04
+//   s        = c - offset,      peak = max(s.r, s.g, s.b),   d = 1 - 0.76
+//   result   = s                                              where peak < 0.76
+//   new_peak = 1 - d^2 / (peak + d - 0.76)
+//   g        = 1 - 1 / (0.15 (peak - new_peak) + 1)
+//   result   = mix(s new_peak / peak, vec3(new_peak), g)   elsewhere
+//   color: a linear colour, each channel clamped to [0, 2^60]
+// In [0, 1], continuous with a continuous slope at both seams. Both sides of each select are
+// finite: the compressed side takes the peak at 0.76 or above.
+fn tonemap_pbr_neutral(color: vec3<f32>) -> vec3<f32> {
+    let c = clamp(color, vec3<f32>(0.0), vec3<f32>(MAX_RADIANCE));
+    let x = min(c.r, min(c.g, c.b));
+    let offset = select(0.04, x - 6.25 * x * x, x < 0.08);
+    let s = c - offset;
+    let peak = max(s.r, max(s.g, s.b));
+    let p = max(peak, NEUTRAL_START);
+    let d = 1.0 - NEUTRAL_START;
+    let new_peak = 1.0 - d * d / (p + d - NEUTRAL_START);
+    let g = 1.0 - 1.0 / (NEUTRAL_DESATURATION * (p - new_peak) + 1.0);
+    let compressed = mix(s * (new_peak / p), vec3<f32>(new_peak), g);
+    return select(compressed, s, peak < NEUTRAL_START);
 }
