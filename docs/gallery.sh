@@ -10,7 +10,7 @@ if [ "${GALLERY_PROFILE:-release}" = release ]; then
 fi
 bin="${CARGO_TARGET_DIR:-target}/${GALLERY_PROFILE:-release}/examples"
 for example in colors basic_lighting normal_matrix gouraud_vs_phong materials light_colors waves \
-  light_casters many_lights; do
+  light_casters many_lights pbr; do
   "$bin/$example" --screenshot "docs/gallery/$example.png" --size 640x480 --time 1.0
 done
 xvfb-run -a -s "-screen 0 1280x1024x24" "$bin/materials" \

@@ -92,10 +92,14 @@ pub const LIGHT_LIST_BINDING: &str = "CANDELA_LIGHT_LIST_BINDING";
 /// The light pipeline (`wgsl/pipelines/lights.wgsl`) reads the dynamic list instead of the
 /// specialised one.
 pub const LIGHT_LIST: &str = "CANDELA_LIGHT_LIST";
+/// The light pipeline shades physically (`candela::pbr_lights` or `candela::pbr_light_list`):
+/// its material is a `candela::pbr::PbrMaterial`, and it writes the radiance through Khronos PBR
+/// Neutral (`candela::transfer::tonemap_pbr_neutral`).
+pub const PBR: &str = "CANDELA_PBR";
 
 /// Every def of the light modules and the light pipeline, in the order of this page. (They set
 /// up scenes lit by [`crate::lights`]; [`ALL`] are the defs of the lecture's pipelines.)
-pub const LIGHTS: [&str; 13] = [
+pub const LIGHTS: [&str; 14] = [
     DIRECTIONAL_LIGHTS,
     POINT_LIGHTS,
     SPOT_LIGHTS,
@@ -109,6 +113,7 @@ pub const LIGHTS: [&str; 13] = [
     LIGHT_LIST_GROUP,
     LIGHT_LIST_BINDING,
     LIGHT_LIST,
+    PBR,
 ];
 
 /// `PackedLight::kind` of a directional light (`candela::light_list`'s `LIGHT_DIRECTIONAL`).

@@ -112,6 +112,11 @@ pub struct Variant {
     /// How the scene's lights reach the shader; only shaders lit by `candela::lights` or
     /// `candela::light_list` read it (see [`Variant::light_defs`]).
     pub lights: LightLayout,
+    /// Physically based shading (`candela::pbr`: Burley's diffuse and Cook-Torrance's lobe for a
+    /// metallic-roughness material) instead of the lecture's Phong model. Only the light
+    /// pipeline reads it (`wgsl/pipelines/lights.wgsl` under `CANDELA_PBR`); the lecture's
+    /// pipelines are Phong's.
+    pub pbr: bool,
 }
 
 /// The scene data a variant can be derived from.
@@ -148,6 +153,7 @@ impl Variant {
         animated: true,
         range: NumericRange::Ordinary,
         lights: LightLayout::Specialised(LightCounts::ONE_EACH),
+        pbr: false,
     };
 
     /// Whether any term needs the light's direction (diffuse or specular).
@@ -170,9 +176,11 @@ impl Variant {
                 animated: false,
                 range: NumericRange::Ordinary,
                 lights: Variant::COMPLETE.lights,
+                pbr: false,
             };
         }
         self.lights = Variant::COMPLETE.lights;
+        self.pbr = false;
         if !self.has_direct_light() {
             self.shading = Shading::PerVertex;
             self.normals = NormalTransform::None;
@@ -187,10 +195,17 @@ impl Variant {
 
     /// The same variant with what cannot matter to the light pipeline
     /// (`wgsl/pipelines/lights.wgsl`) made the cheapest way: it shades per fragment and nothing
-    /// moves; without direct light the normals do not matter.
+    /// moves; without direct light the normals do not matter; a physically based variant has
+    /// every term.
     pub fn canonical_lights(mut self) -> Variant {
         self.shading = Shading::PerFragment;
         self.animated = false;
+        if self.pbr {
+            // The physically based pipeline draws every term, and has no lobe to choose.
+            self.ambient = true;
+            self.diffuse = true;
+            self.specular = Some(Lobe::Phong);
+        }
         if !self.has_direct_light() {
             self.normals = NormalTransform::None;
             self.range = NumericRange::Ordinary;
@@ -277,6 +292,7 @@ impl Variant {
                                         animated,
                                         range,
                                         lights: Variant::COMPLETE.lights,
+                                        pbr: false,
                                     }
                                     .canonical(pipeline);
                                     if !all.contains(&v) {
@@ -344,6 +360,12 @@ impl Variant {
             (LightLayout::Specialised(_), Some(scene)) => LightLayout::Specialised(scene.counts()),
             (layout, _) => layout,
         };
+        // A physically based scene's materials are not Phong's: its terms stay as `base` has them.
+        let (ambient, diffuse, specular) = if base.pbr {
+            (base.ambient, base.diffuse, base.specular)
+        } else {
+            (ambient, diffuse, specular)
+        };
         Variant {
             ambient,
             diffuse,
@@ -357,6 +379,7 @@ impl Variant {
                 NumericRange::Ordinary
             },
             lights,
+            pbr: base.pbr,
         }
     }
 
@@ -482,6 +505,9 @@ impl Variant {
             self.normals_def()
                 .map(|d| (d.to_string(), ShaderDefValue::Bool(true))),
         );
+        if self.pbr {
+            out.push((defs::PBR.to_string(), ShaderDefValue::Bool(true)));
+        }
         out
     }
 
@@ -549,11 +575,15 @@ impl Variant {
         if self.ambient {
             terms.push("ambient");
         }
-        if self.diffuse {
-            terms.push("diffuse");
-        }
-        if let Some(lobe) = self.specular {
-            terms.push(lobe.name());
+        if self.pbr {
+            terms.extend(["burley", "cook_torrance"]);
+        } else {
+            if self.diffuse {
+                terms.push("diffuse");
+            }
+            if let Some(lobe) = self.specular {
+                terms.push(lobe.name());
+            }
         }
         if terms.is_empty() {
             terms.push("unlit");
@@ -575,7 +605,8 @@ impl Variant {
     /// the cofactor): the specialised layout with no lights, one directional light, two point
     /// lights (and no specular, as a matte scene derives), one spotlight, one of each, four point
     /// lights and two spotlights; the dynamic list in a storage buffer and in a uniform buffer;
-    /// one of each and the storage list again on the full-range path.
+    /// one of each and the storage list again on the full-range path; four point lights and the
+    /// storage list shaded physically.
     pub fn light_variants() -> Vec<Variant> {
         let counts = |directional, point, spot| {
             LightLayout::Specialised(LightCounts {
@@ -615,6 +646,13 @@ impl Variant {
             out.push(Variant {
                 lights,
                 range: NumericRange::Full,
+                ..Variant::COMPLETE
+            });
+        }
+        for lights in [counts(0, 4, 0), LightLayout::Dynamic(ListBuffer::Storage)] {
+            out.push(Variant {
+                lights,
+                pbr: true,
                 ..Variant::COMPLETE
             });
         }

@@ -2,7 +2,9 @@
 //! light layout `candela variants` lists, under insta, in its readable form: the specialised list
 //! for no lights, one directional light, two point lights (with and without specular), one
 //! spotlight, one of each, four point lights and two spotlights; the dynamic list in a storage
-//! and a uniform buffer; one of each and the storage list on the full-range path. A change to a light module shows up as a diff of these files. (Its own
+//! and a uniform buffer; one of each and the storage list on the full-range path; four point
+//! lights and the storage list shaded physically. A change to a light module shows up as a diff
+//! of these files. (Its own
 //! test binary: insta's failure bookkeeping is process-wide.)
 
 use std::collections::BTreeSet;
@@ -19,7 +21,7 @@ fn light_pipeline_variants() {
         .iter()
         .map(|v| v.canonical_lights().light_name())
         .collect();
-    assert_eq!(names.len(), 11, "{names:#?}");
+    assert_eq!(names.len(), 13, "{names:#?}");
     for expected in [
         "lights.none.ambient+diffuse+phong.cofactor",
         "lights.2_point.ambient+diffuse+phong.cofactor",
@@ -28,6 +30,8 @@ fn light_pipeline_variants() {
         "light_list.storage.ambient+diffuse+phong.cofactor",
         "light_list.uniform_512.ambient+diffuse+phong.cofactor",
         "light_list.storage.ambient+diffuse+phong.cofactor.full_range",
+        "lights.4_point.ambient+burley+cook_torrance.cofactor",
+        "light_list.storage.ambient+burley+cook_torrance.cofactor",
     ] {
         assert!(
             names.iter().any(|n| n == expected),

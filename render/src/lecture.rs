@@ -4,6 +4,7 @@
 use glam::{DVec3, Mat4, Vec3};
 
 use super::camera::OrbitCamera;
+use candela::layout::PbrMaterial;
 use candela::lights::SceneLights;
 use candela::variant::{Lobe, NormalTransform, Pipeline, SceneData, Shading, Variant};
 use candela::{Light, Material, material_table, stages};
@@ -59,6 +60,10 @@ pub struct Object {
     pub model: Mat4,
     /// A label for the viewer's overlay.
     pub label: Option<String>,
+    /// Its physically based material, if it is shaded physically: the light pipeline then draws
+    /// it under `CANDELA_PBR` and `material` is not read (only [`Lighting::Sources`] shades
+    /// physically).
+    pub pbr: Option<PbrMaterial>,
 }
 
 impl Object {
@@ -71,7 +76,11 @@ impl Object {
     /// the light pipeline [`Variant::canonical_lights_with`] its geometry.
     pub fn drawn_variant(&self) -> Variant {
         if self.lit_by_sources() {
-            self.variant.canonical_lights_with(self.pipeline)
+            Variant {
+                pbr: self.pbr.is_some(),
+                ..self.variant
+            }
+            .canonical_lights_with(self.pipeline)
         } else {
             self.variant.canonical(self.pipeline)
         }
@@ -123,6 +132,7 @@ pub(super) fn lamp(position: Vec3) -> Object {
         material: Material::default(),
         model: Mat4::from_translation(position) * Mat4::from_scale(Vec3::splat(0.2)),
         label: Some("lamp".into()),
+        pbr: None,
     }
 }
 
@@ -135,6 +145,7 @@ fn lit(mesh: MeshKind, variant: Variant, material: Material, model: Mat4, label:
         material,
         model,
         label: Some(label.into()),
+        pbr: None,
     }
 }
 
@@ -439,6 +450,7 @@ pub fn waves(t: f64, n: u32, shading: Shading) -> Scene {
         material,
         model,
         label: Some("ripple".into()),
+        pbr: None,
     };
     let mut s = scene(
         light,

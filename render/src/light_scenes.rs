@@ -8,6 +8,7 @@ use glam::{Mat4, Vec3};
 
 use super::camera::OrbitCamera;
 use super::lecture::{self, Lighting, MeshKind, Object, Scene};
+use candela::layout::PbrMaterial;
 use candela::lights::{Falloff, Intensities, LightCounts, LightSource, SceneLights};
 use candela::variant::{LightLayout, ListBuffer, Pipeline, SceneData, Variant};
 use candela::{Error, Light, Material};
@@ -68,6 +69,7 @@ fn lit(
         material,
         model,
         label: None,
+        pbr: None,
     }
 }
 
@@ -312,4 +314,125 @@ pub fn many_lights(t: f64, count: u32, dynamic: bool) -> Result<Scene, Error> {
     );
     s.phase = candela::phase(t);
     Ok(s)
+}
+
+/// The parameters of [`pbr_spheres`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PbrSpheres {
+    /// The same sphere under Phong (left) and physically based shading (right), instead of the
+    /// grid.
+    pub compare: bool,
+    /// Whether the shader reads the dynamic light list instead of the specialised lights.
+    pub dynamic: bool,
+    /// The four lights' radiance at 1 unit (they fall off with the inverse square).
+    pub power: f32,
+}
+
+impl Default for PbrSpheres {
+    /// LearnOpenGL's PBR lighting: four white lights of 300, the grid.
+    fn default() -> Self {
+        Self {
+            compare: false,
+            dynamic: false,
+            power: 300.0,
+        }
+    }
+}
+
+/// Spheres per side of [`pbr_spheres`]' grid.
+pub const PBR_GRID: usize = 5;
+
+/// The perceptual roughness and the metallic of the sphere in column `column` and row `row`
+/// of [`pbr_spheres`]' grid: roughness from 0.05 (left) to 1 (right), metallic from 0 (bottom)
+/// to 1 (top), as LearnOpenGL lays them out.
+pub fn pbr_grid_material(column: usize, row: usize) -> PbrMaterial {
+    let step = |i: usize| i as f32 / (PBR_GRID - 1) as f32;
+    PbrMaterial::new(
+        Vec3::new(0.5, 0.0, 0.0),
+        step(row),
+        step(column).clamp(0.05, 1.0),
+    )
+}
+
+/// The four point lights of [`pbr_spheres`]: white, at (+-10, +-10, 10), the inverse square,
+/// their radiance in `diffuse` (and `specular`, for the Phong sphere), and the scene's ambient
+/// light 0.03 (LearnOpenGL's `vec3(0.03) * albedo`).
+pub fn pbr_lights(power: f32) -> Result<SceneLights, Error> {
+    let white = Vec3::splat(power);
+    let lights = [(-10.0, 10.0), (10.0, 10.0), (-10.0, -10.0), (10.0, -10.0)]
+        .map(|(x, y)| {
+            LightSource::point(
+                Vec3::new(x, y, 10.0),
+                Falloff::inverse_square(None)?,
+                Intensities::new(Vec3::ZERO, white, white),
+            )
+        })
+        .into_iter()
+        .collect::<Result<Vec<_>, Error>>()?;
+    SceneLights::new(Vec3::splat(0.03), lights)
+}
+
+/// LearnOpenGL's PBR lighting scene: a grid of red spheres, metallic along one axis and
+/// roughness along the other ([`pbr_grid_material`]), under four point lights
+/// ([`pbr_lights`]), shaded physically by the light pipeline (`CANDELA_PBR`) and written
+/// through Khronos PBR Neutral. With `compare`, one sphere under the lecture's Phong model
+/// beside the same sphere shaded physically.
+pub fn pbr_spheres(p: &PbrSpheres) -> Result<Scene, Error> {
+    let sources = pbr_lights(p.power)?;
+    // Coarse enough that most pixels lie inside one triangle, where a probe of the twin is safe;
+    // the interpolated normals keep the shading smooth.
+    let sphere = MeshKind::Sphere(16, 24);
+    let spacing = 2.5;
+    let phong = Material::new(
+        Vec3::new(0.5, 0.0, 0.0),
+        Vec3::new(0.5, 0.0, 0.0),
+        Vec3::splat(0.5),
+        32.0,
+    );
+    let placed = |at: Vec3, pbr: Option<PbrMaterial>, variant: Variant| Object {
+        pbr,
+        ..lit(
+            sphere,
+            Pipeline::Lit,
+            variant,
+            phong,
+            Mat4::from_translation(at),
+        )
+    };
+    let mut objects = Vec::new();
+    if p.compare {
+        let variant = needs(p.dynamic, &sources, &[phong], &[Mat4::IDENTITY], false);
+        let pbr = Variant {
+            pbr: true,
+            ..variant
+        };
+        let material = PbrMaterial::new(Vec3::new(0.5, 0.0, 0.0), 0.0, 0.4);
+        objects.push(Object {
+            label: Some("Phong".into()),
+            ..placed(Vec3::new(-1.25, 0.0, 0.0), None, variant)
+        });
+        objects.push(Object {
+            label: Some("PBR".into()),
+            ..placed(Vec3::new(1.25, 0.0, 0.0), Some(material), pbr)
+        });
+    } else {
+        let variant = Variant {
+            pbr: true,
+            ..needs(p.dynamic, &sources, &[phong], &[Mat4::IDENTITY], false)
+        };
+        let offset = (PBR_GRID - 1) as f32 / 2.0;
+        for row in 0..PBR_GRID {
+            for column in 0..PBR_GRID {
+                let at = Vec3::new(column as f32 - offset, row as f32 - offset, 0.0) * spacing;
+                let material = pbr_grid_material(column, row);
+                objects.push(placed(at, Some(material), variant));
+            }
+        }
+    }
+    let distance = if p.compare { 5.0 } else { 15.0 };
+    Ok(scene(
+        sources,
+        objects,
+        OrbitCamera::looking_at(Vec3::new(0.0, 0.0, distance), Vec3::ZERO),
+    ))
 }

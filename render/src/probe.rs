@@ -240,6 +240,19 @@ impl<'a> Probe<'a> {
     /// The twin's colour of `object` at `position` with `normal`, lit as its shader lights it.
     fn shade(&self, object: &Object, variant: &Variant, position: DVec3, normal: DVec3) -> DVec3 {
         let material = object.material.into();
+        if let (Some(pbr), Lighting::Sources, Some((lights, list))) =
+            (object.pbr, object.lighting, &self.sources)
+        {
+            // The light pipeline's physically based radiance, through its tone map.
+            let pbr = pbr.into();
+            let radiance = match variant.lights {
+                LightLayout::Specialised(_) => {
+                    reference::pbr_shade_lights(pbr, normal, position, self.eye, lights)
+                }
+                _ => reference::pbr_shade_light_list(pbr, normal, position, self.eye, list),
+            };
+            return reference::tonemap_pbr_neutral(radiance);
+        }
         match (object.lighting, &self.sources) {
             (Lighting::Lecture, _) => reference::shade_with(
                 variant.terms(),

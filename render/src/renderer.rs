@@ -325,6 +325,8 @@ impl Renderer {
             self.pipeline(device, object)?;
             self.mesh(device, object.mesh);
         }
+        // One material buffer serves both kinds of material.
+        const _: () = assert!(candela::layout::PbrMaterial::SIZE == candela::Material::SIZE);
         while self.objects.len() < scene.objects.len() {
             let material = uniform_buffer::<candela::Material>(device, "candela material");
             let model = uniform_buffer::<Model>(device, "candela model");
@@ -349,7 +351,11 @@ impl Renderer {
         queue.write_buffer(&frame.wave, 0, &wave.to_bytes());
         self.sources.write(device, queue, scene)?;
         for (object, slot) in scene.objects.iter().zip(&self.objects) {
-            queue.write_buffer(&slot.material, 0, &object.material.to_bytes());
+            let material = match &object.pbr {
+                Some(pbr) if object.lit_by_sources() => pbr.to_bytes(),
+                _ => object.material.to_bytes(),
+            };
+            queue.write_buffer(&slot.material, 0, &material);
             let model = Model::new(object.model);
             queue.write_buffer(&slot.model, 0, &model.to_bytes());
         }

@@ -14,7 +14,7 @@ use candela_render::lecture::{self, Scene};
 use candela_render::light_scenes::{self, LightCasters};
 use candela_render::probe::Probe;
 
-const EXAMPLES: [&str; 9] = [
+const EXAMPLES: [&str; 10] = [
     "colors",
     "basic_lighting",
     "normal_matrix",
@@ -24,6 +24,7 @@ const EXAMPLES: [&str; 9] = [
     "waves",
     "light_casters",
     "many_lights",
+    "pbr",
 ];
 
 #[test]
@@ -145,6 +146,7 @@ fn scene_of(name: &str, time: f64) -> Scene {
         "waves" => lecture::waves(time, 100, Shading::PerFragment),
         "light_casters" => light_scenes::light_casters(&LightCasters::default()).unwrap(),
         "many_lights" => light_scenes::many_lights(time, 32, true).unwrap(),
+        "pbr" => light_scenes::pbr_spheres(&light_scenes::PbrSpheres::default()).unwrap(),
         other => panic!("no scene for {other}"),
     }
 }

@@ -485,6 +485,40 @@ fn many_lights_dynamic_and_specialised() {
 }
 
 #[test]
+fn pbr_spheres_specialised_dynamic_and_beside_phong() {
+    for dynamic in [false, true] {
+        for compare in [false, true] {
+            let p = light_scenes::PbrSpheres {
+                dynamic,
+                compare,
+                ..Default::default()
+            };
+            let scene = light_scenes::pbr_spheres(&p).unwrap();
+            // Large enough that each of the grid's 25 spheres spans many whole triangles.
+            check_sized(
+                &format!("pbr (dynamic {dynamic}, compare {compare})"),
+                &scene,
+                1280,
+                960,
+            );
+        }
+    }
+    // Brighter than the tone map's knee everywhere the spheres face a light, darker elsewhere: the
+    // comparison's PBR sphere is not clipped where its Phong twin is.
+    let p = light_scenes::PbrSpheres {
+        compare: true,
+        power: 3000.0,
+        ..Default::default()
+    };
+    check_sized(
+        "pbr (compare, power 3000)",
+        &light_scenes::pbr_spheres(&p).unwrap(),
+        1280,
+        960,
+    );
+}
+
+#[test]
 fn an_object_lit_by_sources_in_a_scene_without_them_is_an_error() {
     let mut scene = light_scenes::light_casters(&LightCasters::default()).unwrap();
     scene.sources = None;

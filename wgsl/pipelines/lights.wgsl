@@ -15,7 +15,14 @@
 //   CANDELA_NORMALS_*       how normals reach world space (candela::normal::world_normal)
 //   CANDELA_NO_AMBIENT, CANDELA_NO_DIFFUSE, CANDELA_NO_SPECULAR, CANDELA_BLINN_PHONG
 //                           the lighting terms (candela::light::shade_from)
+//   CANDELA_PBR             physically based shading (candela::pbr_lights, candela::pbr_light_list):
+//                           the object's material is a candela::pbr::PbrMaterial
 // Lighting is per fragment.
+//
+// What the fragment writes is linear, for an sRGB target (`...UnormSrgb`), which encodes it:
+// Phong's colour as the lecture's model computes it (the target clamps it to [0, 1]), the
+// physically based radiance through Khronos PBR Neutral (candela::transfer), which keeps base
+// colours under white light of 1 and compresses brighter light instead of clipping it.
 //
 // Bindings: group 0 is the frame (camera, and the specialised lights at binding 1: the defs
 // CANDELA_LIGHTS_GROUP = 0 and CANDELA_LIGHTS_BINDING = 1 place candela::lights' uniform there),
@@ -24,21 +31,38 @@
 // Vertex input: position @location(0) and normal @location(1) (vec3<f32> each), or for the
 // surface the grid point (x, y) @location(0).
 
+#ifdef CANDELA_PBR
+#import candela::pbr::PbrMaterial
+#import candela::transfer::tonemap_pbr_neutral
+#else
 #import candela::material::Material
+#endif // CANDELA_PBR
 #import candela::scene::{Camera, Model}
 #import candela::normal::world_normal
 #ifdef CANDELA_SURFACE
 #import candela::scene::Wave
 #import candela::surface::{ripple, ripple_normal_unnormalized}
 #endif // CANDELA_SURFACE
+#ifdef CANDELA_PBR
+#ifdef CANDELA_LIGHT_LIST
+#import candela::pbr_light_list::pbr_shade_light_list
+#else
+#import candela::pbr_lights::pbr_shade_lights
+#endif // CANDELA_LIGHT_LIST
+#else
 #ifdef CANDELA_LIGHT_LIST
 #import candela::light_list::shade_light_list
 #else
 #import candela::lights::shade_lights
 #endif // CANDELA_LIGHT_LIST
+#endif // CANDELA_PBR
 
 @group(0) @binding(0) var<uniform> camera: Camera;
+#ifdef CANDELA_PBR
+@group(1) @binding(0) var<uniform> material: PbrMaterial;
+#else
 @group(1) @binding(0) var<uniform> material: Material;
+#endif // CANDELA_PBR
 @group(1) @binding(1) var<uniform> model: Model;
 #ifdef CANDELA_SURFACE
 #ifndef CANDELA_STATIC_SURFACE
@@ -85,7 +109,14 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
 
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
+#ifdef CANDELA_PBR
 #ifdef CANDELA_LIGHT_LIST
+    let radiance = pbr_shade_light_list(material, in.normal, in.world_pos, camera.position);
+#else
+    let radiance = pbr_shade_lights(material, in.normal, in.world_pos, camera.position);
+#endif // CANDELA_LIGHT_LIST
+    let color = tonemap_pbr_neutral(radiance);
+#else ifdef CANDELA_LIGHT_LIST
     let color = shade_light_list(material, in.normal, in.world_pos, camera.position);
 #else
     let color = shade_lights(material, in.normal, in.world_pos, camera.position);
