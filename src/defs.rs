@@ -96,10 +96,16 @@ pub const LIGHT_LIST: &str = "CANDELA_LIGHT_LIST";
 /// its material is a `candela::pbr::PbrMaterial`, and it writes the radiance through Khronos PBR
 /// Neutral (`candela::transfer::tonemap_pbr_neutral`).
 pub const PBR: &str = "CANDELA_PBR";
+/// Multiple-scattering energy compensation on the physically based specular lobe
+/// (`candela::pbr`): the lobe times `candela::microfacet::energy_compensation(f0,
+/// specular_albedo(n.v, alpha))`, which gives back the energy single scattering loses on rough
+/// materials. No [`crate::variant::Variant`] sets it yet; pass it to `Shaders::compose` yourself.
+pub const MULTISCATTER: &str = "CANDELA_MULTISCATTER";
 
-/// Every def of the light modules and the light pipeline, in the order of this page. (They set
+/// Every def of the light modules (the physically based ones' included) and the light
+/// pipeline, in the order of this page. (They set
 /// up scenes lit by [`crate::lights`]; [`ALL`] are the defs of the lecture's pipelines.)
-pub const LIGHTS: [&str; 14] = [
+pub const LIGHTS: [&str; 15] = [
     DIRECTIONAL_LIGHTS,
     POINT_LIGHTS,
     SPOT_LIGHTS,
@@ -114,6 +120,7 @@ pub const LIGHTS: [&str; 14] = [
     LIGHT_LIST_BINDING,
     LIGHT_LIST,
     PBR,
+    MULTISCATTER,
 ];
 
 /// `PackedLight::kind` of a directional light (`candela::light_list`'s `LIGHT_DIRECTIONAL`).

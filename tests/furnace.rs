@@ -82,6 +82,12 @@ struct Albedo {
     twin: f64,
     gpu: f64,
     bound: f64,
+    /// The compensation for f0 = 1 (`energy_compensation(1, specular_albedo(n.v, alpha))`, the
+    /// factor `CANDELA_MULTISCATTER` applies): the twins' and the GPU's, and the bound on their
+    /// difference.
+    compensation: f64,
+    gpu_compensation: f64,
+    compensation_bound: f64,
 }
 
 fn albedo(alpha: f64, n_dot_v: f64) -> Albedo {
@@ -97,11 +103,27 @@ fn albedo(alpha: f64, n_dot_v: f64) -> Albedo {
         &common::call("candela::microfacet::visibility_smith_ggx"),
         &v_inputs,
     );
+    let e = common::run(
+        &common::call("candela::microfacet::specular_albedo"),
+        &[nv, a],
+    )[0];
+    let gpu_compensation = common::run(
+        &common::call("candela::microfacet::energy_compensation"),
+        &[1.0, 1.0, 1.0, e],
+    )[0];
+    let e_twin = reference::specular_albedo(f64::from(nv), f64::from(a));
+    let e_bound = accuracy::specular_albedo(nv, a).error;
+    // 1 / E moves by at most e_bound / (E - e_bound)^2 over E's bound, then its own rounding.
+    let compensation_bound = e_bound / (e_twin - e_bound).powi(2)
+        + accuracy::energy_compensation(glam::Vec3::ONE, e).0[0].error;
     let mut cell = Albedo {
         exact: points.iter().map(|p| p.exact).sum(),
         twin: 0.0,
         gpu: 0.0,
         bound: 0.0,
+        compensation: reference::energy_compensation(DVec3::ONE, e_twin).x,
+        gpu_compensation: f64::from(gpu_compensation),
+        compensation_bound,
     };
     for (i, p) in points.iter().enumerate() {
         if p.weight == 0.0 {
@@ -122,20 +144,24 @@ fn albedo(alpha: f64, n_dot_v: f64) -> Albedo {
 
 /// No cell gains energy: the lobe's albedo is at most 1 (up to the rule's error, checked
 /// below). Every cell's GPU albedo is the twins' at the same f32 inputs within the bound the
-/// functions' bounds give. The table is printed: near n.h = 1 the f32 inputs themselves move
-/// D by a few percent at the smallest roughness, which the twins at those inputs share.
+/// functions' bounds give. With the multiple-scattering compensation (`CANDELA_MULTISCATTER`,
+/// for f0 = 1, where the lobe loses the most) the albedo is within [`COMPENSATED`] of 1, on the
+/// GPU as in f64. The table is printed: near n.h = 1 the f32 inputs themselves move D by a few
+/// percent at the smallest roughness, which the twins at those inputs share.
 #[test]
-fn the_ggx_lobe_never_gains_energy_and_the_gpu_keeps_the_twins_albedo() {
+fn the_ggx_lobe_never_gains_energy_and_compensation_gives_back_what_it_loses() {
     println!(
-        "| perceptual roughness | n.v | albedo (f64) | twins at f32 inputs | GPU | bound on GPU - twins | energy lost |"
+        "| perceptual roughness | n.v | albedo (f64) | twins at f32 inputs | GPU | bound on GPU - twins | energy lost | compensated (f64) | compensated (GPU) |"
     );
-    println!("|---:|---:|---:|---:|---:|---:|---:|");
+    println!("|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     for p in PERCEPTUAL {
         let alpha = f64::from(reference::roughness_from_perceptual(p) as f32);
         for nv in N_DOT_V {
             let cell = albedo(alpha, nv);
+            let compensated = cell.exact * cell.compensation;
+            let gpu_compensated = cell.gpu * cell.gpu_compensation;
             println!(
-                "| {p} | {nv} | {:.5} | {:.5} | {:.5} | {:.1e} | {:.1}% |",
+                "| {p} | {nv} | {:.5} | {:.5} | {:.5} | {:.1e} | {:.1}% | {compensated:.5} | {gpu_compensated:.5} |",
                 cell.exact,
                 cell.twin,
                 cell.gpu,
@@ -155,8 +181,60 @@ fn the_ggx_lobe_never_gains_energy_and_the_gpu_keeps_the_twins_albedo() {
                 cell.twin,
                 cell.bound
             );
+            assert!(
+                (cell.gpu_compensation - cell.compensation).abs() <= cell.compensation_bound,
+                "alpha {alpha}, n.v {nv}: the GPU's compensation {} against the twin's {} (bound {})",
+                cell.gpu_compensation,
+                cell.compensation,
+                cell.compensation_bound
+            );
+            assert!(
+                (compensated - 1.0).abs() <= COMPENSATED,
+                "alpha {alpha}, n.v {nv}: compensated, the lobe reflects {compensated}"
+            );
+            // The GPU's: its albedo's and its compensation's differences from the twins' on top.
+            let slack = cell.bound * cell.gpu_compensation
+                + (cell.twin - cell.exact).abs() * cell.gpu_compensation
+                + cell.exact * cell.compensation_bound;
+            assert!(
+                (gpu_compensated - 1.0).abs() <= COMPENSATED + slack,
+                "alpha {alpha}, n.v {nv}: compensated on the GPU, the lobe reflects {gpu_compensated}"
+            );
         }
     }
+}
+
+/// How far from 1 the compensated lobe's albedo may be: the albedo fit's largest relative error
+/// against the integral (1%, [`the_albedo_fit_is_within_one_percent_of_the_integral`]) and the
+/// rule's.
+const COMPENSATED: f64 = FIT + QUADRATURE;
+
+/// The albedo fit's largest relative error, `|E / fit - 1|`, that its comment states.
+const FIT: f64 = 0.01;
+
+/// `candela::microfacet::specular_albedo`'s fit against the integral it fits, at the table's
+/// roughnesses and at view cosines from grazing (where smooth materials' albedo dips, near
+/// n.v = alpha) to head-on: within [`FIT`], relative.
+#[test]
+fn the_albedo_fit_is_within_one_percent_of_the_integral() {
+    let cosines = [
+        1e-3, 0.003, 0.01, 0.03, 0.06, 0.1, 0.2, 0.35, 0.5, 0.7, 0.85, 1.0,
+    ];
+    let mut worst = 0.0f64;
+    for p in [0.045, 0.07, 0.1, 0.18, 0.25, 0.4, 0.5, 0.65, 0.75, 0.9, 1.0] {
+        let alpha = reference::roughness_from_perceptual(p);
+        for nv in cosines {
+            let exact = exact_albedo(alpha, nv, GRID);
+            let fit = reference::specular_albedo(nv, alpha);
+            let error = (exact / fit - 1.0).abs();
+            worst = worst.max(error);
+            assert!(
+                error <= FIT,
+                "perceptual roughness {p}, n.v {nv}: the integral is {exact}, the fit {fit}"
+            );
+        }
+    }
+    println!("the albedo fit's worst relative error: {worst:.2e}");
 }
 
 /// What the rule may be off by, at most, in any cell: checked against the same integral with

@@ -51,6 +51,7 @@ fn unit(rng: &mut StdRng) -> DVec3 {
 }
 
 fn material(rng: &mut StdRng) -> DPbrMaterial {
+    // Drawn in f64 and used in f64 or through the f32 layout (whose twin then holds the f32s).
     DPbrMaterial {
         base_color: DVec3::new(
             rng.random_range(0.0..1.0),
@@ -233,4 +234,80 @@ fn degenerate_geometry_gives_finite_values_on_the_gpu() {
     for (i, x) in out.iter().enumerate() {
         assert!(x.is_finite() && *x >= 0.0, "element {}: {x}", i / 3);
     }
+}
+
+#[test]
+fn multiple_scattering_compensation_on_the_gpu_keeps_its_twin_within_the_bound() {
+    // pbr_shade_from composed with CANDELA_MULTISCATTER, at random materials and directions,
+    // against its twin with the compensation, within the bound with the compensation.
+    let call = common::call("candela::pbr::pbr_shade_from").with_defs(vec![(
+        candela::defs::MULTISCATTER.to_string(),
+        candela::ShaderDefValue::Bool(true),
+    )]);
+    let mut rng = StdRng::seed_from_u64(22);
+    let mut cases = Vec::new();
+    let mut inputs = Vec::new();
+    while cases.len() < 20_000 {
+        let (n, l, v) = (unit(&mut rng), unit(&mut rng), unit(&mut rng));
+        if n.dot(l) <= 0.0 || n.dot(v) <= 0.0 {
+            continue;
+        }
+        let m: PbrMaterial = material(&mut rng).into();
+        let (n, l, v) = (n.as_vec3(), l.as_vec3(), v.as_vec3());
+        let radiance = Vec3::new(1.0, 2.0, 0.5);
+        inputs.extend(
+            call.args[0]
+                .pack(&m.to_bytes())
+                .expect("PbrMaterial's floats"),
+        );
+        for x in [Vec3::ZERO, radiance, n, l, v] {
+            inputs.extend(x.to_array());
+        }
+        cases.push((m, radiance, n, l, v));
+    }
+    let out = common::run(&call, &inputs);
+    let mut gained = 0usize;
+    for (i, &(m, radiance, n, l, v)) in cases.iter().enumerate() {
+        let d = |x: Vec3| x.as_dvec3();
+        let twin = reference::pbr_shade_from_with(
+            true,
+            m.into(),
+            DVec3::ZERO,
+            d(radiance),
+            d(n),
+            d(l),
+            d(v),
+        );
+        let plain = reference::pbr_shade_from(m.into(), DVec3::ZERO, d(radiance), d(n), d(l), d(v));
+        let bound = candela::accuracy::pbr_shade_from_with(
+            true,
+            &m,
+            Vec3::ZERO,
+            radiance,
+            n,
+            l,
+            v,
+            candela::defs::NumericRange::Ordinary,
+        );
+        for c in 0..3 {
+            let gpu = f64::from(out[3 * i + c]);
+            let error = (gpu - twin[c]).abs();
+            assert!(
+                error <= bound.0[c].error + 4.0 * f64::EPSILON * twin[c].abs(),
+                "{m:?} n {n} l {l} v {v}: channel {c} is {gpu}, the twin {} (bound {})",
+                twin[c],
+                bound.0[c].error
+            );
+            // The compensation only adds light, never takes it away.
+            assert!(twin[c] >= plain[c] - 1e-12 * plain[c].abs());
+        }
+        gained += usize::from(twin.max_element() > plain.max_element());
+    }
+    // Every material here reflects something head-on (f0 > 0), so the lobe gains wherever it
+    // is lit at all.
+    assert!(
+        gained > cases.len() * 9 / 10,
+        "the compensation added light to only {gained} of {} cases",
+        cases.len()
+    );
 }

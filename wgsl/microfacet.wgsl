@@ -90,3 +90,41 @@ fn visibility_smith_ggx(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> f32 {
     let light = nv * sqrt(max(nl * nl * one_minus_a2 + a2, MIN_NORMAL));
     return 0.5 / max(view + light, MIN_DENOMINATOR);
 }
+
+// The directional albedo of the single-scattering lobe, E(v) = integral of D V (n.l) over the
+// hemisphere with F = 1: the share of light GGX with the height-correlated Smith visibility
+// reflects from a view angle, the rest being what multiple scattering would have carried
+// (Kulla and Conty 2017). A fit, in t = mu / (mu + alpha / 2) (which turns the grazing dip of
+// smooth materials, at mu near alpha, into one shape for every small alpha):
+//   E = 1 - t (1 - t) (b0 + b1 t + b2 t^2 + b3 t^3) - t sum_i alpha^i (ci0 + ci1 mu + ci2 mu^2 + ci3 mu^3)
+//   n_dot_v:   mu, cosine between the normal and the view direction, clamped to [0, 1]
+//   roughness: alpha, clamped to [0.045^2, 1]
+// The coefficients were fitted (least squares reweighted to the largest relative error) to the
+// f64 integral on a 40 x 42 grid of perceptual roughness in [0.045, 1] and mu in [1e-4, 1]:
+// within 1% of the integral there and on an offset grid between its points (tests/furnace.rs
+// checks it). 1 at mu = 0; the result is clamped to [0.25, 1] (the integral's least is 0.307,
+// at alpha = mu = 1).
+fn specular_albedo(n_dot_v: f32, roughness: f32) -> f32 {
+    let mu = clamp(n_dot_v, 0.0, 1.0);
+    let a = clamp(roughness, MIN_PERCEPTUAL_ROUGHNESS * MIN_PERCEPTUAL_ROUGHNESS, 1.0);
+    let t = mu / (mu + 0.5 * a);
+    let bump = t * (1.0 - t) * (0.426920354 + t * (-2.89149857 + t * (8.29623699 + t * -5.7123394)));
+    let c1 = 0.0556955971 + mu * (-0.789439142 + mu * (1.66573703 + mu * -1.21209717));
+    let c2 = 1.53220284 + mu * (0.335628837 + mu * (-1.41198003 + mu * 1.80286169));
+    let c3 = -0.0358334966 + mu * (-1.99174619 + mu * (2.71945238 + mu * -1.79983199));
+    let rough = t * a * (c1 + a * (c2 + a * c3));
+    return clamp(1.0 - bump - rough, 0.25, 1.0);
+}
+
+// Multiple-scattering energy compensation (Filament's energyCompensation, as Bevy applies it):
+// the single-scattering lobe scaled so that a white furnace (F = 1) reflects all its light:
+//   compensation = 1 + f0 (1 / E - 1) = mix(1, 1 / E, f0)
+//   f0:     the reflectance at normal incidence (candela::pbr::pbr_f0)
+//   albedo: E, the lobe's directional albedo (specular_albedo), clamped to [0.25, 1]
+// 1 for f0 = 0; 1 / E for f0 = 1, at most 4. Written as the mix, (1 - f0) + f0 / E: WGSL lets a
+// compiler reassociate, and lavapipe turns the first arrangement into this one, whose rounding
+// of 1 - f0 the first one's bound does not cover.
+fn energy_compensation(f0: vec3<f32>, albedo: f32) -> vec3<f32> {
+    let e = clamp(albedo, 0.25, 1.0);
+    return mix(vec3<f32>(1.0), vec3<f32>(1.0 / e), f0);
+}

@@ -50,6 +50,56 @@ pub mod twin {
         a * a / (PI * d * d)
     }
 
+    /// The coefficients of [`specular_albedo`]'s fit, as the f32 values the shader holds: the
+    /// bump `b0..b3`, then `c10..c13`, `c20..c23`, `c30..c33`.
+    pub const SPECULAR_ALBEDO_FIT: [f32; 16] = [
+        0.426920354,
+        -2.89149857,
+        8.29623699,
+        -5.7123394,
+        0.0556955971,
+        -0.789439142,
+        1.66573703,
+        -1.21209717,
+        1.53220284,
+        0.335628837,
+        -1.41198003,
+        1.80286169,
+        -0.0358334966,
+        -1.99174619,
+        2.71945238,
+        -1.79983199,
+    ];
+
+    /// The fit of the lobe's directional albedo,
+    /// `E = 1 - t (1 - t) sum_j b_j t^j - t sum_i alpha^i sum_j c_ij mu^j`,
+    /// `t = mu / (mu + alpha / 2)`, mu clamped to [0, 1], alpha to [0.045^2, 1], E to [0.25, 1].
+    /// Twin of `candela::microfacet::specular_albedo` (the fit is the function; how near it is
+    /// to the integral is checked in `tests/furnace.rs`).
+    pub fn specular_albedo(n_dot_v: f64, roughness: f64) -> f64 {
+        let mu = n_dot_v.clamp(0.0, 1.0);
+        let min = f64::from(0.045f32 * 0.045f32);
+        let a = roughness.clamp(min, 1.0);
+        let t = mu / (mu + 0.5 * a);
+        let c = SPECULAR_ALBEDO_FIT.map(f64::from);
+        let cubic = |k: &[f64], x: f64| k[0] + x * (k[1] + x * (k[2] + x * k[3]));
+        let bump = t * (1.0 - t) * cubic(&c[0..4], t);
+        let (c1, c2, c3) = (
+            cubic(&c[4..8], mu),
+            cubic(&c[8..12], mu),
+            cubic(&c[12..16], mu),
+        );
+        let rough = t * a * (c1 + a * (c2 + a * c3));
+        (1.0 - bump - rough).clamp(0.25, 1.0)
+    }
+
+    /// `1 + f0 (1 / E - 1)` with E clamped to [0.25, 1]. Twin of
+    /// `candela::microfacet::energy_compensation`.
+    pub fn energy_compensation(f0: DVec3, albedo: f64) -> DVec3 {
+        let e = albedo.clamp(0.25, 1.0);
+        DVec3::ONE + f0 * (1.0 / e - 1.0)
+    }
+
     /// Height-correlated Smith-GGX with `1 / (4 n.v n.l)` folded in,
     /// `V = 0.5 / max(n.l sqrt((n.v)^2 (1 - a^2) + a^2) + n.v sqrt((n.l)^2 (1 - a^2) + a^2), 2^-40)`,
     /// with the cosines and alpha clamped to [0, 1] and each square root's argument at least
@@ -70,7 +120,9 @@ pub mod bound {
 
     use crate::accuracy::order::{clamp, div_by_max, select, sqrt_of_max};
     use crate::accuracy::{BVec3, Bounded};
-    use crate::reference::{MICROFACET_MIN_DENOMINATOR, MIN_NORMAL, MIN_PERCEPTUAL_ROUGHNESS};
+    use crate::reference::{
+        MICROFACET_MIN_DENOMINATOR, MIN_NORMAL, MIN_PERCEPTUAL_ROUGHNESS, SPECULAR_ALBEDO_FIT,
+    };
 
     /// `roughness_from_perceptual(p)`: the clamp exact, one rounded square.
     pub fn roughness_from_perceptual(perceptual: f32) -> Bounded {
@@ -141,6 +193,47 @@ pub mod bound {
         k * k * Bounded::constant(FRAC_1_PI)
     }
 
+    /// `specular_albedo(n.v, alpha)`: the clamps exact (the smallest alpha is the product of two
+    /// f32 0.045s, rounded: its own u); `0.5 a` exact and the sum u, `t` 2.5 ULP; each cubic by
+    /// Horner's rule (a product and a sum a step, u each, the coefficients exact f32 values);
+    /// the products and differences u each; the final clamp exact.
+    pub fn specular_albedo(n_dot_v: f32, roughness: f32) -> Bounded {
+        specular_albedo_bounded(Bounded::input(n_dot_v), Bounded::input(roughness))
+    }
+
+    /// [`specular_albedo`] of computed arguments.
+    pub(crate) fn specular_albedo_bounded(n_dot_v: Bounded, roughness: Bounded) -> Bounded {
+        let mu = clamp(n_dot_v, 0.0, 1.0);
+        let min = f64::from(0.045f32 * 0.045f32);
+        let a = clamp(roughness, min, 1.0);
+        let t = mu / (mu + Bounded::exact(0.5) * a);
+        let c = SPECULAR_ALBEDO_FIT.map(|k| Bounded::exact(f64::from(k)));
+        let cubic = |k: &[Bounded], x: Bounded| k[0] + x * (k[1] + x * (k[2] + x * k[3]));
+        let one = Bounded::exact(1.0);
+        let bump = t * (one - t) * cubic(&c[0..4], t);
+        let (c1, c2, c3) = (
+            cubic(&c[4..8], mu),
+            cubic(&c[8..12], mu),
+            cubic(&c[12..16], mu),
+        );
+        let rough = t * a * (c1 + a * (c2 + a * c3));
+        clamp(one - bump - rough, 0.25, 1.0)
+    }
+
+    /// `energy_compensation(f0, E)`: the clamp exact, `1 / e` 2.5 ULP, then per channel `mix`'s
+    /// inherited `1 (1 - f0) + (1 / e) f0`: the difference, the products and the sum u each.
+    pub fn energy_compensation(f0: Vec3, albedo: f32) -> BVec3 {
+        energy_compensation_bounded(BVec3::input(f0), Bounded::input(albedo))
+    }
+
+    /// [`energy_compensation`] of computed arguments.
+    pub(crate) fn energy_compensation_bounded(f0: BVec3, albedo: Bounded) -> BVec3 {
+        let one = Bounded::exact(1.0);
+        let e = clamp(albedo, 0.25, 1.0);
+        let inverse = one / e;
+        f0.map(|f| one * (one - f) + inverse * f)
+    }
+
     /// `visibility_smith_ggx(n.v, n.l, alpha)`: the clamps exact; `a2 = a a` and `1 - a2`
     /// rounded; each `c c (1 - a2) + a2` two products and a sum (u each), its square root by
     /// `1 / inverseSqrt` (2 ULP, then 2.5 ULP) over every argument the max allows; the products
@@ -172,16 +265,17 @@ pub mod bound {
 
 #[cfg(feature = "gpu")]
 pub(crate) mod cases {
-    //! `candela::microfacet`: roughness_from_perceptual, distribution_ggx, visibility_smith_ggx.
+    //! `candela::microfacet`: roughness_from_perceptual, distribution_ggx,
+    //! distribution_ggx_cross, visibility_smith_ggx, specular_albedo, energy_compensation.
 
     use glam::Vec3;
     use rand::Rng;
     use rand::rngs::StdRng;
 
-    use crate::verify::cases::{one, one_scaled};
+    use crate::verify::cases::{one, one_scaled, three_scaled};
     use crate::verify::sample::{
-        STRESS_COSINES, STRESS_ROUGHNESS, cosine, log_uniform, roughness, stress_pairs, uniform,
-        unit,
+        STRESS_COSINES, STRESS_ROUGHNESS, color, cosine, log_uniform, roughness, stress_pairs,
+        uniform, unit,
     };
     use crate::verify::{Case, Declaration};
     use crate::{accuracy, reference};
@@ -275,6 +369,67 @@ pub(crate) mod cases {
                         g,
                         reference::distribution_ggx_cross(n.as_dvec3(), h.as_dvec3(), f64::from(a)),
                         accuracy::distribution_ggx_cross(n, h, a),
+                    )
+                },
+            }
+            .case(),
+            Declaration {
+                function: "candela::microfacet::specular_albedo",
+                domain: "n.v in [0, 1] (a quarter near each end), alpha = p^2 for p in [0.045, 1]",
+                rule: "clamps exact, t 2.5 ULP, Horner's rule u a step, products and differences u",
+                sample: |rng, _| (cosine(rng), roughness(rng)),
+                edges: || {
+                    let mut edges = Vec::new();
+                    for c in [0.0, 0.002, 0.1, 0.5, 1.0] {
+                        for a in [0.0, 0.002025, 0.25, 1.0] {
+                            edges.push((c, a));
+                        }
+                    }
+                    edges
+                },
+                stress: || {
+                    STRESS_COSINES
+                        .iter()
+                        .flat_map(|&c| STRESS_ROUGHNESS.map(|a| (c, a)))
+                        .collect()
+                },
+                check: |(c, a), g, _| {
+                    one(
+                        g,
+                        reference::specular_albedo(f64::from(c), f64::from(a)),
+                        accuracy::specular_albedo(c, a),
+                    )
+                },
+            }
+            .case(),
+            Declaration {
+                function: "candela::microfacet::energy_compensation",
+                domain: "f0 in [0, 1)^3, albedo in [0, 1.25)",
+                rule: "clamp exact, 1 / e 2.5 ULP, mix as 1 (1 - f0) + (1 / e) f0: difference, products and sum u",
+                sample: |rng, _| (color(rng, 0.0, 1.0), uniform(rng, 0.0, 1.25)),
+                edges: || {
+                    let mut edges = Vec::new();
+                    for f0 in [Vec3::ZERO, Vec3::splat(0.04), Vec3::ONE] {
+                        for e in [0.0, 0.25, 0.307, 0.5, 1.0] {
+                            edges.push((f0, e));
+                        }
+                    }
+                    edges
+                },
+                stress: || {
+                    let mut stress = Vec::new();
+                    for f in [0.0, 1e-40, 1.0, -1.0, 1e20] {
+                        for e in [1e-40, -1.0, 0.25, 2.0, 1e20, 3e38] {
+                            stress.push((Vec3::splat(f), e));
+                        }
+                    }
+                    stress
+                },
+                check: |(f0, e), g, _| {
+                    three_scaled(
+                        g,
+                        reference::energy_compensation(f0.as_dvec3(), f64::from(e)),
+                        accuracy::energy_compensation(f0, e),
                     )
                 },
             }

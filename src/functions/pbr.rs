@@ -7,8 +7,9 @@ pub mod twin {
 
     use crate::reference::{
         DDirectionalLight, DPointLight, DSpotLight, burley, directional_incidence,
-        distribution_ggx_cross, fresnel_schlick, normalize_or_zero, point_incidence,
-        roughness_from_perceptual, spot_incidence, visibility_smith_ggx,
+        distribution_ggx_cross, energy_compensation, fresnel_schlick, normalize_or_zero,
+        point_incidence, roughness_from_perceptual, specular_albedo, spot_incidence,
+        visibility_smith_ggx,
     };
 
     /// `0.16 r^2 (1 - m) + base_color m`, with the metallic m and the reflectance r clamped to
@@ -37,15 +38,41 @@ pub mod twin {
         light_dir: DVec3,
         view_dir: DVec3,
     ) -> DVec3 {
+        pbr_shade_from_with(
+            false,
+            material,
+            light_ambient,
+            light_radiance,
+            normal,
+            light_dir,
+            view_dir,
+        )
+    }
+
+    /// [`pbr_shade_from`] as composed with `CANDELA_MULTISCATTER` where `multiscatter`: `f_r`
+    /// times `energy_compensation(f0, specular_albedo(n.v, alpha))`.
+    pub fn pbr_shade_from_with(
+        multiscatter: bool,
+        material: DPbrMaterial,
+        light_ambient: DVec3,
+        light_radiance: DVec3,
+        normal: DVec3,
+        light_dir: DVec3,
+        view_dir: DVec3,
+    ) -> DVec3 {
         let cosine = |a: DVec3, b: DVec3| a.dot(b).clamp(0.0, 1.0);
         let (n_dot_l, n_dot_v) = (cosine(normal, light_dir), cosine(normal, view_dir));
         let h = normalize_or_zero(light_dir + view_dir);
         let l_dot_h = cosine(light_dir, h);
         let alpha = roughness_from_perceptual(material.perceptual_roughness);
         let diffuse = pbr_diffuse_color(material) * burley(n_dot_v, n_dot_l, l_dot_h, alpha);
-        let specular = distribution_ggx_cross(normal, h, alpha)
+        let f0 = pbr_f0(material);
+        let mut specular = distribution_ggx_cross(normal, h, alpha)
             * visibility_smith_ggx(n_dot_v, n_dot_l, alpha)
-            * fresnel_schlick(pbr_f0(material), 1.0, l_dot_h);
+            * fresnel_schlick(f0, 1.0, l_dot_h);
+        if multiscatter {
+            specular *= energy_compensation(f0, specular_albedo(n_dot_v, alpha));
+        }
         light_radiance * ((diffuse + specular) * n_dot_l) + light_ambient * material.base_color
     }
 
@@ -125,7 +152,8 @@ pub mod bound {
     use crate::functions::directional::bound::directional_incidence_bounded;
     use crate::functions::fresnel::bound::fresnel_schlick_bounded;
     use crate::functions::microfacet::bound::{
-        distribution_ggx_cross_bounded, roughness_from_perceptual, visibility_smith_ggx_bounded,
+        distribution_ggx_cross_bounded, energy_compensation_bounded, roughness_from_perceptual,
+        specular_albedo_bounded, visibility_smith_ggx_bounded,
     };
     use crate::functions::point::bound::point_incidence_bounded;
     use crate::functions::spot::bound::spot_incidence_bounded;
@@ -164,7 +192,34 @@ pub mod bound {
         view_dir: Vec3,
         range: NumericRange,
     ) -> BVec3 {
+        pbr_shade_from_with(
+            false,
+            material,
+            light_ambient,
+            light_radiance,
+            normal,
+            light_dir,
+            view_dir,
+            range,
+        )
+    }
+
+    /// [`pbr_shade_from`] as composed with `CANDELA_MULTISCATTER` where `multiscatter`: the
+    /// lobe's product with [`crate::accuracy::energy_compensation`] of
+    /// [`crate::accuracy::specular_albedo`] (u).
+    #[allow(clippy::too_many_arguments)]
+    pub fn pbr_shade_from_with(
+        multiscatter: bool,
+        material: &PbrMaterial,
+        light_ambient: Vec3,
+        light_radiance: Vec3,
+        normal: Vec3,
+        light_dir: Vec3,
+        view_dir: Vec3,
+        range: NumericRange,
+    ) -> BVec3 {
         pbr_shade_from_bounded(
+            multiscatter,
             material,
             [light_ambient, light_radiance].map(BVec3::input),
             BVec3::input(normal),
@@ -174,8 +229,9 @@ pub mod bound {
         )
     }
 
-    /// [`pbr_shade_from`] of computed directions and intensities (ambient, radiance).
-    pub(crate) fn pbr_shade_from_bounded(
+    /// [`pbr_shade_from_with`] of computed directions and intensities (ambient, radiance).
+    fn pbr_shade_from_bounded(
+        multiscatter: bool,
         material: &PbrMaterial,
         [ambient, radiance]: [BVec3; 2],
         normal: BVec3,
@@ -192,9 +248,16 @@ pub mod bound {
         let diffuse = pbr_diffuse_color(material).scale(fd);
         let dv = distribution_ggx_cross_bounded(normal, h, alpha)
             * visibility_smith_ggx_bounded(n_dot_v, n_dot_l, alpha);
-        let fresnel = fresnel_schlick_bounded(pbr_f0(material), Bounded::exact(1.0), l_dot_h);
+        let f0 = pbr_f0(material);
+        let fresnel = fresnel_schlick_bounded(f0, Bounded::exact(1.0), l_dot_h);
+        let mut specular = fresnel.scale(dv);
+        if multiscatter {
+            let compensation =
+                energy_compensation_bounded(f0, specular_albedo_bounded(n_dot_v, alpha));
+            specular = specular.zip(compensation, |x, y| x * y);
+        }
         // The shader accumulates both lobes onto an exact zero: the first sum is exact.
-        let lobes = diffuse + fresnel.scale(dv);
+        let lobes = diffuse + specular;
         let lit = radiance.zip(lobes.scale(n_dot_l), |x, y| x * y);
         lit + ambient.zip(BVec3::input(material.base_color), |x, y| x * y)
     }
@@ -226,7 +289,7 @@ pub mod bound {
     ) -> BVec3 {
         let (dir, w) = directional_incidence_bounded(light, range);
         let intensities = [light.ambient, light.diffuse].map(BVec3::input);
-        pbr_shade_from_bounded(material, intensities, normal, dir, view_dir, range).scale(w)
+        pbr_shade_from_bounded(false, material, intensities, normal, dir, view_dir, range).scale(w)
     }
 
     /// `pbr_point_light(material, light, n, frag, v)`: [`crate::accuracy::point_incidence`]'s
@@ -259,7 +322,7 @@ pub mod bound {
     ) -> BVec3 {
         let (dir, w) = point_incidence_bounded(light, frag_pos, range);
         let intensities = [light.ambient, light.diffuse].map(BVec3::input);
-        pbr_shade_from_bounded(material, intensities, normal, dir, view_dir, range).scale(w)
+        pbr_shade_from_bounded(false, material, intensities, normal, dir, view_dir, range).scale(w)
     }
 
     /// `pbr_spot_light(material, light, n, frag, v)`: [`crate::accuracy::spot_incidence`]'s
@@ -292,7 +355,7 @@ pub mod bound {
     ) -> BVec3 {
         let (dir, w) = spot_incidence_bounded(light, frag_pos, range);
         let intensities = [light.ambient, light.diffuse].map(BVec3::input);
-        pbr_shade_from_bounded(material, intensities, normal, dir, view_dir, range).scale(w)
+        pbr_shade_from_bounded(false, material, intensities, normal, dir, view_dir, range).scale(w)
     }
 }
 

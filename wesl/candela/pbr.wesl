@@ -1,7 +1,7 @@
 // generated from wgsl/pbr.wgsl by candela::wesl::convert; do not edit (UPDATE_WESL=1 cargo test --test wesl rewrites it)
 
 import package::vector::normalize_or_zero;
-import package::microfacet::{roughness_from_perceptual, distribution_ggx_cross, visibility_smith_ggx};
+import package::microfacet::{roughness_from_perceptual, distribution_ggx_cross, visibility_smith_ggx, specular_albedo, energy_compensation};
 import package::fresnel::fresnel_schlick;
 import package::diffuse::burley;
 import package::directional::{DirectionalLight, directional_incidence};
@@ -20,6 +20,9 @@ import package::spot::{SpotLight, spot_incidence};
 //
 // The same term defs as candela::phong: CANDELA_NO_AMBIENT, CANDELA_NO_DIFFUSE and
 // CANDELA_NO_SPECULAR drop the ambient term, the diffuse lobe and the specular lobe.
+// CANDELA_MULTISCATTER scales the specular lobe by candela::microfacet's energy_compensation, so
+// that rough materials keep the energy single scattering loses (up to 69% of it at
+// roughness 1).
 
 // A metallic-roughness material (glTF 2.0's core material, Filament's standard model):
 //   base_color:           the albedo of a dielectric, the specular colour of a metal (linear)
@@ -61,6 +64,7 @@ fn pbr_diffuse_color(material: PbrMaterial) -> vec3<f32> {
 //   h      = normalize(l + v),  n.l, n.v, l.h each clamped to [0, 1]
 //   f_d    = diffuse_color burley(n.v, n.l, l.h, alpha)
 //   f_r    = D(n, h, alpha) V(n.v, n.l, alpha) F(f0, 1, l.h)
+//            [* energy_compensation(f0, specular_albedo(n.v, alpha)) under CANDELA_MULTISCATTER]
 // D is candela::microfacet's distribution_ggx_cross, whose 1 - (n.h)^2 does not cancel near
 // the peak of a smooth material's lobe.
 //   result = light_ambient base_color + light_radiance (f_d + f_r) n.l
@@ -81,8 +85,10 @@ fn pbr_shade_from(material: PbrMaterial, light_ambient: vec3<f32>, light_radianc
     let alpha = roughness_from_perceptual(material.perceptual_roughness);
     var lobes = vec3<f32>(0.0);
     @if(!CANDELA_NO_DIFFUSE) lobes += pbr_diffuse_color(material) * burley(n_dot_v, n_dot_l, l_dot_h, alpha);
+    @if(!CANDELA_NO_SPECULAR) let f0 = pbr_f0(material);
     @if(!CANDELA_NO_SPECULAR) let dv = distribution_ggx_cross(normal, h, alpha) * visibility_smith_ggx(n_dot_v, n_dot_l, alpha);
-    @if(!CANDELA_NO_SPECULAR) lobes += dv * fresnel_schlick(pbr_f0(material), 1.0, l_dot_h);
+    @if(!CANDELA_NO_SPECULAR && CANDELA_MULTISCATTER) lobes += dv * fresnel_schlick(f0, 1.0, l_dot_h) * energy_compensation(f0, specular_albedo(n_dot_v, alpha));
+    @if(!CANDELA_NO_SPECULAR && !CANDELA_MULTISCATTER) lobes += dv * fresnel_schlick(f0, 1.0, l_dot_h);
     var color = light_radiance * (lobes * n_dot_l);
     @if(!CANDELA_NO_AMBIENT) color += light_ambient * material.base_color;
     return color;
