@@ -92,3 +92,50 @@ fn the_terms_meet_their_landmarks() {
     assert!(close(reference::burley(0.0, 0.0, 0.0, 1.0), 0.25 / PI));
     assert!(close(reference::burley(0.0, 0.0, 1.0, 1.0), 6.25 / PI));
 }
+
+/// The cheaper visibility forms against the height-correlated one: the separable form never
+/// exceeds it and meets it head-on; Hammon's meets it at alpha = 0 and 1, and is Filament's
+/// fast form (written out here from Filament's listing). Their largest relative departures over
+/// the domain are printed.
+#[test]
+fn the_visibility_forms_meet_the_height_correlated_one_where_they_should() {
+    let mut rng = rand::rngs::StdRng::seed_from_u64(12);
+    let mut worst = [0.0f64; 2];
+    for _ in 0..100_000 {
+        let (nv, nl): (f64, f64) = (rng.random_range(0.01..1.0), rng.random_range(0.01..1.0));
+        let alpha = reference::roughness_from_perceptual(rng.random_range(0.045..1.0));
+        let correlated = reference::visibility_smith_ggx(nv, nl, alpha);
+        let separable = reference::visibility_smith_ggx_separable(nv, nl, alpha);
+        let hammon = reference::visibility_hammon(nv, nl, alpha);
+        // V_SmithGGXCorrelated_Fast.
+        let a = alpha;
+        let fast = 0.5 / (nl * (nv * (1.0 - a) + a) + nv * (nl * (1.0 - a) + a));
+        assert!(
+            close(hammon, fast),
+            "{nv} {nl} {alpha}: {hammon} against {fast}"
+        );
+        assert!(separable <= correlated * (1.0 + 1e-15), "{nv} {nl} {alpha}");
+        for (w, form) in worst.iter_mut().zip([separable, hammon]) {
+            *w = w.max((form / correlated - 1.0).abs());
+        }
+    }
+    println!(
+        "largest relative departure from the height-correlated form: separable {:.3}, Hammon {:.3}",
+        worst[0], worst[1]
+    );
+    for (nv, nl) in [(0.3, 0.7), (0.05, 0.9), (1.0, 0.2)] {
+        for alpha in [0.0, 1.0] {
+            let correlated = reference::visibility_smith_ggx(nv, nl, alpha);
+            let form = reference::visibility_hammon(nv, nl, alpha);
+            assert!(
+                close(form, correlated),
+                "{nv} {nl} {alpha}: {form} against {correlated}"
+            );
+        }
+        let head_on = reference::visibility_smith_ggx_separable(1.0, nl, 0.3);
+        assert!(close(
+            head_on,
+            reference::visibility_smith_ggx(1.0, nl, 0.3)
+        ));
+    }
+}

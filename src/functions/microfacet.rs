@@ -50,6 +50,28 @@ pub mod twin {
         a * a / (PI * d * d)
     }
 
+    /// Separable Smith-GGX with `1 / (4 n.v n.l)` folded in,
+    /// `V = 1 / max((n.v + sqrt(a^2 + (1 - a^2) (n.v)^2)) (n.l + sqrt(a^2 + (1 - a^2) (n.l)^2)), 2^-40)`,
+    /// the cosines and alpha clamped to [0, 1], each square root's argument at least 2^-126.
+    /// Twin of `candela::microfacet::visibility_smith_ggx_separable`.
+    pub fn visibility_smith_ggx_separable(n_dot_v: f64, n_dot_l: f64, roughness: f64) -> f64 {
+        let nv = n_dot_v.clamp(0.0, 1.0);
+        let nl = n_dot_l.clamp(0.0, 1.0);
+        let a2 = roughness.clamp(0.0, 1.0).powi(2);
+        let g = |c: f64| c + (c * c * (1.0 - a2) + a2).max(MIN_NORMAL).sqrt();
+        1.0 / (g(nv) * g(nl)).max(MICROFACET_MIN_DENOMINATOR)
+    }
+
+    /// Hammon's approximation, `V = 0.5 / max(2 n.l n.v (1 - a) + (n.l + n.v) a, 2^-40)`, the
+    /// cosines and alpha clamped to [0, 1] (Filament's fast form is the same polynomial). Twin of `candela::microfacet::visibility_hammon`.
+    pub fn visibility_hammon(n_dot_v: f64, n_dot_l: f64, roughness: f64) -> f64 {
+        let nv = n_dot_v.clamp(0.0, 1.0);
+        let nl = n_dot_l.clamp(0.0, 1.0);
+        let a = roughness.clamp(0.0, 1.0);
+        let d = 2.0 * nl * nv * (1.0 - a) + (nl + nv) * a;
+        0.5 / d.max(MICROFACET_MIN_DENOMINATOR)
+    }
+
     /// The coefficients of [`specular_albedo`]'s fit, as the f32 values the shader holds: the
     /// bump `b0..b3`, then `c10..c13`, `c20..c23`, `c30..c33`.
     pub const SPECULAR_ALBEDO_FIT: [f32; 16] = [
@@ -193,6 +215,35 @@ pub mod bound {
         k * k * Bounded::constant(FRAC_1_PI)
     }
 
+    /// `visibility_smith_ggx_separable(n.v, n.l, alpha)`: the clamps exact; `a2` and `1 - a2`
+    /// u each; each factor's square root as [`visibility_smith_ggx`]'s and its sum with the
+    /// cosine u; the product u; `1 / max(., 2^-40)` 2.5 ULP.
+    pub fn visibility_smith_ggx_separable(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> Bounded {
+        let nv = clamp(Bounded::input(n_dot_v), 0.0, 1.0);
+        let nl = clamp(Bounded::input(n_dot_l), 0.0, 1.0);
+        let a = clamp(Bounded::input(roughness), 0.0, 1.0);
+        let a2 = a * a;
+        let one_minus_a2 = Bounded::exact(1.0) - a2;
+        let g = |c: Bounded| c + sqrt_of_max(c * c * one_minus_a2 + a2, MIN_NORMAL);
+        div_by_max(
+            Bounded::exact(1.0),
+            g(nv) * g(nl),
+            MICROFACET_MIN_DENOMINATOR,
+        )
+    }
+
+    /// `visibility_hammon(n.v, n.l, alpha)`: the clamps exact; `2 n.l n.v` (the doubling exact)
+    /// and `n.l + n.v` u each; `mix` as `x (1 - a) + y a`, u a step; `0.5 / max(., 2^-40)`
+    /// 2.5 ULP.
+    pub fn visibility_hammon(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> Bounded {
+        let nv = clamp(Bounded::input(n_dot_v), 0.0, 1.0);
+        let nl = clamp(Bounded::input(n_dot_l), 0.0, 1.0);
+        let a = clamp(Bounded::input(roughness), 0.0, 1.0);
+        let product = Bounded::exact(2.0) * nl * nv;
+        let mixed = product * (Bounded::exact(1.0) - a) + (nl + nv) * a;
+        div_by_max(Bounded::exact(0.5), mixed, MICROFACET_MIN_DENOMINATOR)
+    }
+
     /// `specular_albedo(n.v, alpha)`: the clamps exact (the smallest alpha is the product of two
     /// f32 0.045s, rounded: its own u); `0.5 a` exact and the sum u, `t` 2.5 ULP; each cubic by
     /// Horner's rule (a product and a sum a step, u each, the coefficients exact f32 values);
@@ -266,7 +317,8 @@ pub mod bound {
 #[cfg(feature = "gpu")]
 pub(crate) mod cases {
     //! `candela::microfacet`: roughness_from_perceptual, distribution_ggx,
-    //! distribution_ggx_cross, visibility_smith_ggx, specular_albedo, energy_compensation.
+    //! distribution_ggx_cross, visibility_smith_ggx and its separable and Hammon forms,
+    //! specular_albedo, energy_compensation.
 
     use glam::Vec3;
     use rand::Rng;
@@ -374,6 +426,38 @@ pub(crate) mod cases {
             }
             .case(),
             Declaration {
+                function: "candela::microfacet::visibility_smith_ggx_separable",
+                domain: "n.v and n.l in [0, 1] (a quarter near each end), alpha = p^2 for p in [0.045, 1]",
+                rule: "products and sums u, sqrt as 1 / inverseSqrt (2 then 2.5 ULP), quotient 2.5 ULP over the floored denominator",
+                sample: |rng, _| (cosine(rng), cosine(rng), roughness(rng)),
+                edges: visibility_edges,
+                stress: visibility_stress,
+                check: |(v, l, a), g, _| {
+                    one_scaled(
+                        g,
+                        reference::visibility_smith_ggx_separable(f64::from(v), f64::from(l), f64::from(a)),
+                        accuracy::visibility_smith_ggx_separable(v, l, a),
+                    )
+                },
+            }
+            .case(),
+            Declaration {
+                function: "candela::microfacet::visibility_hammon",
+                domain: "n.v and n.l in [0, 1] (a quarter near each end), alpha = p^2 for p in [0.045, 1]",
+                rule: "products and sums u, mix as x (1 - a) + y a, quotient 2.5 ULP over the floored denominator",
+                sample: |rng, _| (cosine(rng), cosine(rng), roughness(rng)),
+                edges: visibility_edges,
+                stress: visibility_stress,
+                check: |(v, l, a), g, _| {
+                    one_scaled(
+                        g,
+                        reference::visibility_hammon(f64::from(v), f64::from(l), f64::from(a)),
+                        accuracy::visibility_hammon(v, l, a),
+                    )
+                },
+            }
+            .case(),
+            Declaration {
                 function: "candela::microfacet::specular_albedo",
                 domain: "n.v in [0, 1] (a quarter near each end), alpha = p^2 for p in [0.045, 1]",
                 rule: "clamps exact, t 2.5 ULP, Horner's rule u a step, products and differences u",
@@ -439,26 +523,8 @@ pub(crate) mod cases {
                 domain: "n.v and n.l in [0, 1] (a quarter near each end), alpha = p^2 for p in [0.045, 1]",
                 rule: "products and sums u, sqrt as 1 / inverseSqrt (2 then 2.5 ULP), quotient 2.5 ULP over the floored denominator",
                 sample: |rng, _| (cosine(rng), cosine(rng), roughness(rng)),
-                edges: || {
-                    let mut edges = Vec::new();
-                    for (v, l) in [(1.0, 1.0), (0.0, 1.0), (1.0, 0.0), (0.0, 0.0), (0.5, 0.25)] {
-                        for a in [0.0, 0.002025, 0.25, 1.0] {
-                            edges.push((v, l, a));
-                        }
-                    }
-                    edges
-                },
-                stress: || {
-                    let mut stress = Vec::new();
-                    for &v in &STRESS_COSINES {
-                        for &l in &STRESS_COSINES {
-                            for a in STRESS_ROUGHNESS {
-                                stress.push((v, l, a));
-                            }
-                        }
-                    }
-                    stress
-                },
+                edges: visibility_edges,
+                stress: visibility_stress,
                 check: |(v, l, a), g, _| {
                     one_scaled(
                         g,
@@ -469,6 +535,31 @@ pub(crate) mod cases {
             }
             .case(),
         ]
+    }
+
+    /// The visibility forms' edges: head-on, grazing on either side or both, and between, at
+    /// roughness 0 (a mirror), the clamp's smallest, a quarter and 1.
+    fn visibility_edges() -> Vec<(f32, f32, f32)> {
+        let mut edges = Vec::new();
+        for (v, l) in [(1.0, 1.0), (0.0, 1.0), (1.0, 0.0), (0.0, 0.0), (0.5, 0.25)] {
+            for a in [0.0, 0.002025, 0.25, 1.0] {
+                edges.push((v, l, a));
+            }
+        }
+        edges
+    }
+
+    /// Every pair of stress cosines at every stress roughness.
+    fn visibility_stress() -> Vec<(f32, f32, f32)> {
+        let mut stress = Vec::new();
+        for &v in &STRESS_COSINES {
+            for &l in &STRESS_COSINES {
+                for a in STRESS_ROUGHNESS {
+                    stress.push((v, l, a));
+                }
+            }
+        }
+        stress
     }
 
     /// A unit vector `angle` radians from the unit vector `n`, about a random axis.

@@ -77,7 +77,7 @@ fn distribution_ggx_cross(normal: vec3<f32>, h: vec3<f32>, roughness: f32) -> f3
 //   n_dot_v:   cosine between the normal and the view direction, clamped to [0, 1]
 //   n_dot_l:   cosine between the normal and the light direction, clamped to [0, 1]
 //   roughness: alpha, clamped to [0, 1]
-// 0.5 at n.v = n.l = 1 for any alpha. Defined everywhere: the denominator is at least 2^-40, so
+// 0.25 at n.v = n.l = 1 for any alpha. Defined everywhere: the denominator is at least 2^-40, so
 // V <= 2^39, also for v and l in the tangent plane (where the lit colour, times n.l, is 0).
 fn visibility_smith_ggx(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> f32 {
     let nv = clamp(n_dot_v, 0.0, 1.0);
@@ -89,6 +89,40 @@ fn visibility_smith_ggx(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> f32 {
     let view = nl * sqrt(max(nv * nv * one_minus_a2 + a2, MIN_NORMAL));
     let light = nv * sqrt(max(nl * nl * one_minus_a2 + a2, MIN_NORMAL));
     return 0.5 / max(view + light, MIN_DENOMINATOR);
+}
+
+// The separable Smith-GGX visibility, with 1 / (4 n.v n.l) folded in: the masking and the
+// shadowing taken as independent (Walter et al. 2007), what LearnOpenGL's and many engines'
+// GeometrySmith computes with GGX's own G1 (not the Schlick fit):
+//   V = 1 / ((n.v + sqrt(alpha^2 + (1 - alpha^2) (n.v)^2)) (n.l + sqrt(alpha^2 + (1 - alpha^2) (n.l)^2)))
+//   n_dot_v, n_dot_l: cosines with the normal, clamped to [0, 1];  roughness: alpha, clamped to [0, 1]
+// At or below the height-correlated form (it counts the shadowing of masked microfacets twice),
+// equal to it where n.v = 1 or n.l = 1 (0.25 at both). The denominator is at least 2^-40.
+fn visibility_smith_ggx_separable(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> f32 {
+    let nv = clamp(n_dot_v, 0.0, 1.0);
+    let nl = clamp(n_dot_l, 0.0, 1.0);
+    let a = clamp(roughness, 0.0, 1.0);
+    let a2 = a * a;
+    let one_minus_a2 = 1.0 - a2;
+    let view = nv + sqrt(max(nv * nv * one_minus_a2 + a2, MIN_NORMAL));
+    let light = nl + sqrt(max(nl * nl * one_minus_a2 + a2, MIN_NORMAL));
+    return 1.0 / max(view * light, MIN_DENOMINATOR);
+}
+
+// Hammon's approximation of the height-correlated visibility (GDC 2017), each square root
+// sqrt((n.v)^2 (1 - alpha^2) + alpha^2) replaced by the straight line n.v (1 - alpha) + alpha
+// through its ends:
+//   V = 0.5 / mix(2 n.l n.v, n.l + n.v, alpha)
+//   arguments as for visibility_smith_ggx
+// Filament's V_SmithGGXCorrelated_Fast, n.l (n.v (1 - alpha) + alpha) + n.v (n.l (1 - alpha) +
+// alpha), is the same polynomial in more operations. Equal to the height-correlated form at
+// alpha = 0 and alpha = 1, and at n.v = n.l = 1 (0.25); up to 28% from it between; no square
+// root. The denominator is at least 2^-40.
+fn visibility_hammon(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> f32 {
+    let nv = clamp(n_dot_v, 0.0, 1.0);
+    let nl = clamp(n_dot_l, 0.0, 1.0);
+    let a = clamp(roughness, 0.0, 1.0);
+    return 0.5 / max(mix(2.0 * nl * nv, nl + nv, a), MIN_DENOMINATOR);
 }
 
 // The directional albedo of the single-scattering lobe, E(v) = integral of D V (n.l) over the
