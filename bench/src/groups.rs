@@ -101,6 +101,13 @@ pub(crate) enum Truth {
     Gouraud(LightScene),
     /// A point light's falloff at the element's position, in the setting's light.
     Falloff(FalloffForm),
+    /// The height-correlated Smith visibility of the element's (n.v, n.l, alpha).
+    Visibility,
+    /// GGX of the element's (n, h, alpha).
+    Distribution,
+    /// The element shaded physically (`candela::pbr`) by a scene's lights: `candela::pbr_lights`'
+    /// twin, or with `true` the light list's.
+    PbrLights(LightScene, bool),
     /// Nothing: the floor's bytes are not a lighting result.
     None,
 }
@@ -135,14 +142,19 @@ pub(crate) enum Input {
     /// Grid points with a material index into [`TABLE`], uniformly random from the seed: the
     /// materials mixed per pixel.
     Materials,
+    /// The lobe's cosines and roughness (n.v, n.l, alpha), random from the seed.
+    Cosines,
+    /// A unit normal, a half vector near it and a roughness (n, h, alpha), random from the seed.
+    HalfVectors,
 }
 
 impl Input {
     pub fn floats(self) -> usize {
         match self {
             Input::Points => 2,
-            Input::Normals | Input::Materials => 3,
+            Input::Normals | Input::Materials | Input::Cosines => 3,
             Input::Lit => 6,
+            Input::HalfVectors => 7,
         }
     }
 
@@ -178,6 +190,8 @@ impl Input {
                     out.push(rng.random_range(0..TABLE.len()) as f32);
                 }
             }
+            Input::Cosines => out = super::microfacet::cosines(n, seed),
+            Input::HalfVectors => out = super::microfacet::half_vectors(n, seed),
             Input::Normals => {
                 let mut rng = StdRng::seed_from_u64(seed);
                 while out.len() < 3 * n {
@@ -359,6 +373,7 @@ pub(crate) fn setting(label: String, t: f64, model: Mat3) -> Setting {
         phase: candela::phase(t),
         model,
         normal_matrix: gpu_model.normal_matrix,
+        pbr: super::lights::pbr_material(),
         ..Params::default()
     };
     Setting {
@@ -1051,6 +1066,8 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
         },
         super::lights::cost_group(),
         super::lights::attenuation_group(),
+        super::microfacet::visibility_group(),
+        super::microfacet::distribution_group(),
     ]
 }
 
@@ -1087,7 +1104,9 @@ pub(crate) fn exact(truth: Truth, setting: &Setting, input: Input, inputs: &[f32
         return super::lights::exact_gouraud(scene, setting, inputs);
     }
     let twin = match truth {
-        Truth::Lights(scene, list) => Some(super::lights::SceneTwin::new(scene, list)),
+        Truth::Lights(scene, list) | Truth::PbrLights(scene, list) => {
+            Some(super::lights::SceneTwin::new(scene, list))
+        }
         _ => None,
     };
     let one = |c: &[f32]| -> Vec<f64> {
@@ -1128,6 +1147,16 @@ pub(crate) fn exact(truth: Truth, setting: &Setting, input: Input, inputs: &[f32
                 let light = setting.falloff.unwrap_or_default();
                 vec![super::lights::exact_falloff(form, &light, position)]
             }
+            Truth::PbrLights(..) => {
+                let (normal, position) = surface(c);
+                let pbr = super::lights::pbr_material().into();
+                twin.as_ref()
+                    .map(|t| t.shade_pbr(pbr, normal, position, setting.view_pos))
+                    .unwrap_or_default()
+                    .to_array()
+                    .to_vec()
+            }
+            Truth::Visibility | Truth::Distribution => super::microfacet::exact(truth, c),
             Truth::None | Truth::Gouraud(_) => Vec::new(),
         }
     };

@@ -19,9 +19,9 @@ pub const LAYOUT: &str = include_str!("../wgsl/layout.wgsl");
 
 /// The WGSL `bench::layout::Params`, the uniform every benchmark kernel reads: the scene, the
 /// time both ways (f32 seconds for the baselines, the f64-computed phase for candela), the
-/// finite-difference step, the uber-shader's flags, the dispatch's shape and the model's
-/// matrices. 256 bytes; encase places every member as WGSL does (`model` at 160 and
-/// `normal_matrix` at 208, columns on 16 bytes).
+/// finite-difference step, the uber-shader's flags, the dispatch's shape, the model's
+/// matrices and a physically based material. 304 bytes; encase places every member as WGSL
+/// does (`model` at 160 and `normal_matrix` at 208, columns on 16 bytes; `pbr` at 256).
 #[derive(Clone, Copy, Debug, Default, PartialEq, encase::ShaderType)]
 pub struct Params {
     /// The material.
@@ -50,6 +50,8 @@ pub struct Params {
     pub model: Mat3,
     /// Its normal matrix computed in f64 on the CPU.
     pub normal_matrix: Mat3,
+    /// The physically based material of the light groups' PBR rows.
+    pub pbr: candela::layout::PbrMaterial,
 }
 
 impl Params {

@@ -43,6 +43,7 @@ mod groups;
 mod kernels;
 mod lights;
 mod markdown;
+mod microfacet;
 pub mod pareto;
 mod plot;
 pub mod stats;

@@ -8,8 +8,8 @@ use glam::{DVec3, Vec3};
 use rand::{Rng, SeedableRng, rngs::StdRng};
 
 use super::groups::{
-    GroupSpec, Input, Program, Role, Setting, Truth, VariantSpec, floor, scene_setting, setting,
-    variant,
+    GroupSpec, Input, Program, Role, Setting, Truth, VariantSpec, comparison, floor, scene_setting,
+    setting, variant,
 };
 use super::stats::Unit;
 use candela::layout::{self, Lights};
@@ -49,6 +49,12 @@ pub(crate) enum Form {
     PerVertex,
     /// The lecture's point lights by hand.
     Lecture,
+    /// `candela::pbr_lights`, composed for the counts.
+    Pbr,
+    /// `candela::pbr_light_list` from a storage buffer.
+    PbrStorage,
+    /// The same physically based formulas by hand, in one file, point lights only.
+    PbrHand,
 }
 
 /// A scene of the cost group: `count` lights, point lights only or a mix of kinds.
@@ -70,12 +76,12 @@ impl LightSetup {
     pub fn defs(&self) -> Vec<(String, ShaderDefValue)> {
         let counts = self.scene.lights().counts();
         let lights = match self.form {
-            Form::Specialised | Form::PerVertex => LightLayout::Specialised(counts),
-            Form::Storage => LightLayout::Dynamic(ListBuffer::Storage),
+            Form::Specialised | Form::PerVertex | Form::Pbr => LightLayout::Specialised(counts),
+            Form::Storage | Form::PbrStorage => LightLayout::Dynamic(ListBuffer::Storage),
             Form::Uniform => LightLayout::Dynamic(ListBuffer::Uniform {
                 capacity: UNIFORM_CAPACITY,
             }),
-            Form::Lecture => {
+            Form::Lecture | Form::PbrHand => {
                 return vec![(
                     "BENCH_LIGHT_COUNT".into(),
                     ShaderDefValue::UInt(self.scene.count),
@@ -87,7 +93,7 @@ impl LightSetup {
             ..Variant::COMPLETE
         }
         .light_defs();
-        let (group, binding) = if matches!(self.form, Form::Storage | Form::Uniform) {
+        let (group, binding) = if self.reads_list() {
             (defs::LIGHT_LIST_GROUP, defs::LIGHT_LIST_BINDING)
         } else {
             (defs::LIGHTS_GROUP, defs::LIGHTS_BINDING)
@@ -99,15 +105,22 @@ impl LightSetup {
 
     /// Whether binding 3 is a storage buffer (else a uniform).
     pub fn storage(&self) -> bool {
-        self.form == Form::Storage
+        matches!(self.form, Form::Storage | Form::PbrStorage)
+    }
+
+    /// Whether the kernel reads the dynamic list (else the specialised lights).
+    fn reads_list(&self) -> bool {
+        matches!(self.form, Form::Storage | Form::Uniform | Form::PbrStorage)
     }
 
     /// The bytes at binding 3.
     pub fn bytes(&self) -> Result<Vec<u8>, Error> {
         let lights = self.scene.lights();
         Ok(match self.form {
-            Form::Specialised | Form::PerVertex | Form::Lecture => lights.specialised().to_bytes(),
-            Form::Storage => lights.list().storage_bytes(),
+            Form::Specialised | Form::PerVertex | Form::Lecture | Form::Pbr | Form::PbrHand => {
+                lights.specialised().to_bytes()
+            }
+            Form::Storage | Form::PbrStorage => lights.list().storage_bytes(),
             Form::Uniform => lights.list().uniform_bytes(UNIFORM_CAPACITY)?,
         })
     }
@@ -198,6 +211,8 @@ fn lit(
         Form::Specialised | Form::Lecture => Truth::Lights(scene, false),
         Form::Storage | Form::Uniform => Truth::Lights(scene, true),
         Form::PerVertex => Truth::Gouraud(scene),
+        Form::Pbr | Form::PbrHand => Truth::PbrLights(scene, false),
+        Form::PbrStorage => Truth::PbrLights(scene, true),
     };
     VariantSpec {
         role: match (form, scene.count) {
@@ -208,6 +223,9 @@ fn lit(
         source: Some(("lights.wgsl", LIGHTS)),
         defs: match form {
             Form::Storage | Form::Uniform => &["BENCH_LIGHT_LIST"],
+            Form::Pbr => &["BENCH_PBR"],
+            Form::PbrStorage => &["BENCH_PBR", "BENCH_LIGHT_LIST"],
+            Form::PbrHand => &["BENCH_PBR_HAND"],
             _ => &[],
         },
         program: if form == Form::PerVertex {
@@ -248,6 +266,29 @@ pub(crate) fn cost_group() -> GroupSpec {
                 point(n),
                 Form::Uniform,
                 "candela::light_list, CANDELA_LIGHT_LIST_UNIFORM, capacity 256",
+            ));
+            variants.push(lit(
+                "pbr",
+                "PBR, specialised",
+                point(n),
+                Form::Pbr,
+                "candela::pbr_lights::pbr_shade_lights (Burley, GGX from n x h, \
+                 height-correlated Smith, Schlick), CANDELA_POINT_LIGHTS = n",
+            ));
+            variants.push(lit(
+                "pbr-dynamic",
+                "PBR, dynamic (storage)",
+                point(n),
+                Form::PbrStorage,
+                "candela::pbr_light_list::pbr_shade_light_list, a storage buffer of n lights",
+            ));
+            variants.push(lit(
+                "pbr-hand",
+                "PBR by hand",
+                point(n),
+                Form::PbrHand,
+                "the same formulas by hand in one file, n point lights: no clamps or floors, \
+                 GGX from n.h",
             ));
         }
         variants.push(lit(
@@ -309,8 +350,46 @@ pub(crate) fn cost_group() -> GroupSpec {
         elements: grid_elements,
         settings: scene_setting(),
         variants,
-        comparisons: vec![],
+        comparisons: vec![
+            comparison(
+                "PBR against PBR by hand, 1 light",
+                "pbr-1",
+                "pbr-hand-1",
+                None,
+            ),
+            comparison(
+                "PBR against PBR by hand, 16 lights",
+                "pbr-16",
+                "pbr-hand-16",
+                None,
+            ),
+            comparison(
+                "PBR against PBR by hand, 256 lights",
+                "pbr-256",
+                "pbr-hand-256",
+                None,
+            ),
+            comparison("PBR against Phong, 1 light", "pbr-1", "specialised-1", None),
+            comparison(
+                "PBR against Phong, 16 lights",
+                "pbr-16",
+                "specialised-16",
+                None,
+            ),
+            comparison(
+                "PBR against Phong, 256 lights",
+                "pbr-256",
+                "specialised-256",
+                None,
+            ),
+        ],
     }
+}
+
+/// The physically based material of the PBR rows: a half-metallic copper of perceptual
+/// roughness 0.5.
+pub(crate) fn pbr_material() -> layout::PbrMaterial {
+    layout::PbrMaterial::new(Vec3::new(0.95, 0.64, 0.54), 0.5, 0.5)
 }
 
 /// Which falloff a variant of the attenuation group computes.
@@ -511,6 +590,24 @@ impl SceneTwin {
             }
             SceneTwin::List(l) => {
                 reference::shade_light_list(material, normal, frag_pos, view_pos, l)
+            }
+        }
+    }
+
+    /// The physically based colour at a fragment.
+    pub fn shade_pbr(
+        &self,
+        material: reference::DPbrMaterial,
+        normal: DVec3,
+        frag_pos: DVec3,
+        view_pos: DVec3,
+    ) -> DVec3 {
+        match self {
+            SceneTwin::Specialised(l) => {
+                reference::pbr_shade_lights(material, normal, frag_pos, view_pos, l)
+            }
+            SceneTwin::List(l) => {
+                reference::pbr_shade_light_list(material, normal, frag_pos, view_pos, l)
             }
         }
     }

@@ -19,6 +19,9 @@ pub const FULL_RANGE_OVER_TUTORIAL: f64 = 1.25;
 /// Every specialised variant at most this much slower than the kernel written by hand for its
 /// scene.
 pub const SPECIALISED_OVER_HAND_WRITTEN: f64 = 1.03;
+/// candela's physically based shade (`candela::pbr_lights`) at most this much slower than the
+/// same formulas written by hand in one file.
+pub const PBR_OVER_HAND_WRITTEN: f64 = 1.05;
 
 /// One target and how the run did.
 #[derive(Clone, Debug, PartialEq)]
@@ -68,13 +71,15 @@ enum Why {
     FullRange,
     /// The specialised kernel against its scene's kernel by hand.
     Specialised,
+    /// The physically based shade against its formulas by hand.
+    Pbr,
 }
 
 /// Every ratio target, in the order of the table: the complete kernel and shade alone against
 /// the hand-written lighting, the full range in both, three specialised kernels against their
-/// hand-written ones. After them [`crate::run`]'s report holds one target per group whose
+/// hand-written ones, the physically based shade against its formulas by hand. After them [`crate::run`]'s report holds one target per group whose
 /// variants share a time-error plane: candela's default on its front.
-pub const RATIO_TARGETS: [RatioTarget; 7] = [
+pub const RATIO_TARGETS: [RatioTarget; 8] = [
     RatioTarget {
         name: "candela's complete kernel (ripple, normal, Phong) against the hand-written tutorial",
         group: "specular",
@@ -138,6 +143,15 @@ pub const RATIO_TARGETS: [RatioTarget; 7] = [
         limit: SPECIALISED_OVER_HAND_WRITTEN,
         goal: None,
         why: Why::Specialised,
+    },
+    RatioTarget {
+        name: "the physically based shade (16 point lights) against its formulas by hand",
+        group: "lights",
+        a: "pbr-16",
+        b: "pbr-hand-16",
+        limit: PBR_OVER_HAND_WRITTEN,
+        goal: None,
+        why: Why::Pbr,
     },
 ];
 
@@ -212,6 +226,17 @@ fn why_missed(report: &Report, t: &RatioTarget) -> String {
                 limit_note(t.group),
             )
         }
+        Why::Pbr => format!(
+            "candela's physically based shade takes {} the same formulas by hand (at 1 light {}, \
+             at 256 {}), for its guards: clamps of every cosine and of the roughness, the \
+             floored denominators, the square roots' floored arguments, GGX from |n x h|^2 (a \
+             cross product more than 1 - (n.h)^2) and the guarded light direction and distance; \
+             {}",
+            fig(x(t.group, t.a, t.b)),
+            fig(x(t.group, "pbr-1", "pbr-hand-1")),
+            fig(x(t.group, "pbr-256", "pbr-hand-256")),
+            limit_note(t.group),
+        ),
         Why::Specialised => format!(
             "the specialised kernel takes {} the kernel by hand for its scene{by_hand}; the \
              complete kernel compiled from its composed text as one file takes {} the composed \
@@ -467,6 +492,19 @@ mod tests {
                 "time",
                 &[("phase", D, 4.0), ("f32-time", F, 3.0), ("floor", B, 1.0)],
             ),
+            group(
+                "lights",
+                &[
+                    ("specialised-1", D, 10.0),
+                    ("pbr-1", A, 10.0),
+                    ("pbr-hand-1", A, 10.0),
+                    ("pbr-16", A, 100.0),
+                    ("pbr-hand-16", A, 100.0),
+                    ("pbr-256", A, 1000.0),
+                    ("pbr-hand-256", A, 1000.0),
+                    ("floor", B, 2.0),
+                ],
+            ),
         ];
         for &(g, r, t) in times {
             let row = groups
@@ -546,6 +584,11 @@ mod tests {
             (
                 ("specialisation", "blinn", 11.0),
                 "specialised (Blinn",
+                "1.10x",
+            ),
+            (
+                ("lights", "pbr-16", 110.0),
+                "physically based shade",
                 "1.10x",
             ),
         ];

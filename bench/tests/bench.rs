@@ -281,10 +281,15 @@ fn the_front_and_the_targets_are_judged_from_the_rows() {
 
 #[test]
 fn the_benchmark_uniform_matches_both_wgsl_structs() {
-    let rust = || encase_layout!(bench::Params: material, light, view_pos, time, phase, step, flags, count, row, reads, writes, model, normal_matrix);
-    // The tutorial and the kernels written by hand declare their own copies, as they would.
+    let rust = || encase_layout!(bench::Params: material, light, view_pos, time, phase, step, flags, count, row, reads, writes, model, normal_matrix, pbr);
+    // The tutorial and the kernels written by hand declare their own copies, as they would,
+    // without the PBR rows' material: every member before it, at the same offsets, and the
+    // uniform's size where it begins.
     for source in [bench::TUTORIAL, bench::HAND] {
-        common::assert_layout(source, "Params", rust());
+        let (_, mut members) = rust();
+        let (name, pbr) = members.pop().expect("Params has members");
+        assert_eq!(name, "pbr");
+        common::assert_layout(source, "Params", (pbr, members));
     }
     // bench::layout's, as the composed kernels see it.
     let mut shaders = candela::Shaders::new().unwrap();
@@ -501,7 +506,8 @@ fn the_light_tables_have_a_row_per_count_and_the_summary_shows_them_instead_of_e
     let start = all.find(&format!("## {}", g.title)).unwrap();
     let md = &all[start..];
     let md = &md[..md[3..].find("\n## ").map_or(md.len(), |i| i + 3)];
-    let header = "| lights | specialised | dynamic (storage) | dynamic (uniform) | per vertex \
+    let header = "| lights | specialised | dynamic (storage) | dynamic (uniform) | PBR, \
+                  specialised | PBR, dynamic (storage) | PBR by hand | per vertex \
                   (specialised) | lecture by hand | specialised, mixed kinds | dynamic \
                   (storage), mixed kinds |";
     assert!(md.contains(header), "{md}");
@@ -516,8 +522,12 @@ fn the_light_tables_have_a_row_per_count_and_the_summary_shows_them_instead_of_e
         .find(|l| l.starts_with("| 2 | "))
         .unwrap()
         .to_string();
+    // The uniform form and the three PBR forms at the uniform's counts.
     let untimed = [
         &bench::LIGHT_UNIFORM_COUNTS[..],
+        &bench::LIGHT_UNIFORM_COUNTS,
+        &bench::LIGHT_UNIFORM_COUNTS,
+        &bench::LIGHT_UNIFORM_COUNTS,
         &bench::LIGHT_MIX_COUNTS,
         &bench::LIGHT_MIX_COUNTS,
     ]

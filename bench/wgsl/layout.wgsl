@@ -1,6 +1,7 @@
 #define_import_path bench::layout
 
 #import candela::material::{Material, Light}
+#import candela::pbr::PbrMaterial
 
 // What every benchmark kernel reads and writes (bench/src/kernels.rs mirrors it): the elements'
 // inputs and results, packed f32s, and one uniform with the scene and the dispatch's shape.
@@ -27,6 +28,8 @@ struct Params {
     // The model matrix's upper 3x3 and its normal matrix computed in f64 on the CPU.
     model: mat3x3<f32>,
     normal_matrix: mat3x3<f32>,
+    // The physically based material of the light groups' PBR rows.
+    pbr: PbrMaterial,
 }
 
 @group(0) @binding(0) var<storage, read> input: array<f32>;

@@ -19,15 +19,27 @@
 //   BENCH_LIGHT_COUNT = n the lecture's point lights by hand (LearnOpenGL's multiple lights, n of
 //                         them: NR_POINT_LIGHTS): WGSL normalize, length and pow, no guards; the
 //                         arithmetic floor
+//   BENCH_PBR             the physically based sums of params.pbr: candela::pbr_lights, or with
+//                         BENCH_LIGHT_LIST candela::pbr_light_list
+//   BENCH_PBR_HAND        (with BENCH_LIGHT_COUNT = n) the same physically based formulas by hand
+//                         for n point lights: Burley, GGX from n.h, the height-correlated Smith
+//                         visibility, Schlick, the lecture's falloff; no clamps or floors
 
 #import bench::layout::{params, element, read3, write3}
 #ifdef BENCH_LIGHT_COUNT
 #import candela::material::Material
+#import candela::pbr::PbrMaterial
+#else ifdef BENCH_PBR
+#ifdef BENCH_LIGHT_LIST
+#import candela::pbr_light_list::pbr_shade_light_list
+#else
+#import candela::pbr_lights::pbr_shade_lights
+#endif // BENCH_LIGHT_LIST
 #else ifdef BENCH_LIGHT_LIST
 #import candela::light_list::shade_light_list
 #else
 #import candela::lights::shade_lights
-#endif // BENCH_LIGHT_COUNT, BENCH_LIGHT_LIST
+#endif // BENCH_LIGHT_COUNT, BENCH_PBR, BENCH_LIGHT_LIST
 
 @group(0) @binding(4) var<storage, read_write> vertex_colors: array<f32>;
 
@@ -65,6 +77,46 @@ fn point_light(material: Material, light: LecturePointLight, normal: vec3<f32>, 
     return attenuation * (ambient + diffuse + specular);
 }
 
+#ifdef BENCH_PBR_HAND
+fn pbr_point_light(m: PbrMaterial, light: LecturePointLight, n: vec3<f32>, frag_pos: vec3<f32>, v: vec3<f32>) -> vec3<f32> {
+    let to_light = light.position - frag_pos;
+    let distance = length(to_light);
+    let l = to_light / distance;
+    let h = normalize(l + v);
+    let nl = max(dot(n, l), 0.0);
+    let nv = max(dot(n, v), 0.0);
+    let nh = max(dot(n, h), 0.0);
+    let lh = max(dot(l, h), 0.0);
+    let p = max(m.perceptual_roughness, 0.045);
+    let a = p * p;
+    let a2 = a * a;
+    let nha = nh * a;
+    let k = a / ((1.0 - nh * nh) + nha * nha);
+    let d = k * k * 0.31830987;
+    let vis = 0.5 / (nl * sqrt(nv * nv * (1.0 - a2) + a2) + nv * sqrt(nl * nl * (1.0 - a2) + a2));
+    let f0 = vec3<f32>(0.16 * m.reflectance * m.reflectance * (1.0 - m.metallic)) + m.base_color * m.metallic;
+    let w = 1.0 - lh;
+    let w2 = w * w;
+    let f = f0 + (vec3<f32>(1.0) - f0) * (w2 * w2 * w);
+    let f90 = 0.5 + 2.0 * a * lh * lh;
+    let sl = 1.0 - nl;
+    let sv = 1.0 - nv;
+    let fd = (1.0 + (f90 - 1.0) * (sl * sl * sl * sl * sl)) * (1.0 + (f90 - 1.0) * (sv * sv * sv * sv * sv)) * 0.31830987;
+    let diffuse = m.base_color * (1.0 - m.metallic) * fd;
+    let attenuation = 1.0 / (light.constant + light.linear * distance + light.quadratic * (distance * distance));
+    return attenuation * (light.ambient * m.base_color + light.diffuse * ((diffuse + d * vis * f) * nl));
+}
+
+fn color(normal: vec3<f32>, frag_pos: vec3<f32>) -> vec3<f32> {
+    let norm = normalize(normal);
+    let view_dir = normalize(params.view_pos - frag_pos);
+    var result = params.pbr.emissive + lights.ambient * params.pbr.base_color;
+    for (var i = 0u; i < #{BENCH_LIGHT_COUNT}u; i++) {
+        result += pbr_point_light(params.pbr, lights.point[i], norm, frag_pos, view_dir);
+    }
+    return result;
+}
+#else
 fn color(normal: vec3<f32>, frag_pos: vec3<f32>) -> vec3<f32> {
     let norm = normalize(normal);
     let view_dir = normalize(params.view_pos - frag_pos);
@@ -74,6 +126,17 @@ fn color(normal: vec3<f32>, frag_pos: vec3<f32>) -> vec3<f32> {
     }
     return result;
 }
+#endif // BENCH_PBR_HAND
+#else ifdef BENCH_PBR
+#ifdef BENCH_LIGHT_LIST
+fn color(normal: vec3<f32>, frag_pos: vec3<f32>) -> vec3<f32> {
+    return pbr_shade_light_list(params.pbr, normal, frag_pos, params.view_pos);
+}
+#else
+fn color(normal: vec3<f32>, frag_pos: vec3<f32>) -> vec3<f32> {
+    return pbr_shade_lights(params.pbr, normal, frag_pos, params.view_pos);
+}
+#endif // BENCH_LIGHT_LIST
 #else ifdef BENCH_LIGHT_LIST
 fn color(normal: vec3<f32>, frag_pos: vec3<f32>) -> vec3<f32> {
     return shade_light_list(params.material, normal, frag_pos, params.view_pos);
@@ -82,7 +145,7 @@ fn color(normal: vec3<f32>, frag_pos: vec3<f32>) -> vec3<f32> {
 fn color(normal: vec3<f32>, frag_pos: vec3<f32>) -> vec3<f32> {
     return shade_lights(params.material, normal, frag_pos, params.view_pos);
 }
-#endif // BENCH_LIGHT_COUNT, BENCH_LIGHT_LIST
+#endif // BENCH_LIGHT_COUNT, BENCH_PBR, BENCH_LIGHT_LIST
 
 fn vertex_color(i: u32, j: u32) -> vec3<f32> {
     let v = i * ((params.flags + 1u) / 2u) + j;

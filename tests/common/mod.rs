@@ -71,6 +71,11 @@ impl FirstWord for candela::Material {
         self.ambient.first_word()
     }
 }
+impl FirstWord for candela::layout::PbrMaterial {
+    fn first_word(&self) -> u32 {
+        self.base_color.first_word()
+    }
+}
 impl FirstWord for candela::Light {
     fn first_word(&self) -> u32 {
         self.position.first_word()
