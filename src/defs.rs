@@ -47,6 +47,14 @@ pub const FULL_RANGE: &str = "CANDELA_FULL_RANGE";
 /// `Shaders::compose` yourself.
 pub const ACCURATE_TRIG: &str = "CANDELA_ACCURATE_TRIG";
 
+/// The pipeline shaders' target encodes sRGB when written (an `...UnormSrgb` format): they
+/// hand it linear values (`candela::transfer::srgb_to_linear` of the lecture's colours, the
+/// tone-mapped radiance of the physically based pipeline). Without it the target stores what
+/// it is given (`...Unorm`): the lecture's colours as they are, the radiance encoded by
+/// `linear_to_srgb`. A property of the target, not of the scene: no
+/// [`crate::variant::Variant`] sets it; [`crate::pipelines::PipelineShaders::for_target`] does.
+pub const SRGB_TARGET: &str = "CANDELA_SRGB_TARGET";
+
 /// Every def, in the order of this page.
 pub const ALL: [&str; 13] = [
     NO_AMBIENT,

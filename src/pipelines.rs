@@ -3,8 +3,9 @@
 use std::collections::HashMap;
 use std::sync::Arc;
 
+use crate::defs::SRGB_TARGET;
 use crate::variant::{Pipeline, Variant};
-use crate::{Composed, Error, Shaders};
+use crate::{Composed, Error, ShaderDefValue, Shaders};
 
 /// `wgsl/pipelines/lit.wgsl`: the lit object, the surface, world or view space.
 pub const LIT: &str = include_str!("../wgsl/pipelines/lit.wgsl");
@@ -28,16 +29,41 @@ pub struct PipelineShaders {
     shaders: Shaders,
     cache: HashMap<(Pipeline, Variant), Arc<Composed>>,
     lights: HashMap<(Pipeline, Variant), Arc<Composed>>,
+    /// The target's defs: `CANDELA_SRGB_TARGET` for a target that encodes sRGB.
+    target: Vec<(String, ShaderDefValue)>,
 }
 
 impl PipelineShaders {
-    /// An empty cache with candela's modules registered.
+    /// An empty cache with candela's modules registered, for a target that stores what it is
+    /// given (`...Unorm`): composed without target defs.
     pub fn new() -> Result<Self, Error> {
+        Self::for_target(false)
+    }
+
+    /// An empty cache for a target that encodes sRGB when written (`srgb`, an `...UnormSrgb`
+    /// format: every shader composed with `CANDELA_SRGB_TARGET`) or one that stores what it is
+    /// given. Either way the pixel holds the same value ([`crate::defs::SRGB_TARGET`]).
+    pub fn for_target(srgb: bool) -> Result<Self, Error> {
+        let target = if srgb {
+            vec![(SRGB_TARGET.to_string(), ShaderDefValue::Bool(true))]
+        } else {
+            Vec::new()
+        };
         Ok(Self {
             shaders: Shaders::new()?,
             cache: HashMap::new(),
             lights: HashMap::new(),
+            target,
         })
+    }
+
+    /// `defs` and the target's.
+    fn with_target(
+        &self,
+        mut defs: Vec<(String, ShaderDefValue)>,
+    ) -> Vec<(String, ShaderDefValue)> {
+        defs.extend(self.target.iter().cloned());
+        defs
     }
 
     /// The shader of `pipeline` for `variant` (taken in its canonical form), composed on first
@@ -48,7 +74,8 @@ impl PipelineShaders {
             return Ok(composed.clone());
         }
         let (file, source) = source(pipeline);
-        let composed = self.shaders.compose(file, source, &key.1.defs(pipeline))?;
+        let defs = self.with_target(key.1.defs(pipeline));
+        let composed = self.shaders.compose(file, source, &defs)?;
         let composed = Arc::new(crate::compact(file, composed)?);
         self.cache.insert(key, composed.clone());
         Ok(composed)
@@ -82,9 +109,8 @@ impl PipelineShaders {
             return Ok(composed.clone());
         }
         let file = "lights.wgsl";
-        let composed =
-            self.shaders
-                .compose(file, LIGHTS, &key.1.light_pipeline_defs_with(pipeline))?;
+        let defs = self.with_target(key.1.light_pipeline_defs_with(pipeline));
+        let composed = self.shaders.compose(file, LIGHTS, &defs)?;
         let composed = Arc::new(crate::compact(file, composed)?);
         self.lights.insert(key, composed.clone());
         Ok(composed)

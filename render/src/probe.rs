@@ -1,7 +1,9 @@
 //! What colour a pixel must have: a CPU rasterisation of the scene in f64 that finds the
 //! triangle covering a pixel centre, interpolates its attributes perspective-correctly as the GPU
 //! does, and shades the fragment with the f64 twin (of the lecture's light, or of the scene's
-//! light sources in the form the object's shader reads them), then encodes it as sRGB.
+//! light sources in the form the object's shader reads them): the pixel's value, which every
+//! 8-bit target the renderer draws into holds, sRGB or not (the lecture's colour as it is, the
+//! physically based radiance tone-mapped and sRGB-encoded).
 
 use glam::{DMat3, DVec2, DVec3, DVec4, Mat4};
 
@@ -19,10 +21,12 @@ const NEAR: f64 = 4.0;
 pub struct Expected {
     /// The index of the object seen there, or `None` for the background.
     pub object: Option<usize>,
-    /// The twin's colour, linear, before clamping.
-    pub linear: DVec3,
-    /// The colour as the sRGB target stores it.
-    pub srgb: [u8; 3],
+    /// The twin's value of the pixel, before it is clamped to [0, 1]: the lecture's colour as
+    /// its model computes it (display-referred, as OpenGL's default framebuffer shows it), the
+    /// physically based radiance through Khronos PBR Neutral and the sRGB curve.
+    pub value: DVec3,
+    /// The pixel's bytes, `round(255 clamp(value, 0, 1))`, in any 8-bit target.
+    pub bytes: [u8; 3],
     /// Distance in pixels from the pixel centre to the nearest edge of the covering triangle or
     /// of another object's triangle (an occluder's silhouette), or for the background to the
     /// nearest triangle (infinite beyond a few pixels): probes away from edges are not at the
@@ -32,18 +36,9 @@ pub struct Expected {
     pub position: DVec3,
 }
 
-/// sRGB's transfer function, for a channel clamped to [0, 1].
-pub fn srgb_encode(linear: f64) -> f64 {
-    let c = linear.clamp(0.0, 1.0);
-    if c <= 0.003_130_8 {
-        12.92 * c
-    } else {
-        1.055 * c.powf(1.0 / 2.4) - 0.055
-    }
-}
-
-fn to_bytes(c: DVec3) -> [u8; 3] {
-    [c.x, c.y, c.z].map(|x| (srgb_encode(x) * 255.0).round() as u8)
+/// A pixel value's bytes in an 8-bit target.
+pub fn to_bytes(c: DVec3) -> [u8; 3] {
+    [c.x, c.y, c.z].map(|x| (x.clamp(0.0, 1.0) * 255.0).round() as u8)
 }
 
 /// The normal the vertex stage passes on, before interpolation: the variant's `world_normal`
@@ -195,11 +190,11 @@ impl<'a> Probe<'a> {
         }
         let Some((_, t, lambda)) = best else {
             let [r, g, b, _] = self.scene.clear;
-            let linear = DVec3::new(r, g, b);
+            let value = DVec3::new(r, g, b);
             return Expected {
                 object: None,
-                linear,
-                srgb: to_bytes(linear),
+                value,
+                bytes: to_bytes(value),
                 edge_distance: self.nearest_triangle(pixel, None),
                 position: DVec3::ZERO,
             };
@@ -217,7 +212,7 @@ impl<'a> Probe<'a> {
         let interpolate = |f: &dyn Fn(usize) -> DVec3| (0..3).map(|i| mu[i] * f(i)).sum::<DVec3>();
         let position = interpolate(&|i| t.world[i]);
         let object = &self.scene.objects[t.object];
-        let linear = if object.pipeline == Pipeline::Lamp {
+        let value = if object.pipeline == Pipeline::Lamp {
             DVec3::ONE
         } else {
             let variant = object.drawn_variant();
@@ -230,8 +225,8 @@ impl<'a> Probe<'a> {
         };
         Expected {
             object: Some(t.object),
-            linear,
-            srgb: to_bytes(linear),
+            value,
+            bytes: to_bytes(value),
             edge_distance,
             position,
         }
@@ -243,7 +238,7 @@ impl<'a> Probe<'a> {
         if let (Some(pbr), Lighting::Sources, Some((lights, list))) =
             (object.pbr, object.lighting, &self.sources)
         {
-            // The light pipeline's physically based radiance, through its tone map.
+            // The light pipeline's physically based radiance, through its tone map, encoded.
             let pbr = pbr.into();
             let radiance = match variant.lights {
                 LightLayout::Specialised(_) => {
@@ -251,7 +246,7 @@ impl<'a> Probe<'a> {
                 }
                 _ => reference::pbr_shade_light_list(pbr, normal, position, self.eye, list),
             };
-            return reference::tonemap_pbr_neutral(radiance);
+            return reference::linear_to_srgb(reference::tonemap_pbr_neutral(radiance));
         }
         match (object.lighting, &self.sources) {
             (Lighting::Lecture, _) => reference::shade_with(

@@ -16,11 +16,13 @@ use super::sources::Sources;
 use candela::layout::{Camera, Model, Wave};
 use candela::pipelines::PipelineShaders;
 use candela::variant::{Pipeline, Variant};
-use candela::{Composed, Error, gpu::Gpu};
+use candela::{Composed, Error, gpu::Gpu, reference};
 
 /// The depth buffer's format.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
-/// The offscreen target's format: 8-bit sRGB, so colours are encoded as a display shows them.
+/// The offscreen target's format: 8-bit sRGB, as a window's surface usually is. The renderer
+/// draws the same pixel values into any 8-bit target, sRGB or not: the lecture's colours as they
+/// are, the physically based radiance tone-mapped and sRGB-encoded.
 pub const OFFSCREEN_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 
 struct GpuMesh {
@@ -170,7 +172,7 @@ impl Renderer {
             candela::gpu::bind_buffers(device, &frame_layout, "candela frame", &[&camera, &light]);
         let sources = Sources::new(device, &camera);
         Ok(Self {
-            shaders: PipelineShaders::new()?,
+            shaders: PipelineShaders::for_target(format.is_srgb())?,
             format,
             object_layout,
             pipeline_layout,
@@ -186,6 +188,11 @@ impl Renderer {
             objects: Vec::new(),
             sources,
         })
+    }
+
+    /// The format of the targets it draws into.
+    pub fn format(&self) -> wgpu::TextureFormat {
+        self.format
     }
 
     /// How many render pipelines have been built (one per distinct variant drawn, light
@@ -360,7 +367,14 @@ impl Renderer {
             queue.write_buffer(&slot.model, 0, &model.to_bytes());
         }
         let depth = self.depth_view(device, size);
+        // The clear colour is the pixel's value, as the lecture's colours are: a target that
+        // encodes sRGB is cleared with the linear value its encode turns into it.
         let [r, g, b, a] = scene.clear;
+        let [r, g, b] = if self.format.is_srgb() {
+            reference::srgb_to_linear(glam::DVec3::new(r, g, b)).to_array()
+        } else {
+            [r, g, b]
+        };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("candela scene"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -486,8 +500,9 @@ pub(super) fn render_pipeline(
     Ok(pipeline)
 }
 
-/// Renders `scene` offscreen at `width x height` and reads it back: the headless path of every
-/// example, and what the render tests probe.
+/// Renders `scene` offscreen at `width x height` into a target of the renderer's format (an
+/// RGBA8 or BGRA8 one, whose bytes come back in its own order) and reads it back: the headless
+/// path of every example, and what the render tests probe.
 pub fn render(
     gpu: &Gpu,
     renderer: &mut Renderer,
@@ -512,7 +527,7 @@ pub fn render(
         mip_level_count: 1,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
-        format: OFFSCREEN_FORMAT,
+        format: renderer.format,
         usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
         view_formats: &[],
     });

@@ -1,7 +1,8 @@
 //! Every lecture scene rendered headless on the GPU and checked pixel by pixel against the f64
 //! twin: the CPU probe (`candela_render::probe`) rasterises the same geometry, interpolates as
-//! the GPU does and shades with `candela::reference`; after the sRGB encode each probed pixel is
-//! within 2/255 per channel. The lamp is exactly white and the background exactly the clear colour.
+//! the GPU does and shades with `candela::reference`; each probed pixel is within 2/255 per
+//! channel of the twin's value (the lecture's colour as it is, the physically based radiance
+//! tone-mapped and sRGB-encoded), whatever the target's format. The lamp is exactly white and the background the clear colour.
 //! The scenes lit by light sources (`candela_render::light_scenes`) go through the light
 //! pipeline and are probed against the twins of `candela::lights` and `candela::light_list`.
 //! Every pipeline variant builds a render pipeline.
@@ -44,7 +45,7 @@ fn steady(probe: &Probe<'_>, e: &Expected, x: u32, y: u32) -> bool {
     (-1i32..=1).all(|dy| {
         (-1i32..=1).all(|dx| {
             let n = probe.expected((x as i32 + dx) as u32, (y as i32 + dy) as u32);
-            n.object == e.object && (0..3).all(|c| n.srgb[c].abs_diff(e.srgb[c]) <= 1)
+            n.object == e.object && (0..3).all(|c| n.bytes[c].abs_diff(e.bytes[c]) <= 1)
         })
     })
 }
@@ -68,13 +69,18 @@ fn check_sized(name: &str, scene: &Scene, w: u32, h: u32) -> Vec<usize> {
             }
             let got = image.pixel(x, y);
             let diff = (0..3)
-                .map(|c| (i32::from(got[c]) - i32::from(e.srgb[c])).abs())
+                .map(|c| (i32::from(got[c]) - i32::from(e.bytes[c])).abs())
                 .max()
                 .unwrap();
             match e.object {
                 None => {
                     background += 1;
-                    assert_eq!(&got[..3], &e.srgb, "{name}: background at ({x}, {y})");
+                    // The lecture's clear colour, 0.1, is 25.5/255: a target may round it either way.
+                    assert!(
+                        (0..3).all(|c| got[c].abs_diff(e.bytes[c]) <= 1),
+                        "{name}: background at ({x}, {y}) is {got:?}, the clear colour {:?}",
+                        e.bytes
+                    );
                 }
                 Some(i) if scene.objects[i].pipeline == Pipeline::Lamp => {
                     per_object[i] += 1;
@@ -90,8 +96,8 @@ fn check_sized(name: &str, scene: &Scene, w: u32, h: u32) -> Vec<usize> {
                     assert!(
                         diff <= 2,
                         "{name}: ({x}, {y}) on object {i} is {got:?}, the twin says {:?} (linear {})",
-                        e.srgb,
-                        e.linear
+                        e.bytes,
+                        e.value
                     );
                 }
             }
@@ -217,13 +223,14 @@ fn the_centre_of_the_cubes_front_face_is_the_lectures_colour() {
     let lecture = (0.1 + diff + 0.5 * spec) * candela::stages::CORAL;
     // (The scene's uniforms are f32: coral's 0.31 and the light's 1.2 are rounded.)
     assert!(
-        (lecture - e.linear).abs().max_element() < 1e-6,
+        (lecture - e.value).abs().max_element() < 1e-6,
         "{lecture} vs {}",
-        e.linear
+        e.value
     );
     let got = image.pixel(x, y);
     for c in 0..3 {
-        let want = candela_render::probe::srgb_encode(lecture[c]) * 255.0;
+        // The lecture's colour is the pixel's value, as in the lecture's window.
+        let want = lecture[c].clamp(0.0, 1.0) * 255.0;
         assert!(
             (f64::from(got[c]) - want).abs() <= 2.0,
             "channel {c}: {} vs {want}",
@@ -265,7 +272,7 @@ fn gouraud_and_phong_agree_on_flat_faces_and_differ_where_the_highlight_falls_be
     let phong = draw(&matte);
     let phong_probe = Probe::new(&matte, W, H);
     let phong_twin: Vec<[u8; 3]> = (0..W * H)
-        .map(|i| phong_probe.expected(i % W, i / W).srgb)
+        .map(|i| phong_probe.expected(i % W, i / W).bytes)
         .collect();
     matte.objects[0].variant.shading = Shading::PerVertex;
     let gouraud = draw(&matte);
@@ -280,7 +287,7 @@ fn gouraud_and_phong_agree_on_flat_faces_and_differ_where_the_highlight_falls_be
                 let p = phong_twin[(y * W + x) as usize];
                 twin_flat = twin_flat.max(
                     (0..3)
-                        .map(|c| i32::from(p[c].abs_diff(e.srgb[c])))
+                        .map(|c| i32::from(p[c].abs_diff(e.bytes[c])))
                         .max()
                         .unwrap(),
                 );
@@ -453,8 +460,8 @@ fn the_spotlight_lights_inside_its_cone_only() {
                 continue;
             }
             let red = image.pixel(x, y)[0];
-            lit += usize::from(e.linear.x > 0.5 && red > 180);
-            dark += usize::from(e.linear.x == 0.0 && red == 0);
+            lit += usize::from(e.value.x > 0.5 && red > 120);
+            dark += usize::from(e.value.x == 0.0 && red == 0);
         }
     }
     eprintln!("spotlight: {lit} lit pixels, {dark} dark ones");
@@ -556,4 +563,79 @@ fn every_variant_builds_a_render_pipeline() {
             .unwrap_or_else(|e| panic!("{}: {e}", variant.name(pipeline)));
     }
     assert_eq!(renderer.pipelines_built(), all.len());
+}
+
+/// The 8-bit formats a window's surface offers: sRGB-encoding ones and plain ones, in both byte
+/// orders.
+const TARGET_FORMATS: [wgpu::TextureFormat; 4] = [
+    wgpu::TextureFormat::Rgba8UnormSrgb,
+    wgpu::TextureFormat::Rgba8Unorm,
+    wgpu::TextureFormat::Bgra8UnormSrgb,
+    wgpu::TextureFormat::Bgra8Unorm,
+];
+
+/// `scene` drawn by a renderer for `format`, its bytes in RGBA order.
+fn draw_in(scene: &Scene, format: wgpu::TextureFormat, w: u32, h: u32) -> Image {
+    let gpu = common::gpu();
+    let mut renderer = Renderer::new(gpu.device(), format).unwrap();
+    let mut image = render::render(gpu, &mut renderer, scene, w, h).unwrap();
+    if matches!(
+        format,
+        wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
+    ) {
+        for px in image.rgba.chunks_exact_mut(4) {
+            px.swap(0, 2);
+        }
+    }
+    image
+}
+
+/// The transfer is the same in every target: the lecture's colours are the pixels' values as the
+/// lecture shows them (its coral cube under white light is (255, 128, 79), not the 255, 188, 150
+/// that encoding it as linear light would give, nor darker), and the physically based scene is
+/// its tone-mapped radiance, sRGB-encoded once. Every format holds the probe's bytes, none
+/// encodes twice or not at all.
+#[test]
+fn every_target_format_holds_the_same_pixels_the_lecture_s_colours_as_they_are() {
+    let colors = lecture::colors();
+    let camera = colors.camera.uniform(W as f32 / H as f32);
+    // The cube's +z face centre.
+    let clip = camera.view_proj * glam::Vec4::new(0.0, 0.0, 0.5, 1.0);
+    let x = ((clip.x / clip.w + 1.0) * 0.5 * W as f32) as u32;
+    let y = ((1.0 - clip.y / clip.w) * 0.5 * H as f32) as u32;
+    let pbr = light_scenes::pbr_spheres(&light_scenes::PbrSpheres {
+        compare: true,
+        ..Default::default()
+    })
+    .unwrap();
+    // Twice the size, so that the spheres span whole triangles.
+    let (pw, ph) = (2 * W, 2 * H);
+    let pbr_probe = Probe::new(&pbr, pw, ph);
+    let reference = draw_in(&pbr, TARGET_FORMATS[0], pw, ph);
+    for format in TARGET_FORMATS {
+        let got = draw_in(&colors, format, W, H).pixel(x, y);
+        let coral = [255u8, 128, 79];
+        assert!(
+            (0..3).all(|c| got[c].abs_diff(coral[c]) <= 1),
+            "{format:?}: the coral cube is {got:?}, the lecture's {coral:?}"
+        );
+        let image = draw_in(&pbr, format, pw, ph);
+        let mut probed = 0;
+        for j in (1..ph).step_by(3) {
+            for i in (1..pw).step_by(3) {
+                let e = pbr_probe.expected(i, j);
+                if e.object.is_none() || !steady(&pbr_probe, &e, i, j) {
+                    continue;
+                }
+                probed += 1;
+                let (p, q) = (image.pixel(i, j), reference.pixel(i, j));
+                assert!(
+                    (0..3).all(|c| p[c].abs_diff(e.bytes[c]) <= 2 && p[c].abs_diff(q[c]) <= 1),
+                    "{format:?} at ({i}, {j}): {p:?}, the twin {:?}, the sRGB target {q:?}",
+                    e.bytes
+                );
+            }
+        }
+        assert!(probed > 100, "{format:?}: {probed} pixels probed");
+    }
 }

@@ -23,6 +23,22 @@ pub mod twin {
         })
     }
 
+    /// Where the inverse sRGB curve's toe ends (`SRGB_KNEE`, 0.04045 as the f32 the shader
+    /// holds).
+    pub const SRGB_KNEE: f64 = 0.04045f32 as f64;
+
+    /// The inverse sRGB curve, per channel clamped to [0, 1]: `c / 12.92` up to the knee, else
+    /// `((c + 0.055) / 1.055)^2.4`. Twin of `candela::transfer::srgb_to_linear`.
+    pub fn srgb_to_linear(srgb: DVec3) -> DVec3 {
+        srgb.clamp(DVec3::ZERO, DVec3::ONE).map(|c| {
+            if c <= SRGB_KNEE {
+                c / 12.92
+            } else {
+                ((c + 0.055) / 1.055).powf(2.4)
+            }
+        })
+    }
+
     /// Reinhard's `c / (1 + c)`, per channel clamped to [0, 2^60]. Twin of
     /// `candela::transfer::tonemap_reinhard`.
     pub fn tonemap_reinhard(color: DVec3) -> DVec3 {
@@ -77,7 +93,9 @@ pub mod bound {
 
     use crate::accuracy::order::{clamp, max, min, select};
     use crate::accuracy::{BVec3, Bounded, U, ULP};
-    use crate::reference::{MAX_RADIANCE, NEUTRAL_DESATURATION, NEUTRAL_START, SRGB_TOE};
+    use crate::reference::{
+        MAX_RADIANCE, NEUTRAL_DESATURATION, NEUTRAL_START, SRGB_KNEE, SRGB_TOE,
+    };
 
     /// `pow(x, y)` for an exact x in [2^-126, 2] and an f32 constant's exact value `y` (the
     /// shader holds it rounded to f32): WGSL's `exp2(y log2 x)`, with `log2` 2^-21 absolute on
@@ -113,6 +131,29 @@ pub mod bound {
             } else {
                 Bounded::constant(1.055) * pow_exact_base(c.value, 1.0 / 2.4)
                     - Bounded::constant(0.055)
+            }
+        })
+    }
+
+    /// `srgb_to_linear(c)` per channel: the clamp exact; up to the knee `c / 12.92`, 2.5 ULP and
+    /// the constant's rounding; above it the base `(c + 0.055) / 1.055` (a sum u, a quotient
+    /// 2.5 ULP, both constants' rounding), then pow's rule at every base the base's bound
+    /// allows (pow rises with its base, so at the highest). The knee is compared as the same f32
+    /// in the shader and the twin.
+    pub fn srgb_to_linear(srgb: Vec3) -> BVec3 {
+        BVec3::input(srgb).map(|c| {
+            let c = clamp(c, 0.0, 1.0);
+            if c.value <= SRGB_KNEE {
+                c / Bounded::constant(12.92)
+            } else {
+                let base = (c + Bounded::constant(0.055)) / Bounded::constant(1.055);
+                let (low, high) = (base.value - base.error, base.value + base.error);
+                // pow's own error at the ends, where its log2 rule may differ.
+                let own = pow_exact_base(high, 2.4)
+                    .error
+                    .max(pow_exact_base(low, 2.4).error);
+                let spread = high.powf(2.4) - base.value.powf(2.4);
+                Bounded::exact(base.value.powf(2.4)).with_error(spread + own)
             }
         })
     }
@@ -254,6 +295,26 @@ pub(crate) mod cases {
                         g,
                         reference::linear_to_srgb(c.as_dvec3()),
                         accuracy::linear_to_srgb(c),
+                    )
+                },
+            }
+            .case(),
+            Declaration {
+                function: "candela::transfer::srgb_to_linear",
+                domain: "channels uniform in [-0.25, 1.25) or log-uniform in [1e-6, 1)",
+                rule: "toe: one quotient 2.5 ULP; above: a sum u and a quotient 2.5 ULP, then pow as exp2(y log2 x) over every base they allow; constants rounded",
+                sample: |rng, _| (channels(rng, linear),),
+                edges: || {
+                    [0.0, 0.04045, 0.0405, 0.1, 0.5, 0.73536, 1.0]
+                        .map(|c| (Vec3::splat(c),))
+                        .to_vec()
+                },
+                stress,
+                check: |(c,), g, _| {
+                    three(
+                        g,
+                        reference::srgb_to_linear(c.as_dvec3()),
+                        accuracy::srgb_to_linear(c),
                     )
                 },
             }

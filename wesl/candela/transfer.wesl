@@ -11,6 +11,10 @@
 // The linear value where the sRGB curve turns from its linear toe to the power law.
 const SRGB_TOE: f32 = 0.0031308;
 
+// The encoded value where the sRGB curve's toe ends: 12.92 SRGB_TOE, rounded as IEC 61966-2-1
+// gives it.
+const SRGB_KNEE: f32 = 0.04045;
+
 // The brightest light the tone maps take, 2^60: c^2 stays far inside f32's range.
 const MAX_RADIANCE: f32 = 1.1529215e18;
 
@@ -32,6 +36,21 @@ fn linear_to_srgb(linear: vec3<f32>) -> vec3<f32> {
     let toe = 12.92 * c;
     let power = 1.055 * pow(max(c, vec3<f32>(SRGB_TOE)), vec3<f32>(1.0 / 2.4)) - 0.055;
     return select(power, toe, c <= vec3<f32>(SRGB_TOE));
+}
+
+// sRGB to linear, the exact inverse of linear_to_srgb (IEC 61966-2-1):
+//   linear = srgb / 12.92                     for srgb <= 0.04045
+//            ((srgb + 0.055) / 1.055)^2.4     above
+//   srgb: an sRGB-encoded colour, each channel clamped to [0, 1]
+// In [0, 1]; 0 at 0 and 1 at 1 (up to the constants' rounding). What a shader writes to an
+// `...UnormSrgb` target so that the stored value is `srgb` itself: the target's encode undoes it.
+// pow's argument stays at (0.04045 + 0.055) / 1.055 or above, also in the branch that select
+// drops.
+fn srgb_to_linear(srgb: vec3<f32>) -> vec3<f32> {
+    let c = clamp(srgb, vec3<f32>(0.0), vec3<f32>(1.0));
+    let toe = c / 12.92;
+    let power = pow((max(c, vec3<f32>(SRGB_KNEE)) + 0.055) / 1.055, vec3<f32>(2.4));
+    return select(power, toe, c <= vec3<f32>(SRGB_KNEE));
 }
 
 // Reinhard's tone map, per channel:

@@ -19,10 +19,13 @@
 //                           the object's material is a candela::pbr::PbrMaterial
 // Lighting is per fragment.
 //
-// What the fragment writes is linear, for an sRGB target (`...UnormSrgb`), which encodes it:
-// Phong's colour as the lecture's model computes it (the target clamps it to [0, 1]), the
-// physically based radiance through Khronos PBR Neutral (candela::transfer), which keeps base
-// colours under white light of 1 and compresses brighter light instead of clipping it.
+//   CANDELA_SRGB_TARGET     the target encodes sRGB itself (`...UnormSrgb`; the renderer sets it)
+//
+// What the pixel holds: Phong's colour as the lecture's model computes it, clamped to [0, 1], as
+// OpenGL's default framebuffer shows it (display-referred: the lecture's look); the physically
+// based radiance through Khronos PBR Neutral (candela::transfer), which keeps base colours under
+// white light of 1 and compresses brighter light, sRGB-encoded (scene-referred). An sRGB target
+// is handed the linear value its encode turns into that; a plain one the value itself.
 //
 // Bindings: group 0 is the frame (camera, and the specialised lights at binding 1: the defs
 // CANDELA_LIGHTS_GROUP = 0 and CANDELA_LIGHTS_BINDING = 1 place candela::lights' uniform there),
@@ -33,9 +36,10 @@
 
 #ifdef CANDELA_PBR
 #import candela::pbr::PbrMaterial
-#import candela::transfer::tonemap_pbr_neutral
+#import candela::transfer::{tonemap_pbr_neutral, linear_to_srgb}
 #else
 #import candela::material::Material
+#import candela::transfer::srgb_to_linear
 #endif // CANDELA_PBR
 #import candela::scene::{Camera, Model}
 #import candela::normal::world_normal
@@ -115,11 +119,22 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
 #else
     let radiance = pbr_shade_lights(material, in.normal, in.world_pos, camera.position);
 #endif // CANDELA_LIGHT_LIST
-    let color = tonemap_pbr_neutral(radiance);
-#else ifdef CANDELA_LIGHT_LIST
+    let linear = tonemap_pbr_neutral(radiance);
+#ifdef CANDELA_SRGB_TARGET
+    return vec4<f32>(linear, 1.0);
+#else
+    return vec4<f32>(linear_to_srgb(linear), 1.0);
+#endif // CANDELA_SRGB_TARGET
+#else
+#ifdef CANDELA_LIGHT_LIST
     let color = shade_light_list(material, in.normal, in.world_pos, camera.position);
 #else
     let color = shade_lights(material, in.normal, in.world_pos, camera.position);
 #endif // CANDELA_LIGHT_LIST
+#ifdef CANDELA_SRGB_TARGET
+    return vec4<f32>(srgb_to_linear(color), 1.0);
+#else
     return vec4<f32>(color, 1.0);
+#endif // CANDELA_SRGB_TARGET
+#endif // CANDELA_PBR
 }

@@ -11,12 +11,17 @@
 //   CANDELA_NORMALS_*       how normals reach world space (candela::normal::world_normal)
 //   CANDELA_NO_AMBIENT, CANDELA_NO_DIFFUSE, CANDELA_NO_SPECULAR, CANDELA_BLINN_PHONG
 //                           the lighting terms (candela::phong::shade)
+//   CANDELA_SRGB_TARGET     the target encodes sRGB itself: the colour is handed to it
+//                           through candela::transfer::srgb_to_linear (the renderer sets it)
 //
 // Bindings: group 0 is the frame (camera, light), group 1 the object (material, model, wave).
 // Vertex input: position @location(0) and normal @location(1) (vec3<f32> each), or for the
 // surface the grid point (x, y) @location(0).
 
 #import candela::material::{Material, Light}
+#ifdef CANDELA_SRGB_TARGET
+#import candela::transfer::srgb_to_linear
+#endif // CANDELA_SRGB_TARGET
 #import candela::scene::{Camera, Model, Wave, lit}
 #import candela::normal::world_normal
 #import candela::surface::{ripple, ripple_normal_unnormalized}
@@ -97,11 +102,21 @@ fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> 
 }
 #endif // CANDELA_SURFACE
 
+// The lecture's colour as the pixel's value, as OpenGL's default framebuffer shows it: an sRGB
+// target (CANDELA_SRGB_TARGET) is handed the linear value its encode turns back into it.
+fn display(color: vec3<f32>) -> vec4<f32> {
+#ifdef CANDELA_SRGB_TARGET
+    return vec4<f32>(srgb_to_linear(color), 1.0);
+#else
+    return vec4<f32>(color, 1.0);
+#endif // CANDELA_SRGB_TARGET
+}
+
 @fragment
 fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
 #ifdef CANDELA_PER_VERTEX
-    return vec4<f32>(in.color, 1.0);
+    return display(in.color);
 #else
-    return vec4<f32>(lit(material, light, camera, in.world_pos, in.normal), 1.0);
+    return display(lit(material, light, camera, in.world_pos, in.normal));
 #endif // CANDELA_PER_VERTEX
 }
