@@ -368,12 +368,7 @@ pub(crate) mod cases {
                     }
                     edges
                 },
-                stress: || {
-                    STRESS_COSINES
-                        .iter()
-                        .flat_map(|&c| STRESS_ROUGHNESS.map(|a| (c, a)))
-                        .collect()
-                },
+                stress: cosine_roughness_stress,
                 check: |(c, a), g, _| {
                     one_scaled(
                         g,
@@ -471,12 +466,7 @@ pub(crate) mod cases {
                     }
                     edges
                 },
-                stress: || {
-                    STRESS_COSINES
-                        .iter()
-                        .flat_map(|&c| STRESS_ROUGHNESS.map(|a| (c, a)))
-                        .collect()
-                },
+                stress: cosine_roughness_stress,
                 check: |(c, a), g, _| {
                     one(
                         g,
@@ -547,6 +537,14 @@ pub(crate) mod cases {
             }
         }
         edges
+    }
+
+    /// Every stress cosine at every stress roughness.
+    fn cosine_roughness_stress() -> Vec<(f32, f32)> {
+        STRESS_COSINES
+            .iter()
+            .flat_map(|&c| STRESS_ROUGHNESS.map(|a| (c, a)))
+            .collect()
     }
 
     /// Every pair of stress cosines at every stress roughness.

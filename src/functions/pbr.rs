@@ -390,8 +390,8 @@ pub(crate) mod cases {
                 domain: "base colours in [0, 1), metallic and reflectance in [-0.25, 1.25) (a quarter exactly 0 or 1)",
                 rule: "clamps exact, 0.16 rounded, products and sum u",
                 sample: |rng, _| (pbr_material(rng),),
-                edges: || edge_materials().into_iter().map(|m| (m,)).collect(),
-                stress: || stress_materials().into_iter().map(|m| (m,)).collect(),
+                edges: material_edges,
+                stress: material_stress,
                 check: |(m,), g, _| {
                     three_scaled(
                         g,
@@ -406,8 +406,8 @@ pub(crate) mod cases {
                 domain: "as for pbr_f0",
                 rule: "clamp exact, difference and product u",
                 sample: |rng, _| (pbr_material(rng),),
-                edges: || edge_materials().into_iter().map(|m| (m,)).collect(),
-                stress: || stress_materials().into_iter().map(|m| (m,)).collect(),
+                edges: material_edges,
+                stress: material_stress,
                 check: |(m,), g, _| {
                     three_scaled(
                         g,
@@ -628,6 +628,16 @@ pub(crate) mod cases {
             }
             .case(),
         ]
+    }
+
+    /// The edge materials as one-argument cases.
+    fn material_edges() -> Vec<(PbrMaterial,)> {
+        edge_materials().into_iter().map(|m| (m,)).collect()
+    }
+
+    /// The stress materials as one-argument cases.
+    fn material_stress() -> Vec<(PbrMaterial,)> {
+        stress_materials().into_iter().map(|m| (m,)).collect()
     }
 
     /// A random metallic-roughness material: base colour and emission in [0, 1), metallic and
