@@ -105,6 +105,8 @@ pub(crate) enum Truth {
     Visibility,
     /// GGX of the element's (n, h, alpha).
     Distribution,
+    /// The exact dielectric Fresnel reflectance of the element's (cos theta, eta).
+    Fresnel,
     /// The element shaded physically (`candela::pbr`) by a scene's lights: `candela::pbr_lights`'
     /// twin, or with `true` the light list's.
     PbrLights(LightScene, bool),
@@ -146,13 +148,15 @@ pub(crate) enum Input {
     Cosines,
     /// A unit normal, a half vector near it and a roughness (n, h, alpha), random from the seed.
     HalfVectors,
+    /// An angle of incidence's cosine and a relative index of refraction (cos theta, eta, 0).
+    Incidences,
 }
 
 impl Input {
     pub fn floats(self) -> usize {
         match self {
             Input::Points => 2,
-            Input::Normals | Input::Materials | Input::Cosines => 3,
+            Input::Normals | Input::Materials | Input::Cosines | Input::Incidences => 3,
             Input::Lit => 6,
             Input::HalfVectors => 7,
         }
@@ -192,6 +196,7 @@ impl Input {
             }
             Input::Cosines => out = super::microfacet::cosines(n, seed),
             Input::HalfVectors => out = super::microfacet::half_vectors(n, seed),
+            Input::Incidences => out = super::microfacet::incidences(n, seed),
             Input::Normals => {
                 let mut rng = StdRng::seed_from_u64(seed);
                 while out.len() < 3 * n {
@@ -1068,6 +1073,7 @@ pub(crate) fn groups() -> Vec<GroupSpec> {
         super::lights::attenuation_group(),
         super::microfacet::visibility_group(),
         super::microfacet::distribution_group(),
+        super::microfacet::fresnel_group(),
     ]
 }
 
@@ -1156,7 +1162,9 @@ pub(crate) fn exact(truth: Truth, setting: &Setting, input: Input, inputs: &[f32
                     .to_array()
                     .to_vec()
             }
-            Truth::Visibility | Truth::Distribution => super::microfacet::exact(truth, c),
+            Truth::Visibility | Truth::Distribution | Truth::Fresnel => {
+                super::microfacet::exact(truth, c)
+            }
             Truth::None | Truth::Gouraud(_) => Vec::new(),
         }
     };

@@ -1,6 +1,6 @@
-//! The microfacet groups: the visibility forms and the two arrangements of GGX on the
-//! time-error plane, each against the f64 twin of the exact formula (the height-correlated
-//! Smith visibility; GGX of the given vectors).
+//! The microfacet groups: the visibility forms, the two arrangements of GGX and the Fresnel
+//! forms on the time-error plane, each against the f64 twin of the exact formula (the
+//! height-correlated Smith visibility; GGX of the given vectors; the exact dielectric Fresnel).
 
 use glam::DVec3;
 use rand::{Rng, SeedableRng, rngs::StdRng};
@@ -62,6 +62,16 @@ pub(crate) fn half_vectors(n: usize, seed: u64) -> Vec<f32> {
     out
 }
 
+/// `n` elements of (cos theta, eta, 0): cosines as the lobe meets them, the relative index of
+/// refraction uniform in [1.2, 2] (water to diamond's neighbours), and a third float so the
+/// kernels read three.
+pub(crate) fn incidences(n: usize, seed: u64) -> Vec<f32> {
+    let mut rng = StdRng::seed_from_u64(seed);
+    (0..n)
+        .flat_map(|_| [cosine(&mut rng), rng.random_range(1.2..2.0), 0.0])
+        .collect()
+}
+
 /// The exact value of an element of a microfacet group.
 pub(crate) fn exact(truth: Truth, c: &[f32]) -> Vec<f64> {
     let x = |i: usize| f64::from(c[i]);
@@ -77,6 +87,7 @@ pub(crate) fn exact(truth: Truth, c: &[f32]) -> Vec<f64> {
                 x(6),
             )]
         }
+        Truth::Fresnel => vec![reference::fresnel_dielectric(x(0), x(1))],
         _ => Vec::new(),
     }
 }
@@ -150,6 +161,55 @@ pub(crate) fn visibility_group() -> GroupSpec {
                 Role::ArithmeticFloor,
                 v,
                 "the same formula without clamps or floors",
+            ),
+            floor(),
+        ],
+        comparisons: vec![],
+    }
+}
+
+/// The Fresnel group.
+pub(crate) fn fresnel_group() -> GroupSpec {
+    let f = Truth::Fresnel;
+    GroupSpec {
+        key: "fresnel",
+        title: "Fresnel forms",
+        about: "A dielectric's reflectance at random (cos theta, eta): cosines uniform in [0, 1] \
+                with a quarter within 1e-3 of each end, eta uniform in [1.2, 2], against the \
+                f64 exact unpolarized Fresnel reflectance: the exact form, Schlick's with f0 \
+                from eta (whose error is mostly the approximation's, largest near grazing), and \
+                Schlick's by hand with pow. Relative error.",
+        file: "microfacet.wgsl",
+        source: MICROFACET,
+        input: Input::Incidences,
+        unit: Unit::Relative,
+        front: true,
+        elements: all_elements,
+        settings: scene_setting(),
+        variants: vec![
+            form(
+                "schlick",
+                "Schlick (candela::pbr)",
+                &["BENCH_FRESNEL", "BENCH_SCHLICK"],
+                Role::Default,
+                f,
+                "candela::fresnel::fresnel_schlick, two squarings and a product for (1 - c)^5",
+            ),
+            form(
+                "exact",
+                "exact dielectric",
+                &["BENCH_FRESNEL"],
+                Role::Alternative,
+                f,
+                "candela::fresnel::fresnel_dielectric: a square root and two quotients",
+            ),
+            form(
+                "hand",
+                "Schlick by hand",
+                &["BENCH_FRESNEL", "BENCH_SCHLICK_HAND"],
+                Role::ArithmeticFloor,
+                f,
+                "f0 + (1 - f0) pow(1 - c, 5), no clamp",
             ),
             floor(),
         ],

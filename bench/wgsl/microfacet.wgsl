@@ -12,9 +12,15 @@
 //   BENCH_GGX_COSINE      distribution_ggx of dot(n, h): 1 - (n.h)^2 cancels near the peak
 //   BENCH_GGX_HAND        the textbook alpha^2 / (pi ((n.h)^2 (alpha^2 - 1) + 1)^2), no guards:
 //                         the arithmetic floor
+// The Fresnel group's elements are (cos theta, eta, 0), three floats; output F, one float:
+//   BENCH_FRESNEL         candela::fresnel::fresnel_dielectric, the exact unpolarized Fresnel
+//   BENCH_SCHLICK         candela::fresnel::fresnel_schlick with f0 = ((eta - 1) / (eta + 1))^2
+//                         and f90 = 1 (f0 from the uniform-free element, as a material gives it)
+//   BENCH_SCHLICK_HAND    Schlick by hand with pow(1 - c, 5): the arithmetic floor
 
 #import bench::layout::{params, element, read3, input, output}
 #import candela::microfacet::{distribution_ggx, distribution_ggx_cross, visibility_smith_ggx, visibility_smith_ggx_separable, visibility_hammon}
+#import candela::fresnel::{fresnel_dielectric, fresnel_schlick}
 
 fn visibility(x: vec3<f32>) -> f32 {
 #ifdef BENCH_SEPARABLE
@@ -47,6 +53,19 @@ fn distribution(i: u32) -> f32 {
 #endif // BENCH_GGX_COSINE, BENCH_GGX_HAND
 }
 
+fn fresnel(x: vec3<f32>) -> f32 {
+#ifdef BENCH_SCHLICK
+    let r = (x.y - 1.0) / (x.y + 1.0);
+    return fresnel_schlick(vec3<f32>(r * r), 1.0, x.x).x;
+#else ifdef BENCH_SCHLICK_HAND
+    let r = (x.y - 1.0) / (x.y + 1.0);
+    let f0 = r * r;
+    return f0 + (1.0 - f0) * pow(1.0 - x.x, 5.0);
+#else
+    return fresnel_dielectric(x.x, x.y);
+#endif // BENCH_SCHLICK, BENCH_SCHLICK_HAND
+}
+
 @compute @workgroup_size(64)
 fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     let i = element(id);
@@ -55,6 +74,8 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     }
 #ifdef BENCH_DISTRIBUTION
     output[i] = distribution(i);
+#else ifdef BENCH_FRESNEL
+    output[i] = fresnel(read3(i));
 #else
     output[i] = visibility(read3(i));
 #endif // BENCH_DISTRIBUTION
