@@ -51,7 +51,7 @@ fn unit(rng: &mut StdRng) -> DVec3 {
 }
 
 fn material(rng: &mut StdRng) -> DPbrMaterial {
-    // Drawn in f64 and used in f64 or through the f32 layout (whose twin then holds the f32s).
+    // Used in f64, or through the f32 layout, whose twin then holds the rounded members.
     DPbrMaterial {
         base_color: DVec3::new(
             rng.random_range(0.0..1.0),

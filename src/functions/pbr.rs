@@ -558,12 +558,9 @@ pub(crate) mod cases {
                     let materials = stress_materials();
                     let mut out = Vec::new();
                     for (i, (light, frag)) in stress_lights().into_iter().enumerate() {
-                        let l = (light.position - frag).normalize_or_zero();
-                        let n = if l == Vec3::ZERO { Vec3::Z } else { l };
                         let m = materials[i % materials.len()];
-                        for v in [n, -l, Vec3::ZERO] {
-                            out.push((m, light, n, frag, v));
-                        }
+                        let (n, views) = facing(light.position, frag);
+                        out.extend(views.map(|v| (m, light, n, frag, v)));
                     }
                     out
                 },
@@ -608,12 +605,9 @@ pub(crate) mod cases {
                     let mut out = Vec::new();
                     for (i, (light, frag)) in stress_lights().into_iter().enumerate() {
                         let spot = spot_from(&light, axes[i % axes.len()], cones[i % cones.len()]);
-                        let l = (light.position - frag).normalize_or_zero();
-                        let n = if l == Vec3::ZERO { Vec3::Z } else { l };
                         let m = materials[i % materials.len()];
-                        for v in [n, -l, Vec3::ZERO] {
-                            out.push((m, spot, n, frag, v));
-                        }
+                        let (n, views) = facing(light.position, frag);
+                        out.extend(views.map(|v| (m, spot, n, frag, v)));
                     }
                     out
                 },
@@ -628,6 +622,14 @@ pub(crate) mod cases {
             }
             .case(),
         ]
+    }
+
+    /// A stress light's geometry at `frag`: the normal facing the light at `position` (+z where
+    /// the light is at the fragment), and views along it, opposite the light, and zero.
+    fn facing(position: Vec3, frag: Vec3) -> (Vec3, [Vec3; 3]) {
+        let l = (position - frag).normalize_or_zero();
+        let n = if l == Vec3::ZERO { Vec3::Z } else { l };
+        (n, [n, -l, Vec3::ZERO])
     }
 
     /// The edge materials as one-argument cases.

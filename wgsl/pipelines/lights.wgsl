@@ -39,7 +39,9 @@
 #import candela::transfer::{tonemap_pbr_neutral, linear_to_srgb}
 #else
 #import candela::material::Material
+#ifdef CANDELA_SRGB_TARGET
 #import candela::transfer::srgb_to_linear
+#endif // CANDELA_SRGB_TARGET
 #endif // CANDELA_PBR
 #import candela::scene::{Camera, Model}
 #import candela::normal::world_normal
