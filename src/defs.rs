@@ -107,7 +107,8 @@ pub const PBR: &str = "CANDELA_PBR";
 /// Multiple-scattering energy compensation on the physically based specular lobe
 /// (`candela::pbr`): the lobe times `candela::microfacet::energy_compensation(f0,
 /// specular_albedo(n.v, alpha))`, which gives back the energy single scattering loses on rough
-/// materials. No [`crate::variant::Variant`] sets it yet; pass it to `Shaders::compose` yourself.
+/// materials. A physically based [`crate::variant::Variant`] with `multiscatter` sets it, and
+/// [`crate::variant::Variant::for_scene`] keeps it only where some material's lobe needs it.
 pub const MULTISCATTER: &str = "CANDELA_MULTISCATTER";
 
 /// Every def of the light modules (the physically based ones' included) and the light
@@ -237,6 +238,38 @@ impl Terms {
         }
         flags
     }
+}
+
+/// What the physically based shade (`candela::pbr`) computes: its terms, each left out or in,
+/// and whether its specular lobe is compensated for multiple scattering. Without defs the
+/// modules compute [`PbrTerms::COMPLETE`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct PbrTerms {
+    /// The ambient term, `light_ambient base_color`.
+    pub ambient: bool,
+    /// Burley's diffuse lobe.
+    pub diffuse: bool,
+    /// The Cook-Torrance specular lobe.
+    pub specular: bool,
+    /// The lobe times `energy_compensation(f0, specular_albedo(n.v, alpha))`
+    /// ([`MULTISCATTER`]); only read with `specular`.
+    pub multiscatter: bool,
+}
+
+impl PbrTerms {
+    /// Every term, single scattering: the modules without defs.
+    pub const COMPLETE: PbrTerms = PbrTerms {
+        ambient: true,
+        diffuse: true,
+        specular: true,
+        multiscatter: false,
+    };
+
+    /// Every term with the compensated lobe: the modules under [`MULTISCATTER`].
+    pub const MULTISCATTER: PbrTerms = PbrTerms {
+        multiscatter: true,
+        ..PbrTerms::COMPLETE
+    };
 }
 
 /// Where the lighting is computed.

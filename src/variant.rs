@@ -17,9 +17,11 @@ use std::fmt;
 use glam::{DMat3, DVec3, Mat4, Vec3};
 use naga_oil::compose::ShaderDefValue;
 
+use crate::defs::PbrTerms;
 pub use crate::defs::{
     Lobe, NormalTransform, NumericRange, ORDINARY_COORDINATE, ORDINARY_SCALES, Shading, Terms,
 };
+use crate::layout::PbrMaterial;
 use crate::lights::{LightCounts, LightKind, LightSource, SceneLights};
 use crate::{Light, Material, defs};
 
@@ -117,6 +119,9 @@ pub struct Variant {
     /// pipeline reads it (`wgsl/pipelines/lights.wgsl` under `CANDELA_PBR`); the lecture's
     /// pipelines are Phong's.
     pub pbr: bool,
+    /// With `pbr`, the specular lobe compensated for the energy single scattering loses
+    /// (`CANDELA_MULTISCATTER`); not read without `pbr` or without the specular term.
+    pub multiscatter: bool,
 }
 
 /// The scene data a variant can be derived from.
@@ -138,6 +143,9 @@ pub struct SceneData<'a> {
     /// The scene's light sources (directional, point and spot lights), for shaders lit by
     /// `candela::lights` or `candela::light_list`.
     pub scene_lights: Option<&'a SceneLights>,
+    /// Every physically based material drawn with the pipeline; read instead of `materials`
+    /// when the variant is physically based.
+    pub pbr_materials: &'a [PbrMaterial],
 }
 
 impl Variant {
@@ -154,6 +162,7 @@ impl Variant {
         range: NumericRange::Ordinary,
         lights: LightLayout::Specialised(LightCounts::ONE_EACH),
         pbr: false,
+        multiscatter: false,
     };
 
     /// Whether any term needs the light's direction (diffuse or specular).
@@ -177,10 +186,12 @@ impl Variant {
                 range: NumericRange::Ordinary,
                 lights: Variant::COMPLETE.lights,
                 pbr: false,
+                multiscatter: false,
             };
         }
         self.lights = Variant::COMPLETE.lights;
         self.pbr = false;
+        self.multiscatter = false;
         if !self.has_direct_light() {
             self.shading = Shading::PerVertex;
             self.normals = NormalTransform::None;
@@ -196,16 +207,15 @@ impl Variant {
     /// The same variant with what cannot matter to the light pipeline
     /// (`wgsl/pipelines/lights.wgsl`) made the cheapest way: it shades per fragment and nothing
     /// moves; without direct light the normals do not matter; a physically based variant has
-    /// every term.
+    /// no lobe to choose (its specular term is written `Some(Lobe::Phong)`), and compensates
+    /// only a specular term; a Phong variant does not compensate.
     pub fn canonical_lights(mut self) -> Variant {
         self.shading = Shading::PerFragment;
         self.animated = false;
         if self.pbr {
-            // The physically based pipeline draws every term, and has no lobe to choose.
-            self.ambient = true;
-            self.diffuse = true;
-            self.specular = Some(Lobe::Phong);
+            self.specular = self.specular.map(|_| Lobe::Phong);
         }
+        self.multiscatter = self.pbr && self.multiscatter && self.specular.is_some();
         if !self.has_direct_light() {
             self.normals = NormalTransform::None;
             self.range = NumericRange::Ordinary;
@@ -293,6 +303,7 @@ impl Variant {
                                         range,
                                         lights: Variant::COMPLETE.lights,
                                         pbr: false,
+                                        multiscatter: false,
                                     }
                                     .canonical(pipeline);
                                     if !all.contains(&v) {
@@ -324,6 +335,13 @@ impl Variant {
     /// Shading rate and specular lobe come from `base`, and so does every term the data keeps.
     /// With light sources, a specialised `base` takes the scene's count of each kind (two point
     /// lights and no spotlight: no spot code at all); a dynamic one stays dynamic.
+    ///
+    /// A physically based `base` ([`Variant::pbr`]) reads [`SceneData::pbr_materials`] and the
+    /// light sources instead: the ambient term where a base colour meets an ambient intensity,
+    /// Burley's lobe where a diffuse colour `base_color (1 - metallic)` meets a radiance, the
+    /// specular lobe wherever a radiance is not zero, and the multiple-scattering compensation
+    /// (where `base` asks for it) only where [`compensation_matters`] for some material: a
+    /// scene of smooth or dielectric materials does not pay for it.
     pub fn for_scene(base: Variant, data: &SceneData<'_>) -> Variant {
         let sources = data.scene_lights.map_or(&[][..], SceneLights::lights);
         let used = |pick: fn(&Material, [f32; 3], [f32; 3], [f32; 3]) -> bool| {
@@ -360,11 +378,12 @@ impl Variant {
             (LightLayout::Specialised(_), Some(scene)) => LightLayout::Specialised(scene.counts()),
             (layout, _) => layout,
         };
-        // A physically based scene's materials are not Phong's: its terms stay as `base` has them.
-        let (ambient, diffuse, specular) = if base.pbr {
-            (base.ambient, base.diffuse, base.specular)
+        let (ambient, diffuse, specular, multiscatter) = if base.pbr {
+            let terms = pbr_needs(base, data.pbr_materials, sources, scene_ambient);
+            let lobe = base.specular.filter(|_| terms.specular);
+            (terms.ambient, terms.diffuse, lobe, terms.multiscatter)
         } else {
-            (ambient, diffuse, specular)
+            (ambient, diffuse, specular, false)
         };
         Variant {
             ambient,
@@ -380,6 +399,7 @@ impl Variant {
             },
             lights,
             pbr: base.pbr,
+            multiscatter,
         }
     }
 
@@ -405,6 +425,9 @@ impl Variant {
         let value = |name: &str, n: u32| (name.to_string(), ShaderDefValue::UInt(n));
         let mut out: Vec<(String, ShaderDefValue)> =
             self.term_defs().into_iter().map(flag).collect();
+        if self.pbr_terms().multiscatter {
+            out.push(flag(defs::MULTISCATTER));
+        }
         match self.lights {
             LightLayout::Specialised(counts) => {
                 let kinds = [
@@ -576,7 +599,13 @@ impl Variant {
             terms.push("ambient");
         }
         if self.pbr {
-            terms.extend(["burley", "cook_torrance"]);
+            let pbr = self.pbr_terms();
+            let lobes = [
+                (pbr.diffuse, "burley"),
+                (pbr.specular, "cook_torrance"),
+                (pbr.multiscatter, "multiscatter"),
+            ];
+            terms.extend(lobes.iter().filter(|(on, _)| *on).map(|(_, name)| *name));
         } else {
             if self.diffuse {
                 terms.push("diffuse");
@@ -606,7 +635,7 @@ impl Variant {
     /// lights (and no specular, as a matte scene derives), one spotlight, one of each, four point
     /// lights and two spotlights; the dynamic list in a storage buffer and in a uniform buffer;
     /// one of each and the storage list again on the full-range path; four point lights and the
-    /// storage list shaded physically.
+    /// storage list shaded physically, and four point lights with the compensated lobe.
     pub fn light_variants() -> Vec<Variant> {
         let counts = |directional, point, spot| {
             LightLayout::Specialised(LightCounts {
@@ -656,6 +685,12 @@ impl Variant {
                 ..Variant::COMPLETE
             });
         }
+        out.push(Variant {
+            lights: counts(0, 4, 0),
+            pbr: true,
+            multiscatter: true,
+            ..Variant::COMPLETE
+        });
         out
     }
 
@@ -671,6 +706,19 @@ impl Variant {
             ambient: self.ambient,
             diffuse: self.diffuse,
             specular: self.specular,
+        }
+    }
+
+    /// The physically based terms the variant computes (with [`Variant::pbr`]): what its term
+    /// defs and `CANDELA_MULTISCATTER` leave in, and what the twins of the physically based
+    /// shaders take (`reference::pbr_shade_lights_with(variant.pbr_terms(), ...)`). The
+    /// compensation only with the specular term.
+    pub fn pbr_terms(&self) -> PbrTerms {
+        PbrTerms {
+            ambient: self.ambient,
+            diffuse: self.diffuse,
+            specular: self.specular.is_some(),
+            multiscatter: self.pbr && self.multiscatter && self.specular.is_some(),
         }
     }
 
@@ -778,6 +826,63 @@ fn largest_singular_value(m: &DMat3) -> f64 {
 
 fn nonzero(a: [f32; 3], b: [f32; 3]) -> bool {
     (0..3).any(|i| a[i] * b[i] != 0.0)
+}
+
+/// The physically based terms a scene's materials and light sources need, each only where
+/// `base` has it: ambient where a base colour meets an ambient intensity (a source's or the
+/// scene's), Burley's lobe where a diffuse colour (`base_color (1 - metallic)`) meets a
+/// radiance, the specular lobe wherever a radiance is not zero (Schlick's f90 is 1: every
+/// material reflects at grazing angles), and its compensation where
+/// [`compensation_matters`] for some material.
+fn pbr_needs(
+    base: Variant,
+    materials: &[PbrMaterial],
+    sources: &[LightSource],
+    scene_ambient: [f32; 3],
+) -> PbrTerms {
+    let intensities = || sources.iter().map(LightSource::intensities);
+    let lit = |colour: [f32; 3], pick: fn(crate::lights::Intensities) -> Vec3| {
+        intensities().any(|i| nonzero(colour, pick(i).into()))
+    };
+    let radiance = intensities().any(|i| i.diffuse != Vec3::ZERO);
+    let ambient = materials.iter().any(|m| {
+        let base_color = m.base_color.into();
+        nonzero(base_color, scene_ambient) || lit(base_color, |i| i.ambient)
+    });
+    let diffuse = materials.iter().any(|m| {
+        let colour = crate::reference::pbr_diffuse_color((*m).into()).as_vec3();
+        lit(colour.into(), |i| i.diffuse)
+    });
+    let specular = base.specular.is_some() && radiance;
+    PbrTerms {
+        ambient: base.ambient && ambient,
+        diffuse: base.diffuse && diffuse,
+        specular,
+        multiscatter: base.multiscatter
+            && specular
+            && materials.iter().any(compensation_matters),
+    }
+}
+
+/// The multiple-scattering compensation changes no material's lobe by this much or more,
+/// relatively, where [`Variant::for_scene`] leaves it out: half a step of an 8-bit target.
+pub const MULTISCATTER_NEGLIGIBLE: f64 = 1.0 / 512.0;
+
+/// Whether the compensation of `material`'s lobe, `1 + f0 (1 / E(n.v, alpha) - 1)` with E the
+/// shader's fit (`specular_albedo`), departs from 1 by [`MULTISCATTER_NEGLIGIBLE`] or more at
+/// some view angle: its largest f0 channel, n.v from 1/64 to 1 in steps of 1/64 (the fit is
+/// smooth in n.v). A dielectric's f0 of 0.04 scales the loss down: smooth dielectrics (perceptual
+/// roughness below about 0.1) need no compensation. Metals need it at every roughness, for the
+/// grazing angles.
+pub fn compensation_matters(material: &PbrMaterial) -> bool {
+    use crate::reference::{pbr_f0, roughness_from_perceptual, specular_albedo};
+    let twin = (*material).into();
+    let f0 = pbr_f0(twin).max_element().max(0.0);
+    let alpha = roughness_from_perceptual(twin.perceptual_roughness);
+    (1..=64).any(|k| {
+        let e = specular_albedo(f64::from(k) / 64.0, alpha).clamp(0.25, 1.0);
+        f0 * (1.0 / e - 1.0) >= MULTISCATTER_NEGLIGIBLE
+    })
 }
 
 /// Relative tolerance for recognising translations and rotations with uniform scale: the

@@ -21,7 +21,7 @@ fn light_pipeline_variants() {
         .iter()
         .map(|v| v.canonical_lights().light_name())
         .collect();
-    assert_eq!(names.len(), 13, "{names:#?}");
+    assert_eq!(names.len(), 14, "{names:#?}");
     for expected in [
         "lights.none.ambient+diffuse+phong.cofactor",
         "lights.2_point.ambient+diffuse+phong.cofactor",

@@ -8,8 +8,10 @@ mod common;
 
 use std::f64::consts::PI;
 
+use candela::defs::{Lobe, PbrTerms};
 use candela::layout::{DPbrMaterial, PbrMaterial};
 use candela::reference;
+use candela::variant::Variant;
 use glam::{DVec3, Vec3};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
@@ -236,53 +238,60 @@ fn degenerate_geometry_gives_finite_values_on_the_gpu() {
     }
 }
 
-#[test]
-fn multiple_scattering_compensation_on_the_gpu_keeps_its_twin_within_the_bound() {
-    // pbr_shade_from composed with CANDELA_MULTISCATTER, at random materials and directions,
-    // against its twin with the compensation, within the bound with the compensation.
-    let call = common::call("candela::pbr::pbr_shade_from").with_defs(vec![(
-        candela::defs::MULTISCATTER.to_string(),
-        candela::ShaderDefValue::Bool(true),
-    )]);
-    let mut rng = StdRng::seed_from_u64(22);
+/// A case of `pbr_shade_from`: material, ambient, radiance, normal, light and view direction.
+type ShadeCase = (PbrMaterial, Vec3, Vec3, Vec3, Vec3, Vec3);
+
+/// `pbr_shade_from` composed for `terms` (the defs of a physically based variant with them)
+/// on the GPU at `count` random materials and lit, viewed directions; each channel within the
+/// bound of its twin for the same terms. The cases and the GPU's results, three a case.
+fn shade_terms_on_the_gpu(terms: PbrTerms, count: usize, seed: u64) -> (Vec<ShadeCase>, Vec<f32>) {
+    let variant = Variant {
+        ambient: terms.ambient,
+        diffuse: terms.diffuse,
+        specular: terms.specular.then_some(Lobe::Phong),
+        pbr: true,
+        multiscatter: terms.multiscatter,
+        ..Variant::COMPLETE
+    };
+    assert_eq!(variant.pbr_terms(), terms);
+    let call = common::call("candela::pbr::pbr_shade_from").with_defs(variant.light_defs());
+    let mut rng = StdRng::seed_from_u64(seed);
     let mut cases = Vec::new();
     let mut inputs = Vec::new();
-    while cases.len() < 20_000 {
+    while cases.len() < count {
         let (n, l, v) = (unit(&mut rng), unit(&mut rng), unit(&mut rng));
         if n.dot(l) <= 0.0 || n.dot(v) <= 0.0 {
             continue;
         }
         let m: PbrMaterial = material(&mut rng).into();
         let (n, l, v) = (n.as_vec3(), l.as_vec3(), v.as_vec3());
-        let radiance = Vec3::new(1.0, 2.0, 0.5);
+        let (ambient, radiance) = (Vec3::new(0.03, 0.05, 0.02), Vec3::new(1.0, 2.0, 0.5));
         inputs.extend(
             call.args[0]
                 .pack(&m.to_bytes())
                 .expect("PbrMaterial's floats"),
         );
-        for x in [Vec3::ZERO, radiance, n, l, v] {
+        for x in [ambient, radiance, n, l, v] {
             inputs.extend(x.to_array());
         }
-        cases.push((m, radiance, n, l, v));
+        cases.push((m, ambient, radiance, n, l, v));
     }
     let out = common::run(&call, &inputs);
-    let mut gained = 0usize;
-    for (i, &(m, radiance, n, l, v)) in cases.iter().enumerate() {
+    for (i, &(m, ambient, radiance, n, l, v)) in cases.iter().enumerate() {
         let d = |x: Vec3| x.as_dvec3();
         let twin = reference::pbr_shade_from_with(
-            true,
+            terms,
             m.into(),
-            DVec3::ZERO,
+            d(ambient),
             d(radiance),
             d(n),
             d(l),
             d(v),
         );
-        let plain = reference::pbr_shade_from(m.into(), DVec3::ZERO, d(radiance), d(n), d(l), d(v));
         let bound = candela::accuracy::pbr_shade_from_with(
-            true,
+            terms,
             &m,
-            Vec3::ZERO,
+            ambient,
             radiance,
             n,
             l,
@@ -294,10 +303,26 @@ fn multiple_scattering_compensation_on_the_gpu_keeps_its_twin_within_the_bound()
             let error = (gpu - twin[c]).abs();
             assert!(
                 error <= bound.0[c].error + 4.0 * f64::EPSILON * twin[c].abs(),
-                "{m:?} n {n} l {l} v {v}: channel {c} is {gpu}, the twin {} (bound {})",
+                "{terms:?} {m:?} n {n} l {l} v {v}: channel {c} is {gpu}, the twin {} (bound {})",
                 twin[c],
                 bound.0[c].error
             );
+        }
+    }
+    (cases, out)
+}
+
+#[test]
+fn multiple_scattering_compensation_on_the_gpu_keeps_its_twin_within_the_bound() {
+    // pbr_shade_from composed with CANDELA_MULTISCATTER, at random materials and directions,
+    // against its twin with the compensation, within the bound with the compensation.
+    let (cases, _) = shade_terms_on_the_gpu(PbrTerms::MULTISCATTER, 20_000, 22);
+    let mut gained = 0usize;
+    for &(m, ambient, radiance, n, l, v) in &cases {
+        let [a, r, n, l, v] = [ambient, radiance, n, l, v].map(|x| x.as_dvec3());
+        let twin = reference::pbr_shade_from_with(PbrTerms::MULTISCATTER, m.into(), a, r, n, l, v);
+        let plain = reference::pbr_shade_from(m.into(), a, r, n, l, v);
+        for c in 0..3 {
             // The compensation only adds light, never takes it away.
             assert!(twin[c] >= plain[c] - 1e-12 * plain[c].abs());
         }
@@ -310,4 +335,33 @@ fn multiple_scattering_compensation_on_the_gpu_keeps_its_twin_within_the_bound()
         "the compensation added light to only {gained} of {} cases",
         cases.len()
     );
+}
+
+#[test]
+fn each_term_combination_on_the_gpu_keeps_its_twin_within_the_bound() {
+    // Every combination a physically based variant can compose: the three terms in or out, the
+    // compensation with the specular term. A term left out is zero in the twin, so a def that
+    // left it in (or out) where the variant says otherwise lands outside the bound.
+    let mut combinations = 0;
+    for bits in 0..16u32 {
+        let terms = PbrTerms {
+            ambient: bits & 1 != 0,
+            diffuse: bits & 2 != 0,
+            specular: bits & 4 != 0,
+            multiscatter: bits & 8 != 0,
+        };
+        if terms.multiscatter && !terms.specular {
+            continue;
+        }
+        let (cases, out) = shade_terms_on_the_gpu(terms, 2_000, 40 + u64::from(bits));
+        if !(terms.ambient || terms.diffuse || terms.specular) {
+            assert!(
+                out.iter().all(|&x| x == 0.0),
+                "nothing composed is exactly zero"
+            );
+        }
+        assert_eq!(out.len(), 3 * cases.len());
+        combinations += 1;
+    }
+    assert_eq!(combinations, 12);
 }

@@ -323,6 +323,101 @@ fn the_variant_follows_the_scene_data() {
 }
 
 #[test]
+fn a_physically_based_variant_follows_its_materials_and_sources() {
+    let sun = |ambient: f32, radiance: f32| {
+        LightSource::directional(
+            Vec3::new(0.0, -1.0, 0.0),
+            Intensities {
+                ambient: Vec3::splat(ambient),
+                diffuse: Vec3::splat(radiance),
+                specular: Vec3::ONE,
+            },
+        )
+        .expect("a valid light")
+    };
+    let lit = SceneLights::new(Vec3::ZERO, vec![sun(0.1, 3.0)]).expect("valid lights");
+    let unlit = SceneLights::new(Vec3::ZERO, vec![sun(0.1, 0.0)]).expect("valid lights");
+    let dark = SceneLights::new(Vec3::ZERO, vec![sun(0.0, 3.0)]).expect("valid lights");
+    let material = |base: f32, metallic, roughness| {
+        layout::PbrMaterial::new(Vec3::splat(base), metallic, roughness)
+    };
+    let pbr = Variant {
+        pbr: true,
+        multiscatter: true,
+        ..Variant::COMPLETE
+    };
+    let derive = |base: Variant, materials: &[layout::PbrMaterial], sources: &SceneLights| {
+        let v = Variant::for_scene(
+            base,
+            &SceneData {
+                pbr_materials: materials,
+                scene_lights: Some(sources),
+                ..SceneData::default()
+            },
+        );
+        (v.ambient, v.diffuse, v.specular.is_some(), v.multiscatter)
+    };
+    // A rough metal: no diffuse colour, the compensated lobe.
+    let rough_metal = [material(0.9, 1.0, 0.8)];
+    assert_eq!(derive(pbr, &rough_metal, &lit), (true, false, true, true));
+    // Smooth dielectrics lose next to nothing and f0 = 0.04 scales that: no compensation.
+    let smooth_plastic = [material(0.5, 0.0, 0.05)];
+    assert_eq!(
+        derive(pbr, &smooth_plastic, &lit),
+        (true, true, true, false)
+    );
+    assert!(!candela::variant::compensation_matters(&smooth_plastic[0]));
+    // One rough metal among them brings it back for the whole pipeline.
+    let both = [smooth_plastic[0], rough_metal[0]];
+    assert_eq!(derive(pbr, &both, &lit), (true, true, true, true));
+    // No radiance: neither lobe, only the ambient term; no ambient light: no ambient term.
+    assert_eq!(derive(pbr, &both, &unlit), (true, false, false, false));
+    assert_eq!(derive(pbr, &both, &dark), (false, true, true, true));
+    // A black base colour takes no ambient or diffuse light, but still reflects.
+    let black = [material(0.0, 0.0, 0.5)];
+    assert_eq!(derive(pbr, &black, &lit), (false, false, true, true));
+    // The base decides what the data may keep: without compensation asked, none.
+    let single = Variant {
+        multiscatter: false,
+        ..pbr
+    };
+    assert_eq!(
+        derive(single, &rough_metal, &lit),
+        (true, false, true, false)
+    );
+    // The compensation is in the variant's defs and its name.
+    let v = Variant::for_scene(
+        pbr,
+        &SceneData {
+            pbr_materials: &rough_metal,
+            scene_lights: Some(&lit),
+            ..SceneData::default()
+        },
+    );
+    let names: Vec<String> = v.light_defs().into_iter().map(|(n, _)| n).collect();
+    assert!(names.contains(&defs::MULTISCATTER.to_string()), "{names:?}");
+    assert!(names.contains(&defs::NO_DIFFUSE.to_string()), "{names:?}");
+    assert!(
+        v.light_name()
+            .contains("ambient+cook_torrance+multiscatter"),
+        "{}",
+        v.light_name()
+    );
+    // A Phong variant never compensates, whatever it says.
+    let phong = Variant {
+        multiscatter: true,
+        ..Variant::COMPLETE
+    };
+    assert!(!phong.pbr_terms().multiscatter);
+    assert!(
+        !phong
+            .light_defs()
+            .iter()
+            .any(|(n, _)| n == defs::MULTISCATTER)
+    );
+}
+
+#[test]
 fn the_numeric_path_follows_the_scene() {
     let shiny: &'static [Material] = Box::leak(Box::new([material([0.5; 3])]));
     let near: &'static [Light] = Box::leak(Box::new([light([1.0; 3])]));
@@ -340,6 +435,7 @@ fn the_numeric_path_follows_the_scene() {
         cameras,
         extent,
         scene_lights: None,
+        pbr_materials: &[],
     };
     let range = |data: &SceneData<'_>| Variant::for_scene(Variant::COMPLETE, data).range;
     let unit: &'static [Mat4] = Box::leak(Box::new([Mat4::IDENTITY]));

@@ -8,6 +8,7 @@ use rand::{Rng, SeedableRng, rngs::StdRng};
 use super::kernels::Params;
 use super::lights::{FalloffForm, LightScene, LightSetup};
 use super::stats::Unit;
+use candela::defs::PbrTerms;
 use candela::layout::Model;
 use candela::material_table::TABLE;
 use candela::reference;
@@ -108,8 +109,8 @@ pub(crate) enum Truth {
     /// The exact dielectric Fresnel reflectance of the element's (cos theta, eta).
     Fresnel,
     /// The element shaded physically (`candela::pbr`) by a scene's lights: `candela::pbr_lights`'
-    /// twin, or with `true` the light list's.
-    PbrLights(LightScene, bool),
+    /// twin, or with `true` the light list's, composed for the terms.
+    PbrLights(LightScene, bool, PbrTerms),
     /// Nothing: the floor's bytes are not a lighting result.
     None,
 }
@@ -1110,7 +1111,7 @@ pub(crate) fn exact(truth: Truth, setting: &Setting, input: Input, inputs: &[f32
         return super::lights::exact_gouraud(scene, setting, inputs);
     }
     let twin = match truth {
-        Truth::Lights(scene, list) | Truth::PbrLights(scene, list) => {
+        Truth::Lights(scene, list) | Truth::PbrLights(scene, list, _) => {
             Some(super::lights::SceneTwin::new(scene, list))
         }
         _ => None,
@@ -1153,11 +1154,11 @@ pub(crate) fn exact(truth: Truth, setting: &Setting, input: Input, inputs: &[f32
                 let light = setting.falloff.unwrap_or_default();
                 vec![super::lights::exact_falloff(form, &light, position)]
             }
-            Truth::PbrLights(..) => {
+            Truth::PbrLights(_, _, terms) => {
                 let (normal, position) = surface(c);
                 let pbr = super::lights::pbr_material().into();
                 twin.as_ref()
-                    .map(|t| t.shade_pbr(pbr, normal, position, setting.view_pos))
+                    .map(|t| t.shade_pbr(terms, pbr, normal, position, setting.view_pos))
                     .unwrap_or_default()
                     .to_array()
                     .to_vec()

@@ -12,6 +12,7 @@ use super::groups::{
     setting, variant,
 };
 use super::stats::Unit;
+use candela::defs::PbrTerms;
 use candela::layout::{self, Lights};
 use candela::lights::{Falloff, Intensities, LightSource, SceneLights};
 use candela::reference;
@@ -53,6 +54,8 @@ pub(crate) enum Form {
     Pbr,
     /// `candela::pbr_light_list` from a storage buffer.
     PbrStorage,
+    /// `candela::pbr_lights` with the compensated lobe (`CANDELA_MULTISCATTER`).
+    PbrMultiscatter,
     /// The same physically based formulas by hand, in one file, point lights only.
     PbrHand,
 }
@@ -76,7 +79,9 @@ impl LightSetup {
     pub fn defs(&self) -> Vec<(String, ShaderDefValue)> {
         let counts = self.scene.lights().counts();
         let lights = match self.form {
-            Form::Specialised | Form::PerVertex | Form::Pbr => LightLayout::Specialised(counts),
+            Form::Specialised | Form::PerVertex | Form::Pbr | Form::PbrMultiscatter => {
+                LightLayout::Specialised(counts)
+            }
             Form::Storage | Form::PbrStorage => LightLayout::Dynamic(ListBuffer::Storage),
             Form::Uniform => LightLayout::Dynamic(ListBuffer::Uniform {
                 capacity: UNIFORM_CAPACITY,
@@ -90,6 +95,8 @@ impl LightSetup {
         };
         let mut out = Variant {
             lights,
+            pbr: self.form == Form::PbrMultiscatter,
+            multiscatter: self.form == Form::PbrMultiscatter,
             ..Variant::COMPLETE
         }
         .light_defs();
@@ -117,9 +124,12 @@ impl LightSetup {
     pub fn bytes(&self) -> Result<Vec<u8>, Error> {
         let lights = self.scene.lights();
         Ok(match self.form {
-            Form::Specialised | Form::PerVertex | Form::Lecture | Form::Pbr | Form::PbrHand => {
-                lights.specialised().to_bytes()
-            }
+            Form::Specialised
+            | Form::PerVertex
+            | Form::Lecture
+            | Form::Pbr
+            | Form::PbrMultiscatter
+            | Form::PbrHand => lights.specialised().to_bytes(),
             Form::Storage | Form::PbrStorage => lights.list().storage_bytes(),
             Form::Uniform => lights.list().uniform_bytes(UNIFORM_CAPACITY)?,
         })
@@ -211,8 +221,9 @@ fn lit(
         Form::Specialised | Form::Lecture => Truth::Lights(scene, false),
         Form::Storage | Form::Uniform => Truth::Lights(scene, true),
         Form::PerVertex => Truth::Gouraud(scene),
-        Form::Pbr | Form::PbrHand => Truth::PbrLights(scene, false),
-        Form::PbrStorage => Truth::PbrLights(scene, true),
+        Form::Pbr | Form::PbrHand => Truth::PbrLights(scene, false, PbrTerms::COMPLETE),
+        Form::PbrStorage => Truth::PbrLights(scene, true, PbrTerms::COMPLETE),
+        Form::PbrMultiscatter => Truth::PbrLights(scene, false, PbrTerms::MULTISCATTER),
     };
     VariantSpec {
         role: match (form, scene.count) {
@@ -223,7 +234,7 @@ fn lit(
         source: Some(("lights.wgsl", LIGHTS)),
         defs: match form {
             Form::Storage | Form::Uniform => &["BENCH_LIGHT_LIST"],
-            Form::Pbr => &["BENCH_PBR"],
+            Form::Pbr | Form::PbrMultiscatter => &["BENCH_PBR"],
             Form::PbrStorage => &["BENCH_PBR", "BENCH_LIGHT_LIST"],
             Form::PbrHand => &["BENCH_PBR_HAND"],
             _ => &[],
@@ -274,6 +285,14 @@ pub(crate) fn cost_group() -> GroupSpec {
                 Form::Pbr,
                 "candela::pbr_lights::pbr_shade_lights (Burley, GGX from n x h, \
                  height-correlated Smith, Schlick), CANDELA_POINT_LIGHTS = n",
+            ));
+            variants.push(lit(
+                "pbr-multiscatter",
+                "PBR compensated, specialised",
+                point(n),
+                Form::PbrMultiscatter,
+                "candela::pbr_lights with CANDELA_MULTISCATTER: the lobe times \
+                 energy_compensation(f0, specular_albedo(n.v, alpha))",
             ));
             variants.push(lit(
                 "pbr-dynamic",
@@ -367,6 +386,12 @@ pub(crate) fn cost_group() -> GroupSpec {
                 "PBR against PBR by hand, 256 lights",
                 "pbr-256",
                 "pbr-hand-256",
+                None,
+            ),
+            comparison(
+                "PBR compensated against PBR, 16 lights",
+                "pbr-multiscatter-16",
+                "pbr-16",
                 None,
             ),
             comparison("PBR against Phong, 1 light", "pbr-1", "specialised-1", None),
@@ -594,9 +619,10 @@ impl SceneTwin {
         }
     }
 
-    /// The physically based colour at a fragment.
+    /// The physically based colour at a fragment, of the shader composed for `terms`.
     pub fn shade_pbr(
         &self,
+        terms: PbrTerms,
         material: reference::DPbrMaterial,
         normal: DVec3,
         frag_pos: DVec3,
@@ -604,11 +630,18 @@ impl SceneTwin {
     ) -> DVec3 {
         match self {
             SceneTwin::Specialised(l) => {
-                reference::pbr_shade_lights(material, normal, frag_pos, view_pos, l)
+                reference::pbr_shade_lights_with(terms, material, normal, frag_pos, view_pos, l)
             }
-            SceneTwin::List(l) => {
-                reference::pbr_shade_light_list(material, normal, frag_pos, view_pos, l)
-            }
+            SceneTwin::List(l) => reference::pbr_shade_light_range_with(
+                terms,
+                material,
+                normal,
+                frag_pos,
+                view_pos,
+                0,
+                u32::MAX,
+                l,
+            ),
         }
     }
 }

@@ -5,8 +5,11 @@
 //! Khronos PBR Neutral to an sRGB target. A second view puts the same sphere under the
 //! lecture's Phong model and under physically based shading side by side.
 //!
+//! The rough spheres' specular lobe is compensated for multiple scattering (Filament's and
+//! Bevy's default), so the rough metals keep their brightness.
+//!
 //! Keys: `c` switches the grid and the comparison; `l` the dynamic light list and the
-//! specialised lights; `+` and `-` double and halve the lights' power.
+//! specialised lights; `m` the compensation; `+` and `-` double and halve the lights' power.
 //! `cargo run --release --example pbr [-- --screenshot PATH]`
 
 mod common;
@@ -28,6 +31,10 @@ impl common::Example for Pbr {
     fn ui(&mut self, ui: &mut egui::Ui) {
         ui.checkbox(&mut self.0.compare, "Phong beside PBR (c)");
         ui.checkbox(&mut self.0.dynamic, "dynamic light list (l)");
+        ui.checkbox(
+            &mut self.0.multiscatter,
+            "multiple-scattering compensation (m)",
+        );
         ui.add(
             egui::Slider::new(&mut self.0.power, 10.0..=3000.0)
                 .logarithmic(true)
@@ -44,6 +51,7 @@ impl common::Example for Pbr {
         match key {
             "c" => self.0.compare = !self.0.compare,
             "l" => self.0.dynamic = !self.0.dynamic,
+            "m" => self.0.multiscatter = !self.0.multiscatter,
             "+" | "=" => self.0.power = (self.0.power * 2.0).min(3000.0),
             "-" => self.0.power = (self.0.power / 2.0).max(10.0),
             _ => return false,
@@ -52,7 +60,7 @@ impl common::Example for Pbr {
     }
 
     fn keys(&self) -> &'static str {
-        "c: grid or comparison; l: dynamic list or specialised; +/-: power"
+        "c: grid or comparison; l: dynamic list or specialised; m: compensation; +/-: power"
     }
 }
 

@@ -326,15 +326,20 @@ pub struct PbrSpheres {
     pub dynamic: bool,
     /// The four lights' radiance at 1 unit (they fall off with the inverse square).
     pub power: f32,
+    /// Whether the specular lobe is compensated for multiple scattering where the materials
+    /// need it ([`Variant::for_scene`] decides; `CANDELA_MULTISCATTER`).
+    pub multiscatter: bool,
 }
 
 impl Default for PbrSpheres {
-    /// LearnOpenGL's PBR lighting: four white lights of 300, the grid.
+    /// LearnOpenGL's PBR lighting: four white lights of 300, the grid, the compensated lobe
+    /// (as Filament and Bevy shade).
     fn default() -> Self {
         Self {
             compare: false,
             dynamic: false,
             power: 300.0,
+            multiscatter: true,
         }
     }
 }
@@ -399,13 +404,26 @@ pub fn pbr_spheres(p: &PbrSpheres) -> Result<Scene, Error> {
             Mat4::from_translation(at),
         )
     };
+    // The physically based variant the materials need: its terms and whether to compensate.
+    let pbr_variant = |materials: &[PbrMaterial]| {
+        let base = needs(p.dynamic, &sources, &[phong], &[Mat4::IDENTITY], false);
+        Variant::for_scene(
+            Variant {
+                pbr: true,
+                multiscatter: p.multiscatter,
+                ..base
+            },
+            &SceneData {
+                pbr_materials: materials,
+                models: &[Mat4::IDENTITY],
+                scene_lights: Some(&sources),
+                ..SceneData::default()
+            },
+        )
+    };
     let mut objects = Vec::new();
     if p.compare {
         let variant = needs(p.dynamic, &sources, &[phong], &[Mat4::IDENTITY], false);
-        let pbr = Variant {
-            pbr: true,
-            ..variant
-        };
         let material = PbrMaterial::new(Vec3::new(0.5, 0.0, 0.0), 0.0, 0.4);
         objects.push(Object {
             label: Some("Phong".into()),
@@ -413,20 +431,22 @@ pub fn pbr_spheres(p: &PbrSpheres) -> Result<Scene, Error> {
         });
         objects.push(Object {
             label: Some("PBR".into()),
-            ..placed(Vec3::new(1.25, 0.0, 0.0), Some(material), pbr)
+            ..placed(
+                Vec3::new(1.25, 0.0, 0.0),
+                Some(material),
+                pbr_variant(&[material]),
+            )
         });
     } else {
-        let variant = Variant {
-            pbr: true,
-            ..needs(p.dynamic, &sources, &[phong], &[Mat4::IDENTITY], false)
-        };
         let offset = (PBR_GRID - 1) as f32 / 2.0;
-        for row in 0..PBR_GRID {
-            for column in 0..PBR_GRID {
-                let at = Vec3::new(column as f32 - offset, row as f32 - offset, 0.0) * spacing;
-                let material = pbr_grid_material(column, row);
-                objects.push(placed(at, Some(material), variant));
-            }
+        let materials: Vec<PbrMaterial> = (0..PBR_GRID * PBR_GRID)
+            .map(|i| pbr_grid_material(i % PBR_GRID, i / PBR_GRID))
+            .collect();
+        let variant = pbr_variant(&materials);
+        for (i, material) in materials.into_iter().enumerate() {
+            let (column, row) = (i % PBR_GRID, i / PBR_GRID);
+            let at = Vec3::new(column as f32 - offset, row as f32 - offset, 0.0) * spacing;
+            objects.push(placed(at, Some(material), variant));
         }
     }
     let distance = if p.compare { 5.0 } else { 15.0 };

@@ -240,11 +240,21 @@ impl<'a> Probe<'a> {
         {
             // The light pipeline's physically based radiance, through its tone map, encoded.
             let pbr = pbr.into();
+            let terms = variant.pbr_terms();
             let radiance = match variant.lights {
                 LightLayout::Specialised(_) => {
-                    reference::pbr_shade_lights(pbr, normal, position, self.eye, lights)
+                    reference::pbr_shade_lights_with(terms, pbr, normal, position, self.eye, lights)
                 }
-                _ => reference::pbr_shade_light_list(pbr, normal, position, self.eye, list),
+                _ => reference::pbr_shade_light_range_with(
+                    terms,
+                    pbr,
+                    normal,
+                    position,
+                    self.eye,
+                    0,
+                    u32::MAX,
+                    list,
+                ),
             };
             return reference::linear_to_srgb(reference::tonemap_pbr_neutral(radiance));
         }

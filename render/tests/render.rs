@@ -510,6 +510,23 @@ fn pbr_spheres_specialised_dynamic_and_beside_phong() {
             );
         }
     }
+    // The grid's metals need the compensation, so its variant has it; without it asked for, the
+    // single-scattering lobe is drawn, and also matches its twin.
+    let grid = light_scenes::pbr_spheres(&light_scenes::PbrSpheres::default()).unwrap();
+    assert!(
+        grid.objects
+            .iter()
+            .all(|o| o.shader_name().contains("+cook_torrance+multiscatter.")),
+        "{}",
+        grid.objects[0].shader_name()
+    );
+    let single = light_scenes::PbrSpheres {
+        multiscatter: false,
+        ..Default::default()
+    };
+    let scene = light_scenes::pbr_spheres(&single).unwrap();
+    assert!(!scene.objects[0].shader_name().contains("multiscatter"));
+    check_sized("pbr (single scattering)", &scene, 1280, 960);
     // Brighter than the tone map's knee everywhere the spheres face a light, darker elsewhere: the
     // comparison's PBR sphere is not clipped where its Phong twin is.
     let p = light_scenes::PbrSpheres {

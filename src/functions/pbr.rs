@@ -5,6 +5,7 @@ pub mod twin {
     pub use crate::layout::DPbrMaterial;
     use glam::DVec3;
 
+    use crate::defs::PbrTerms;
     use crate::reference::{
         DDirectionalLight, DPointLight, DSpotLight, burley, directional_incidence,
         distribution_ggx_cross, energy_compensation, fresnel_schlick, normalize_or_zero,
@@ -39,7 +40,7 @@ pub mod twin {
         view_dir: DVec3,
     ) -> DVec3 {
         pbr_shade_from_with(
-            false,
+            PbrTerms::COMPLETE,
             material,
             light_ambient,
             light_radiance,
@@ -49,10 +50,11 @@ pub mod twin {
         )
     }
 
-    /// [`pbr_shade_from`] as composed with `CANDELA_MULTISCATTER` where `multiscatter`: `f_r`
-    /// times `energy_compensation(f0, specular_albedo(n.v, alpha))`.
+    /// [`pbr_shade_from`] as composed for `terms` (a variant's term defs and
+    /// `CANDELA_MULTISCATTER`): each term left out is zero; with `multiscatter`, `f_r` times
+    /// `energy_compensation(f0, specular_albedo(n.v, alpha))`.
     pub fn pbr_shade_from_with(
-        multiscatter: bool,
+        terms: PbrTerms,
         material: DPbrMaterial,
         light_ambient: DVec3,
         light_radiance: DVec3,
@@ -65,15 +67,25 @@ pub mod twin {
         let h = normalize_or_zero(light_dir + view_dir);
         let l_dot_h = cosine(light_dir, h);
         let alpha = roughness_from_perceptual(material.perceptual_roughness);
-        let diffuse = pbr_diffuse_color(material) * burley(n_dot_v, n_dot_l, l_dot_h, alpha);
-        let f0 = pbr_f0(material);
-        let mut specular = distribution_ggx_cross(normal, h, alpha)
-            * visibility_smith_ggx(n_dot_v, n_dot_l, alpha)
-            * fresnel_schlick(f0, 1.0, l_dot_h);
-        if multiscatter {
-            specular *= energy_compensation(f0, specular_albedo(n_dot_v, alpha));
+        let mut lobes = DVec3::ZERO;
+        if terms.diffuse {
+            lobes += pbr_diffuse_color(material) * burley(n_dot_v, n_dot_l, l_dot_h, alpha);
         }
-        light_radiance * ((diffuse + specular) * n_dot_l) + light_ambient * material.base_color
+        if terms.specular {
+            let f0 = pbr_f0(material);
+            let mut specular = distribution_ggx_cross(normal, h, alpha)
+                * visibility_smith_ggx(n_dot_v, n_dot_l, alpha)
+                * fresnel_schlick(f0, 1.0, l_dot_h);
+            if terms.multiscatter {
+                specular *= energy_compensation(f0, specular_albedo(n_dot_v, alpha));
+            }
+            lobes += specular;
+        }
+        let mut color = light_radiance * (lobes * n_dot_l);
+        if terms.ambient {
+            color += light_ambient * material.base_color;
+        }
+        color
     }
 
     /// The incidence's strength times `pbr_shade_from` with the light's ambient and diffuse
@@ -84,17 +96,28 @@ pub mod twin {
         normal: DVec3,
         view_dir: DVec3,
     ) -> DVec3 {
+        pbr_directional_light_with(PbrTerms::COMPLETE, material, light, normal, view_dir)
+    }
+
+    /// [`pbr_directional_light`] as composed for `terms`.
+    pub fn pbr_directional_light_with(
+        terms: PbrTerms,
+        material: DPbrMaterial,
+        light: DDirectionalLight,
+        normal: DVec3,
+        view_dir: DVec3,
+    ) -> DVec3 {
         let incidence = directional_incidence(light);
-        let dir = incidence.truncate();
-        incidence.w
-            * pbr_shade_from(
-                material,
-                light.ambient,
-                light.diffuse,
-                normal,
-                dir,
-                view_dir,
-            )
+        let (dir, w) = (incidence.truncate(), incidence.w);
+        w * pbr_shade_from_with(
+            terms,
+            material,
+            light.ambient,
+            light.diffuse,
+            normal,
+            dir,
+            view_dir,
+        )
     }
 
     /// The falloff times `pbr_shade_from` with the light's ambient and diffuse members. Twin of
@@ -106,17 +129,36 @@ pub mod twin {
         frag_pos: DVec3,
         view_dir: DVec3,
     ) -> DVec3 {
+        pbr_point_light_with(
+            PbrTerms::COMPLETE,
+            material,
+            light,
+            normal,
+            frag_pos,
+            view_dir,
+        )
+    }
+
+    /// [`pbr_point_light`] as composed for `terms`.
+    pub fn pbr_point_light_with(
+        terms: PbrTerms,
+        material: DPbrMaterial,
+        light: DPointLight,
+        normal: DVec3,
+        frag_pos: DVec3,
+        view_dir: DVec3,
+    ) -> DVec3 {
         let incidence = point_incidence(light, frag_pos);
-        let dir = incidence.truncate();
-        incidence.w
-            * pbr_shade_from(
-                material,
-                light.ambient,
-                light.diffuse,
-                normal,
-                dir,
-                view_dir,
-            )
+        let (dir, w) = (incidence.truncate(), incidence.w);
+        w * pbr_shade_from_with(
+            terms,
+            material,
+            light.ambient,
+            light.diffuse,
+            normal,
+            dir,
+            view_dir,
+        )
     }
 
     /// The incidence's strength times `pbr_shade_from` with the light's ambient and diffuse
@@ -128,17 +170,36 @@ pub mod twin {
         frag_pos: DVec3,
         view_dir: DVec3,
     ) -> DVec3 {
+        pbr_spot_light_with(
+            PbrTerms::COMPLETE,
+            material,
+            light,
+            normal,
+            frag_pos,
+            view_dir,
+        )
+    }
+
+    /// [`pbr_spot_light`] as composed for `terms`.
+    pub fn pbr_spot_light_with(
+        terms: PbrTerms,
+        material: DPbrMaterial,
+        light: DSpotLight,
+        normal: DVec3,
+        frag_pos: DVec3,
+        view_dir: DVec3,
+    ) -> DVec3 {
         let incidence = spot_incidence(light, frag_pos);
-        let dir = incidence.truncate();
-        incidence.w
-            * pbr_shade_from(
-                material,
-                light.ambient,
-                light.diffuse,
-                normal,
-                dir,
-                view_dir,
-            )
+        let (dir, w) = (incidence.truncate(), incidence.w);
+        w * pbr_shade_from_with(
+            terms,
+            material,
+            light.ambient,
+            light.diffuse,
+            normal,
+            dir,
+            view_dir,
+        )
     }
 }
 
@@ -148,6 +209,7 @@ pub mod bound {
     use crate::accuracy::order::clamp;
     use crate::accuracy::{BVec3, Bounded};
     use crate::defs::NumericRange;
+    use crate::defs::PbrTerms;
     use crate::functions::diffuse::bound::burley_bounded;
     use crate::functions::directional::bound::directional_incidence_bounded;
     use crate::functions::fresnel::bound::fresnel_schlick_bounded;
@@ -193,7 +255,7 @@ pub mod bound {
         range: NumericRange,
     ) -> BVec3 {
         pbr_shade_from_with(
-            false,
+            PbrTerms::COMPLETE,
             material,
             light_ambient,
             light_radiance,
@@ -204,12 +266,12 @@ pub mod bound {
         )
     }
 
-    /// [`pbr_shade_from`] as composed with `CANDELA_MULTISCATTER` where `multiscatter`: the
-    /// lobe's product with [`crate::accuracy::energy_compensation`] of
+    /// [`pbr_shade_from`] as composed for `terms`: a term left out is exactly zero; with
+    /// `multiscatter`, the lobe's product with [`crate::accuracy::energy_compensation`] of
     /// [`crate::accuracy::specular_albedo`] (u).
     #[allow(clippy::too_many_arguments)]
     pub fn pbr_shade_from_with(
-        multiscatter: bool,
+        terms: PbrTerms,
         material: &PbrMaterial,
         light_ambient: Vec3,
         light_radiance: Vec3,
@@ -219,7 +281,7 @@ pub mod bound {
         range: NumericRange,
     ) -> BVec3 {
         pbr_shade_from_bounded(
-            multiscatter,
+            terms,
             material,
             [light_ambient, light_radiance].map(BVec3::input),
             BVec3::input(normal),
@@ -231,7 +293,7 @@ pub mod bound {
 
     /// [`pbr_shade_from_with`] of computed directions and intensities (ambient, radiance).
     fn pbr_shade_from_bounded(
-        multiscatter: bool,
+        terms: PbrTerms,
         material: &PbrMaterial,
         [ambient, radiance]: [BVec3; 2],
         normal: BVec3,
@@ -244,22 +306,37 @@ pub mod bound {
         let h = normalize_zero_bounded(light_dir + view_dir, range);
         let l_dot_h = cosine(light_dir, h);
         let alpha = roughness_from_perceptual(material.perceptual_roughness);
-        let fd = burley_bounded(n_dot_v, n_dot_l, l_dot_h, alpha);
-        let diffuse = pbr_diffuse_color(material).scale(fd);
-        let dv = distribution_ggx_cross_bounded(normal, h, alpha)
-            * visibility_smith_ggx_bounded(n_dot_v, n_dot_l, alpha);
-        let f0 = pbr_f0(material);
-        let fresnel = fresnel_schlick_bounded(f0, Bounded::exact(1.0), l_dot_h);
-        let mut specular = fresnel.scale(dv);
-        if multiscatter {
-            let compensation =
-                energy_compensation_bounded(f0, specular_albedo_bounded(n_dot_v, alpha));
-            specular = specular.zip(compensation, |x, y| x * y);
-        }
+        let zero = BVec3::input(Vec3::ZERO);
+        let diffuse = if terms.diffuse {
+            let fd = burley_bounded(n_dot_v, n_dot_l, l_dot_h, alpha);
+            pbr_diffuse_color(material).scale(fd)
+        } else {
+            zero
+        };
+        let specular = if terms.specular {
+            let dv = distribution_ggx_cross_bounded(normal, h, alpha)
+                * visibility_smith_ggx_bounded(n_dot_v, n_dot_l, alpha);
+            let f0 = pbr_f0(material);
+            let fresnel = fresnel_schlick_bounded(f0, Bounded::exact(1.0), l_dot_h);
+            let lobe = fresnel.scale(dv);
+            if terms.multiscatter {
+                let compensation =
+                    energy_compensation_bounded(f0, specular_albedo_bounded(n_dot_v, alpha));
+                lobe.zip(compensation, |x, y| x * y)
+            } else {
+                lobe
+            }
+        } else {
+            zero
+        };
         // The shader accumulates both lobes onto an exact zero: the first sum is exact.
         let lobes = diffuse + specular;
         let lit = radiance.zip(lobes.scale(n_dot_l), |x, y| x * y);
-        lit + ambient.zip(BVec3::input(material.base_color), |x, y| x * y)
+        if terms.ambient {
+            lit + ambient.zip(BVec3::input(material.base_color), |x, y| x * y)
+        } else {
+            lit
+        }
     }
 
     /// `pbr_directional_light(material, light, n, v)`: the incidence's rule, [`pbr_shade_from`]'s
@@ -289,7 +366,16 @@ pub mod bound {
     ) -> BVec3 {
         let (dir, w) = directional_incidence_bounded(light, range);
         let intensities = [light.ambient, light.diffuse].map(BVec3::input);
-        pbr_shade_from_bounded(false, material, intensities, normal, dir, view_dir, range).scale(w)
+        pbr_shade_from_bounded(
+            PbrTerms::COMPLETE,
+            material,
+            intensities,
+            normal,
+            dir,
+            view_dir,
+            range,
+        )
+        .scale(w)
     }
 
     /// `pbr_point_light(material, light, n, frag, v)`: [`crate::accuracy::point_incidence`]'s
@@ -322,7 +408,16 @@ pub mod bound {
     ) -> BVec3 {
         let (dir, w) = point_incidence_bounded(light, frag_pos, range);
         let intensities = [light.ambient, light.diffuse].map(BVec3::input);
-        pbr_shade_from_bounded(false, material, intensities, normal, dir, view_dir, range).scale(w)
+        pbr_shade_from_bounded(
+            PbrTerms::COMPLETE,
+            material,
+            intensities,
+            normal,
+            dir,
+            view_dir,
+            range,
+        )
+        .scale(w)
     }
 
     /// `pbr_spot_light(material, light, n, frag, v)`: [`crate::accuracy::spot_incidence`]'s
@@ -355,7 +450,16 @@ pub mod bound {
     ) -> BVec3 {
         let (dir, w) = spot_incidence_bounded(light, frag_pos, range);
         let intensities = [light.ambient, light.diffuse].map(BVec3::input);
-        pbr_shade_from_bounded(false, material, intensities, normal, dir, view_dir, range).scale(w)
+        pbr_shade_from_bounded(
+            PbrTerms::COMPLETE,
+            material,
+            intensities,
+            normal,
+            dir,
+            view_dir,
+            range,
+        )
+        .scale(w)
     }
 }
 

@@ -5,9 +5,10 @@
 pub mod twin {
     use glam::DVec3;
 
+    use crate::defs::PbrTerms;
     use crate::reference::{
         DLightList, DPackedLight, DPbrMaterial, LIGHT_DIRECTIONAL, LIGHT_POINT, LIGHT_SPOT,
-        normalize_or_zero, pbr_directional_light, pbr_point_light, pbr_spot_light,
+        normalize_or_zero, pbr_directional_light_with, pbr_point_light_with, pbr_spot_light_with,
     };
 
     /// The kind's `candela::pbr` light, zero for an unknown kind. Twin of
@@ -19,12 +20,35 @@ pub mod twin {
         frag_pos: DVec3,
         view_dir: DVec3,
     ) -> DVec3 {
+        pbr_packed_light_with(
+            PbrTerms::COMPLETE,
+            material,
+            light,
+            normal,
+            frag_pos,
+            view_dir,
+        )
+    }
+
+    /// [`pbr_packed_light`] as composed for `terms`.
+    pub fn pbr_packed_light_with(
+        terms: PbrTerms,
+        material: DPbrMaterial,
+        light: DPackedLight,
+        normal: DVec3,
+        frag_pos: DVec3,
+        view_dir: DVec3,
+    ) -> DVec3 {
         match light.kind {
             LIGHT_DIRECTIONAL => {
-                pbr_directional_light(material, light.directional(), normal, view_dir)
+                pbr_directional_light_with(terms, material, light.directional(), normal, view_dir)
             }
-            LIGHT_POINT => pbr_point_light(material, light.point(), normal, frag_pos, view_dir),
-            LIGHT_SPOT => pbr_spot_light(material, light.spot(), normal, frag_pos, view_dir),
+            LIGHT_POINT => {
+                pbr_point_light_with(terms, material, light.point(), normal, frag_pos, view_dir)
+            }
+            LIGHT_SPOT => {
+                pbr_spot_light_with(terms, material, light.spot(), normal, frag_pos, view_dir)
+            }
             _ => DVec3::ZERO,
         }
     }
@@ -42,13 +66,41 @@ pub mod twin {
         count: u32,
         list: &DLightList,
     ) -> DVec3 {
+        pbr_shade_light_range_with(
+            PbrTerms::COMPLETE,
+            material,
+            normal,
+            frag_pos,
+            view_pos,
+            first,
+            count,
+            list,
+        )
+    }
+
+    /// [`pbr_shade_light_range`] as composed for `terms` (a variant's term defs and
+    /// `CANDELA_MULTISCATTER`); without `ambient` the scene's ambient term is zero too.
+    #[allow(clippy::too_many_arguments)]
+    pub fn pbr_shade_light_range_with(
+        terms: PbrTerms,
+        material: DPbrMaterial,
+        normal: DVec3,
+        frag_pos: DVec3,
+        view_pos: DVec3,
+        first: u32,
+        count: u32,
+        list: &DLightList,
+    ) -> DVec3 {
         let norm = normalize_or_zero(normal);
         let view_dir = normalize_or_zero(view_pos - frag_pos);
         let begin = (first as usize).min(list.lights.len());
         let end = begin + (count as usize).min(list.lights.len() - begin);
-        let mut color = material.emissive + list.ambient * material.base_color;
+        let mut color = material.emissive;
+        if terms.ambient {
+            color += list.ambient * material.base_color;
+        }
         for light in &list.lights[begin..end] {
-            color += pbr_packed_light(material, *light, norm, frag_pos, view_dir);
+            color += pbr_packed_light_with(terms, material, *light, norm, frag_pos, view_dir);
         }
         color
     }

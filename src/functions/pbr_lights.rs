@@ -4,9 +4,10 @@
 pub mod twin {
     use glam::DVec3;
 
+    use crate::defs::PbrTerms;
     use crate::reference::{
-        DLights, DPbrMaterial, normalize_or_zero, pbr_directional_light, pbr_point_light,
-        pbr_spot_light,
+        DLights, DPbrMaterial, normalize_or_zero, pbr_directional_light_with, pbr_point_light_with,
+        pbr_spot_light_with,
     };
 
     /// `m.emissive + lights.ambient * m.base_color` plus every light's contribution, with the
@@ -20,17 +21,41 @@ pub mod twin {
         view_pos: DVec3,
         lights: &DLights,
     ) -> DVec3 {
+        pbr_shade_lights_with(
+            PbrTerms::COMPLETE,
+            material,
+            normal,
+            frag_pos,
+            view_pos,
+            lights,
+        )
+    }
+
+    /// [`pbr_shade_lights`] as composed for `terms` (a variant's term defs and
+    /// `CANDELA_MULTISCATTER`, [`crate::variant::Variant::light_defs`]); without `ambient` the
+    /// scene's ambient term is zero too.
+    pub fn pbr_shade_lights_with(
+        terms: PbrTerms,
+        material: DPbrMaterial,
+        normal: DVec3,
+        frag_pos: DVec3,
+        view_pos: DVec3,
+        lights: &DLights,
+    ) -> DVec3 {
         let norm = normalize_or_zero(normal);
         let view_dir = normalize_or_zero(view_pos - frag_pos);
-        let mut color = material.emissive + lights.ambient * material.base_color;
+        let mut color = material.emissive;
+        if terms.ambient {
+            color += lights.ambient * material.base_color;
+        }
         for light in &lights.directional {
-            color += pbr_directional_light(material, *light, norm, view_dir);
+            color += pbr_directional_light_with(terms, material, *light, norm, view_dir);
         }
         for light in &lights.point {
-            color += pbr_point_light(material, *light, norm, frag_pos, view_dir);
+            color += pbr_point_light_with(terms, material, *light, norm, frag_pos, view_dir);
         }
         for light in &lights.spot {
-            color += pbr_spot_light(material, *light, norm, frag_pos, view_dir);
+            color += pbr_spot_light_with(terms, material, *light, norm, frag_pos, view_dir);
         }
         color
     }
