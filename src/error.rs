@@ -156,6 +156,10 @@ pub enum Error {
     /// of elements.
     #[error("invalid input: {0}")]
     Input(String),
+    /// The browser sweep could not run: no browser started, its page failed (a WGSL compile
+    /// error names the function and Tint's line), or it did not report in time.
+    #[error("browser: {0}")]
+    Browser(String),
     /// A file could not be read.
     #[error("cannot read `{path}`: {source}")]
     Io {

@@ -61,6 +61,8 @@
 include!(concat!(env!("OUT_DIR"), "/functions.rs"));
 
 pub mod accuracy;
+#[cfg(feature = "browser")]
+pub mod browser;
 mod compose;
 pub mod cost;
 pub mod defs;

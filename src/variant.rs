@@ -858,9 +858,7 @@ fn pbr_needs(
         ambient: base.ambient && ambient,
         diffuse: base.diffuse && diffuse,
         specular,
-        multiscatter: base.multiscatter
-            && specular
-            && materials.iter().any(compensation_matters),
+        multiscatter: base.multiscatter && specular && materials.iter().any(compensation_matters),
     }
 }
 

@@ -210,7 +210,7 @@ pub fn run_case(gpu: &Gpu, case: &Case, samples: usize, seed: u64) -> Result<Vec
 }
 
 /// `call` with the defs of the numeric path `range` added to its own.
-fn on_path(call: &Call, range: NumericRange) -> Call {
+pub(crate) fn on_path(call: &Call, range: NumericRange) -> Call {
     let mut call = call.clone();
     call.defs.extend(range.defs());
     call
@@ -224,6 +224,21 @@ pub fn run_with(
     samples: usize,
     seed: u64,
 ) -> Result<Report, Error> {
+    let (inputs, edges) = inputs(case, range, samples, seed)?;
+    let kernel = gpu.kernel(&on_path(&case.call, range))?;
+    let outputs = kernel.run(gpu, &inputs)?;
+    Ok(judge(case, range, &inputs, &outputs, edges))
+}
+
+/// The packed inputs of `case`'s sweep on `range`: its finite edge and stress elements first,
+/// then `samples` random ones (seeded) from that path's domain; and how many edge elements
+/// lead. What [`run_with`] runs, and the browser sweep sends to its page.
+pub(crate) fn inputs(
+    case: &Case,
+    range: NumericRange,
+    samples: usize,
+    seed: u64,
+) -> Result<(Vec<f32>, usize), Error> {
     let mut rng = StdRng::seed_from_u64(seed);
     let floats = case.call.input_floats();
     // The contract is about finite inputs: stress sets built by arithmetic may overflow. (A
@@ -260,9 +275,7 @@ pub fn run_with(
         }
         inputs.extend(sample);
     }
-    let kernel = gpu.kernel(&on_path(&case.call, range))?;
-    let outputs = kernel.run(gpu, &inputs)?;
-    Ok(judge(case, range, &inputs, &outputs, edges.len()))
+    Ok((inputs, edges.len()))
 }
 
 /// For each packed float of an element, whether it is an f32 (not the bits of a `u32`).

@@ -1,6 +1,7 @@
 //! `candela generate`: every file made from the code, written again (or, with `--check`, compared
 //! with what is committed): the WESL package, `docs/variants.md`, the contract table of
-//! `docs/accuracy.md`, the README's module table, and the composed-kernel snapshots.
+//! `docs/accuracy.md`, the README's module table, the web page's scenes (`web/scenes.js`), and
+//! the composed-kernel snapshots.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -130,6 +131,7 @@ pub fn files() -> Result<Vec<(String, String)>, Error> {
         "README.md".into(),
         readme_with_modules(&read("README.md")?)?,
     ));
+    files.push(("web/scenes.js".into(), candela_render::web::scenes_js()?));
     Ok(files)
 }
 

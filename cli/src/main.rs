@@ -84,6 +84,14 @@ enum Command {
         /// Compose the kernels with naga_oil, or with wesl from the generated WESL package.
         #[arg(long, default_value = "naga_oil", value_name = "naga_oil|wesl")]
         composer: candela::gpu::Composer,
+        /// Run the kernels in a headless Chromium's WebGPU (Tint, Dawn, and the browser's
+        /// adapter: SwiftShader without a GPU) instead of on a wgpu adapter: `CANDELA_BROWSER`
+        /// or the first of chromium, chromium-browser, google-chrome on the PATH.
+        #[arg(long)]
+        browser: bool,
+        /// The browser sweep's time limit in seconds, after which the browser is stopped.
+        #[arg(long, default_value_t = 3600, value_name = "SECONDS")]
+        browser_timeout: u64,
     },
     /// Time every variant against its error on the current adapter (what `cargo bench` runs);
     /// write a markdown table and a time-against-error plot (SVG and PNG beside it).
@@ -148,7 +156,15 @@ fn main() -> ExitCode {
             seed,
             write,
             composer,
-        } => verify(samples, seed, write.as_deref(), composer),
+            browser,
+            browser_timeout,
+        } => verify(
+            samples,
+            seed,
+            write.as_deref(),
+            composer,
+            browser.then_some(std::time::Duration::from_secs(browser_timeout)),
+        ),
         Command::Generate { check } => generate::run(check),
         Command::Variants { pipeline } => variants(pipeline.as_deref()),
         Command::Bench {
@@ -387,6 +403,7 @@ fn verify(
     seed: u64,
     write: Option<&std::path::Path>,
     composer: candela::gpu::Composer,
+    browser: Option<std::time::Duration>,
 ) -> Result<bool, candela::Error> {
     use candela::verify::{self, contract};
     if write.is_some() && composer != candela::gpu::Composer::NagaOil {
@@ -395,27 +412,55 @@ fn verify(
                 .into(),
         ));
     }
-    let gpu = candela::gpu::Gpu::new()?;
-    let adapter = gpu.describe();
-    let composer_name = composer.name();
-    out!("adapter: {adapter}, kernels composed by {composer_name}");
-    out!("samples per function: {samples} random + edge and stress cases, seed {seed}\n");
-    out!("{}", contract::TABLE_HEADER);
-    let start = Instant::now();
     let mut cases = verify::cases();
     for case in &mut cases {
         case.call.composer = composer;
     }
-    let mut reports = Vec::new();
-    for case in &cases {
-        for report in verify::run_case(&gpu, case, samples, case.seed(seed))? {
-            out!("{}", report.table_row());
-            if let Some(failure) = &report.first_failure {
-                out!("|  first failure: {failure} |||||||||");
-            }
-            reports.push(report);
+    let start = Instant::now();
+    let print = |report: &verify::Report| {
+        out!("{}", report.table_row());
+        if let Some(failure) = &report.first_failure {
+            out!("|  first failure: {failure} |||||||||");
         }
-    }
+    };
+    let (adapter, reports) = if let Some(timeout) = browser {
+        if composer != candela::gpu::Composer::NagaOil {
+            return Err(candela::Error::Input(
+                "--browser runs naga_oil's kernels as WGSL text; leave out --composer".into(),
+            ));
+        }
+        let browser = candela::browser::Browser::find().ok_or_else(|| {
+            candela::Error::Browser(format!(
+                "no browser: set CANDELA_BROWSER or install one of {} (Debian: apt-get install chromium)",
+                candela::browser::BROWSER_NAMES.join(", ")
+            ))
+        })?;
+        out!(
+            "browser: {}, kernels composed by naga_oil and sent as WGSL text",
+            browser.program.display()
+        );
+        out!("samples per function: {samples} random + edge and stress cases, seed {seed}\n");
+        out!("{}", contract::TABLE_HEADER);
+        let run = browser
+            .with_timeout(timeout)
+            .sweep(&cases, samples, seed, print)?;
+        (run.adapter, run.reports)
+    } else {
+        let gpu = candela::gpu::Gpu::new()?;
+        let adapter = gpu.describe();
+        let composer_name = composer.name();
+        out!("adapter: {adapter}, kernels composed by {composer_name}");
+        out!("samples per function: {samples} random + edge and stress cases, seed {seed}\n");
+        out!("{}", contract::TABLE_HEADER);
+        let mut reports = Vec::new();
+        for case in &cases {
+            for report in verify::run_case(&gpu, case, samples, case.seed(seed))? {
+                print(&report);
+                reports.push(report);
+            }
+        }
+        (adapter, reports)
+    };
     let all_passed = reports.iter().all(|r| r.passed());
     out!(
         "\n{} in {:.1} s on {adapter}",

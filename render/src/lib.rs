@@ -24,6 +24,7 @@ pub mod mesh;
 pub mod probe;
 mod renderer;
 mod sources;
+pub mod web;
 
 pub use renderer::{
     DEPTH_FORMAT, Image, OFFSCREEN_FORMAT, Renderer, Viewport, read_texture, render,

@@ -73,7 +73,8 @@ exist), so they pass on being finite. Errors of `normal_matrix` and `world_norma
 to the result's size, and so are those of the light functions where their result exceeds 1 (a\n\
 falloff reaches 2^40, and the colours it scales with it).\n\n\
 This file is written by `cargo run --release -- verify --write docs/accuracy.md`: the table\n\
-below from the declarations, and one section per adapter it has been run on.\n\n\
+below from the declarations, and one section per adapter it has been run on (with `--browser`,\n\
+a browser's WebGPU: Tint's translation, Dawn, the browser's adapter).\n\n\
 ## The contract\n\n\
 | function | domain | bound, from WGSL's rules |\n|---|---|---|\n",
     );

@@ -2,7 +2,7 @@
 
 #[test]
 fn candelas_text_lights_the_sphere_on_another_wgpu_as_the_twin_does() {
-    let report = candela_wgpu29::render_and_check().expect("the pipeline builds and draws");
+    let report = candela_wgpu31::render_and_check().expect("the pipeline builds and draws");
     eprintln!("{report:?}");
     assert!(report.pixels > 150, "{} pixels", report.pixels);
     assert!(report.failures.is_empty(), "{:#?}", report.failures);
@@ -12,7 +12,7 @@ fn candelas_text_lights_the_sphere_on_another_wgpu_as_the_twin_does() {
 
 #[test]
 fn the_text_is_candelas_composition_not_naga_ir() {
-    let text = candela_wgpu29::composed_text().unwrap();
+    let text = candela_wgpu31::composed_text().unwrap();
     assert!(text.contains("fn shade("), "{text}");
     assert!(!text.contains("#import"));
 }

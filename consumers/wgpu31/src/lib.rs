@@ -76,7 +76,7 @@ pub struct Report {
 pub fn composed_text() -> Result<String, candela::Error> {
     let source = format!("const SIZE: f32 = {SIZE}.0;\n{SHADER}");
     Ok(candela::Shaders::new()?
-        .compose("wgpu29.wgsl", &source, &[])?
+        .compose("wgpu31.wgsl", &source, &[])?
         .wgsl)
 }
 
@@ -152,11 +152,11 @@ async fn run(wgsl: &str) -> Result<Report, String> {
             module: &module,
             entry_point: Some("vs_main"),
             compilation_options: Default::default(),
-            buffers: &[wgpu::VertexBufferLayout {
+            buffers: &[Some(wgpu::VertexBufferLayout {
                 array_stride: std::mem::size_of::<Vertex>() as u64,
                 step_mode: wgpu::VertexStepMode::Vertex,
                 attributes: &wgpu::vertex_attr_array![0 => Float32x2, 1 => Float32x3, 2 => Float32x3],
-            }],
+            })],
         },
         fragment: Some(wgpu::FragmentState {
             module: &module,
@@ -234,6 +234,7 @@ async fn run(wgsl: &str) -> Result<Report, String> {
         format,
         usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
         view_formats: &[],
+        texture_binding_view_dimension: None,
     });
     let view = target.create_view(&Default::default());
     // Rows padded to 256 bytes for the copy.
@@ -289,7 +290,10 @@ async fn run(wgsl: &str) -> Result<Report, String> {
     device
         .poll(wgpu::PollType::wait_indefinitely())
         .map_err(|e| format!("waiting for the GPU: {e}"))?;
-    let bytes = slice.get_mapped_range().to_vec();
+    let bytes = slice
+        .get_mapped_range()
+        .map_err(|e| format!("reading the pixels back: {e}"))?
+        .to_vec();
 
     let (mut failures, mut max_error) = (Vec::new(), 0.0f64);
     let eye = Vec3::from_slice(&VIEW_POS[..3]);

@@ -2,7 +2,7 @@
 //! with 1 where a pixel is not within its bound of the twin.
 
 fn main() {
-    match candela_wgpu29::render_and_check() {
+    match candela_wgpu31::render_and_check() {
         Ok(report) => {
             println!(
                 "{} ({}): {} pixels, max error {:.2e}, centre {:?}, {} outside their bound",
