@@ -78,14 +78,16 @@ fn ripple(p: vec2<f32>, phase: f32) -> vec3<f32> {
 // r = 0 is a cone tip unless sin(2t) = 0: the gradient has no limit there, and at the origin
 // (dir = 0) m is the symmetric choice (0, 0, 1).
 fn ripple_normal_unnormalized(p: vec2<f32>, phase: f32) -> vec3<f32> {
-    let polar = polar(p);
-    let a = wrap_angle(2.0 * polar.z + phase);
+    // Not named `polar`: a local that shadows the function it calls trips some WGSL linkers
+    // (wesl-js 0.7 drops the function).
+    let form = polar(p);
+    let a = wrap_angle(2.0 * form.z + phase);
 #ifdef CANDELA_ACCURATE_TRIG
     let slope = sine(a);
 #else
     let slope = sin(a);
 #endif // CANDELA_ACCURATE_TRIG
-    return vec3<f32>(2.0 * slope * polar.xy, 1.0);
+    return vec3<f32>(2.0 * slope * form.xy, 1.0);
 }
 
 // The unit normal of ripple(p, phase), oriented +z:

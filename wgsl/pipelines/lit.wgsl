@@ -92,8 +92,8 @@ fn surface_normal(grid: vec2<f32>, phase: f32) -> vec3<f32> {
 
 @vertex
 fn vs_main(@location(0) grid: vec2<f32>) -> VertexOut {
-    let phase = phase();
-    return vertex_out(ripple(grid, phase), surface_normal(grid, phase));
+    let angle = phase();
+    return vertex_out(ripple(grid, angle), surface_normal(grid, angle));
 }
 #else
 @vertex
