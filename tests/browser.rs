@@ -5,9 +5,11 @@
 //! Under CI (`CI` set) a missing browser fails; elsewhere the test prints SKIPPED. The browser's
 //! WebGPU does not depend on `WGPU_BACKEND`, so the GL run of the suite leaves it out.
 
+#[path = "common/chromium.rs"]
+mod chromium;
+
 use std::time::Duration;
 
-use candela::browser::Browser;
 use candela::verify;
 
 /// Random samples per function and path: with the edge and stress cases, a few minutes on two
@@ -20,12 +22,7 @@ fn every_case_in_the_browser_keeps_its_bound() {
         eprintln!("SKIPPED: the browser's WebGPU is the same on every WGPU_BACKEND");
         return;
     }
-    let Some(browser) = Browser::find() else {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "CI needs a browser for this test: install Debian's chromium (or set CANDELA_BROWSER)"
-        );
-        eprintln!("SKIPPED: no chromium on the PATH (set CANDELA_BROWSER to run it)");
+    let Some(browser) = chromium::browser() else {
         return;
     };
     let cases = verify::cases();

@@ -6,11 +6,12 @@
 //! It needs `node`, `npm` and the npm registry (for `wesl`); where one is missing it prints
 //! SKIPPED, and so without a browser outside CI.
 
+#[path = "common/chromium.rs"]
+mod chromium;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::Duration;
-
-use candela::browser::Browser;
 
 /// The `wesl` release the test links with.
 const WESL: &str = "0.7.31";
@@ -122,12 +123,7 @@ fn the_npm_package_links_with_wesl_js_and_compiles_in_the_browser() {
     .validate(&module)
     .unwrap_or_else(|e| panic!("the linked WGSL does not validate: {e:?}"));
     eprintln!("wesl {WESL} linked {} characters", wgsl.len());
-    let Some(browser) = Browser::find() else {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "CI needs a browser for this test: install Debian's chromium"
-        );
-        eprintln!("SKIPPED (the browser half): no chromium on the PATH");
+    let Some(browser) = chromium::browser() else {
         return;
     };
     std::fs::write(dir.join("index.html"), PAGE).unwrap();

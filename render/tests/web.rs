@@ -6,6 +6,8 @@
 //!
 //! Under CI (`CI` set) a missing browser fails; elsewhere the test prints SKIPPED.
 
+#[path = "../../tests/common/chromium.rs"]
+mod chromium;
 #[path = "../../tests/common/mod.rs"]
 mod common;
 
@@ -28,15 +30,7 @@ const MARGIN: i32 = 2;
 const STEADY: u8 = 6;
 
 fn browser() -> Option<Browser> {
-    let found = Browser::find();
-    if found.is_none() {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "CI needs a browser for this test: install Debian's chromium (or set CANDELA_BROWSER)"
-        );
-        eprintln!("SKIPPED: no chromium on the PATH (set CANDELA_BROWSER to run it)");
-    }
-    found.map(|b| b.with_timeout(Duration::from_secs(180)))
+    chromium::browser().map(|b| b.with_timeout(Duration::from_secs(180)))
 }
 
 /// The page's pixels for `query` against the headless render of `scene`: the pixels compared

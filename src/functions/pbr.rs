@@ -107,15 +107,13 @@ pub mod twin {
         normal: DVec3,
         view_dir: DVec3,
     ) -> DVec3 {
-        let incidence = directional_incidence(light);
-        let (dir, w) = (incidence.truncate(), incidence.w);
-        w * pbr_shade_from_with(
+        lit_by(
             terms,
             material,
+            directional_incidence(light),
             light.ambient,
             light.diffuse,
             normal,
-            dir,
             view_dir,
         )
     }
@@ -148,15 +146,13 @@ pub mod twin {
         frag_pos: DVec3,
         view_dir: DVec3,
     ) -> DVec3 {
-        let incidence = point_incidence(light, frag_pos);
-        let (dir, w) = (incidence.truncate(), incidence.w);
-        w * pbr_shade_from_with(
+        lit_by(
             terms,
             material,
+            point_incidence(light, frag_pos),
             light.ambient,
             light.diffuse,
             normal,
-            dir,
             view_dir,
         )
     }
@@ -189,17 +185,29 @@ pub mod twin {
         frag_pos: DVec3,
         view_dir: DVec3,
     ) -> DVec3 {
-        let incidence = spot_incidence(light, frag_pos);
-        let (dir, w) = (incidence.truncate(), incidence.w);
-        w * pbr_shade_from_with(
+        lit_by(
             terms,
             material,
+            spot_incidence(light, frag_pos),
             light.ambient,
             light.diffuse,
             normal,
-            dir,
             view_dir,
         )
+    }
+
+    /// `incidence.w` times [`pbr_shade_from_with`] along `incidence.xyz`: each caster's light.
+    fn lit_by(
+        terms: PbrTerms,
+        material: DPbrMaterial,
+        incidence: glam::DVec4,
+        ambient: DVec3,
+        radiance: DVec3,
+        normal: DVec3,
+        view_dir: DVec3,
+    ) -> DVec3 {
+        let dir = incidence.truncate();
+        incidence.w * pbr_shade_from_with(terms, material, ambient, radiance, normal, dir, view_dir)
     }
 }
 
@@ -364,18 +372,14 @@ pub mod bound {
         view_dir: BVec3,
         range: NumericRange,
     ) -> BVec3 {
-        let (dir, w) = directional_incidence_bounded(light, range);
-        let intensities = [light.ambient, light.diffuse].map(BVec3::input);
-        pbr_shade_from_bounded(
-            PbrTerms::COMPLETE,
+        lit_by_bounded(
             material,
-            intensities,
+            directional_incidence_bounded(light, range),
+            [light.ambient, light.diffuse],
             normal,
-            dir,
             view_dir,
             range,
         )
-        .scale(w)
     }
 
     /// `pbr_point_light(material, light, n, frag, v)`: [`crate::accuracy::point_incidence`]'s
@@ -406,18 +410,14 @@ pub mod bound {
         view_dir: BVec3,
         range: NumericRange,
     ) -> BVec3 {
-        let (dir, w) = point_incidence_bounded(light, frag_pos, range);
-        let intensities = [light.ambient, light.diffuse].map(BVec3::input);
-        pbr_shade_from_bounded(
-            PbrTerms::COMPLETE,
+        lit_by_bounded(
             material,
-            intensities,
+            point_incidence_bounded(light, frag_pos, range),
+            [light.ambient, light.diffuse],
             normal,
-            dir,
             view_dir,
             range,
         )
-        .scale(w)
     }
 
     /// `pbr_spot_light(material, light, n, frag, v)`: [`crate::accuracy::spot_incidence`]'s
@@ -448,18 +448,29 @@ pub mod bound {
         view_dir: BVec3,
         range: NumericRange,
     ) -> BVec3 {
-        let (dir, w) = spot_incidence_bounded(light, frag_pos, range);
-        let intensities = [light.ambient, light.diffuse].map(BVec3::input);
-        pbr_shade_from_bounded(
-            PbrTerms::COMPLETE,
+        lit_by_bounded(
             material,
-            intensities,
+            spot_incidence_bounded(light, frag_pos, range),
+            [light.ambient, light.diffuse],
             normal,
-            dir,
             view_dir,
             range,
         )
-        .scale(w)
+    }
+
+    /// The strength `w` times [`pbr_shade_from`]'s bound along `dir`, for `intensities`
+    /// (ambient, radiance): each caster's light, the product u.
+    fn lit_by_bounded(
+        material: &PbrMaterial,
+        (dir, w): (BVec3, Bounded),
+        intensities: [Vec3; 2],
+        normal: BVec3,
+        view_dir: BVec3,
+        range: NumericRange,
+    ) -> BVec3 {
+        let intensities = intensities.map(BVec3::input);
+        let terms = PbrTerms::COMPLETE;
+        pbr_shade_from_bounded(terms, material, intensities, normal, dir, view_dir, range).scale(w)
     }
 }
 

@@ -1,7 +1,7 @@
 //! Shared by the test binaries of every crate in the workspace: one device per process, a
 //! function's call and kernel, a struct's layout against naga's, the example binaries as cargo
 //! built them (next to the test, no older than the sources of the crate that runs it), and
-//! whether a window can be opened.
+//! whether a window can be opened. The browser tests' browser is in `chromium.rs`.
 #![allow(dead_code)]
 
 use candela::gpu::Gpu;
