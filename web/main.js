@@ -120,9 +120,12 @@ async function main() {
   const frameLayout = groupLayout(2);
   const objectLayout = groupLayout(3);
   const pipelineLayout = device.createPipelineLayout({ bindGroupLayouts: [frameLayout, objectLayout] });
+  // The buffers of the setting being made, destroyed when the next one replaces it.
+  let made = [];
   const uniform = (bytes) => {
     const size = Math.max(16, Math.ceil(bytes.byteLength / 16) * 16);
     const buffer = device.createBuffer({ size, usage: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST });
+    made.push(buffer);
     const padded = new Uint8Array(size);
     padded.set(new Uint8Array(bytes));
     device.queue.writeBuffer(buffer, 0, padded);
@@ -210,7 +213,9 @@ async function main() {
       });
     }
     $("title").textContent = scene.title;
-    return { scene, frame, objects };
+    const buffers = made;
+    made = [];
+    return { scene, frame, objects, buffers };
   }
 
   let depth = null;
@@ -252,7 +257,8 @@ async function main() {
 
   async function show() {
     state.camera = structuredClone(scenes[state.scene].camera);
-    drawn = await setting();
+    if (drawn) await replace();
+    else drawn = await setting();
     $("basic").hidden = state.scene !== "basic_lighting";
     $("waves").hidden = state.scene !== "waves";
   }
@@ -274,7 +280,13 @@ async function main() {
     $("gouraud").checked = state.gouraud;
     $("scene").value = state.scene;
   };
-  const rebuild = async () => { drawn = await setting(); sync(); };
+  const replace = async () => {
+    const old = drawn;
+    drawn = await setting();
+    // The queue keeps what a submitted frame still reads alive.
+    old.buffers.forEach((b) => b.destroy());
+  };
+  const rebuild = async () => { await replace(); sync(); };
   for (const t of ["ambient", "diffuse", "specular"]) {
     $(t).onchange = () => { $(t).checked ? state.terms.add(t) : state.terms.delete(t); rebuild(); };
   }
