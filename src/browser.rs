@@ -6,12 +6,12 @@
 //! bound as [`crate::verify::run_case`]'s. [`Browser::capture`] opens a page of your own (the
 //! lecture's web page) and returns the pixels it posts back.
 //!
-//! The sweep's page talks to a server of this process bound to 127.0.0.1 only: it fetches the tasks
-//! (the kernel text, the bindings' bytes, the inputs) and posts back the adapter it was given
-//! and each kernel's raw results, or the compiler's or the device's error. The inputs are the
-//! wgpu sweep's ([`crate::verify::run_with`]) for the same seed, so a browser's table and a
-//! wgpu adapter's are of the same elements. The browser runs in a profile folder of its own, removed with it when the
-//! sweep ends, fails or runs out of time.
+//! The sweep's page talks to a server of this process bound to 127.0.0.1 only: it fetches the
+//! tasks (the kernel text, the bindings' bytes, the inputs) and posts back the adapter it was
+//! given and each kernel's raw results, or the compiler's or the device's error. The inputs are
+//! the wgpu sweep's ([`crate::verify::run_with`]) for the same seed, so a browser's table and a
+//! wgpu adapter's are of the same elements. The browser runs in a profile folder of its own,
+//! removed with it when the sweep ends, fails or runs out of time.
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};

@@ -507,9 +507,9 @@ fn the_light_tables_have_a_row_per_count_and_the_summary_shows_them_instead_of_e
     let md = &all[start..];
     let md = &md[..md[3..].find("\n## ").map_or(md.len(), |i| i + 3)];
     let header = "| lights | specialised | dynamic (storage) | dynamic (uniform) | PBR, \
-                  specialised | PBR, dynamic (storage) | PBR by hand | per vertex \
-                  (specialised) | lecture by hand | specialised, mixed kinds | dynamic \
-                  (storage), mixed kinds |";
+                  specialised | PBR compensated, specialised | PBR, dynamic (storage) | PBR by \
+                  hand | per vertex (specialised) | lecture by hand | specialised, mixed kinds | \
+                  dynamic (storage), mixed kinds |";
     assert!(md.contains(header), "{md}");
     assert!(md.contains("| dynamic (storage) / specialised |"), "{md}");
     for n in bench::LIGHT_COUNTS {
@@ -522,9 +522,10 @@ fn the_light_tables_have_a_row_per_count_and_the_summary_shows_them_instead_of_e
         .find(|l| l.starts_with("| 2 | "))
         .unwrap()
         .to_string();
-    // The uniform form and the three PBR forms at the uniform's counts.
+    // The uniform form and the four PBR forms at the uniform's counts.
     let untimed = [
         &bench::LIGHT_UNIFORM_COUNTS[..],
+        &bench::LIGHT_UNIFORM_COUNTS,
         &bench::LIGHT_UNIFORM_COUNTS,
         &bench::LIGHT_UNIFORM_COUNTS,
         &bench::LIGHT_UNIFORM_COUNTS,
