@@ -486,9 +486,12 @@ fn manifest(tasks: &[Task]) -> String {
 }
 
 fn respond(bytes: Vec<u8>, kind: &str) -> tiny_http::Response<std::io::Cursor<Vec<u8>>> {
-    let header = tiny_http::Header::from_bytes("Content-Type", kind)
-        .expect("a content type is a valid header");
-    tiny_http::Response::from_data(bytes).with_header(header)
+    let response = tiny_http::Response::from_data(bytes);
+    // Every kind here is a plain ASCII value; were one not, the browser would sniff the body.
+    match tiny_http::Header::from_bytes("Content-Type", kind) {
+        Ok(header) => response.with_header(header),
+        Err(()) => response,
+    }
 }
 
 /// `name` on the `PATH`, if it is there.
@@ -503,12 +506,18 @@ struct Profile(PathBuf);
 
 impl Profile {
     fn new() -> Result<Profile, Error> {
+        // Sessions of one process (tests on threads) each take the next number; create_dir
+        // refuses a folder another process left.
+        static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
         let nanos = std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
             .map_or(0, |d| d.subsec_nanos());
-        let dir =
-            std::env::temp_dir().join(format!("candela-browser-{}-{nanos}", std::process::id()));
-        std::fs::create_dir_all(&dir).map_err(|source| Error::Write {
+        let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let dir = std::env::temp_dir().join(format!(
+            "candela-browser-{}-{n}-{nanos}",
+            std::process::id()
+        ));
+        std::fs::create_dir(&dir).map_err(|source| Error::Write {
             path: dir.display().to_string(),
             source,
         })?;
