@@ -6,6 +6,9 @@
 //! bound as [`crate::verify::run_case`]'s. [`Browser::capture`] opens a page of your own (the
 //! lecture's web page) and returns the pixels it posts back.
 //!
+//! [`Browser::drive`] opens a page of the caller's own and gives a [`Driver`] that sends it
+//! messages and waits for its replies, one at a time: the benchmark's kernels run that way.
+//!
 //! The sweep's page talks to a server of this process bound to 127.0.0.1 only: it fetches the
 //! tasks (the kernel text, the bindings' bytes, the inputs) and posts back the adapter it was
 //! given and each kernel's raw results, or the compiler's or the device's error. The inputs are
@@ -15,6 +18,7 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
+use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 use crate::Error;
@@ -22,8 +26,20 @@ use crate::gpu::{Call, MAX_GROUPS_PER_DIM, WORKGROUP};
 use crate::variant::NumericRange;
 use crate::verify::{Case, Report, inputs, judge, on_path};
 
-/// The page: plain WebGPU, no framework.
+/// The page: plain WebGPU, no framework; [`with_adapter_js`] completes it.
 const PAGE: &str = include_str!("browser/verify.html");
+
+/// The JavaScript function `candelaAdapter()` that candela's pages request their adapter with:
+/// it resolves to `{ adapter, info, name }`, `name` as [`BrowserRun::adapter`] gives it (`vendor
+/// / architecture`, the description where there is one, and the browser's version). A page
+/// marks where it goes with the comment `/* candela::browser::ADAPTER_JS */`, which
+/// [`with_adapter_js`] replaces.
+pub const ADAPTER_JS: &str = include_str!("browser/adapter.js");
+
+/// `page` with its `/* candela::browser::ADAPTER_JS */` comment replaced by [`ADAPTER_JS`].
+pub fn with_adapter_js(page: &str) -> String {
+    page.replace("/* candela::browser::ADAPTER_JS */", ADAPTER_JS)
+}
 
 /// The names the browser is looked for under, in this order, after `CANDELA_BROWSER`.
 pub const BROWSER_NAMES: [&str; 4] = [
@@ -173,6 +189,67 @@ impl Browser {
         captured.ok_or_else(|| Error::Browser(format!("{page} posted nothing")))
     }
 
+    /// Opens `page` (an HTML document) in the browser and returns the [`Driver`] that talks to
+    /// it. The page asks `GET /next` for each message: 4 bytes of little-endian length, that
+    /// many bytes of JSON text, then the message's binary payload; `{"op":"wait"}` where none
+    /// came within 20 s (ask again), and `{"op":"done"}` once the driver is closed. It answers
+    /// each message once, `POST /reply` with the result's bytes or `POST /reply-error` with why
+    /// there is none; `POST /fail` ends the session with the page's error.
+    pub fn drive(&self, page: String) -> Result<Driver, Error> {
+        let (to_page, messages) = mpsc::channel::<Vec<u8>>();
+        let (replies, from_page) = mpsc::channel::<Result<Vec<u8>, String>>();
+        let browser = self.clone();
+        let session = std::thread::spawn(move || {
+            browser.session(
+                "/",
+                |url, body| match url {
+                    "/" => Ok((Answer::Bytes(page.as_bytes().to_vec(), "text/html"), false)),
+                    "/next" => match messages.recv_timeout(Duration::from_secs(20)) {
+                        Ok(message) => {
+                            Ok((Answer::Bytes(message, "application/octet-stream"), false))
+                        }
+                        Err(mpsc::RecvTimeoutError::Timeout) => Ok((
+                            Answer::Bytes(
+                                framed(r#"{"op":"wait"}"#, &[]),
+                                "application/octet-stream",
+                            ),
+                            false,
+                        )),
+                        Err(mpsc::RecvTimeoutError::Disconnected) => Ok((
+                            Answer::Bytes(
+                                framed(r#"{"op":"done"}"#, &[]),
+                                "application/octet-stream",
+                            ),
+                            true,
+                        )),
+                    },
+                    "/reply" => {
+                        // A driver that stopped waiting has gone; the session ends at the next
+                        // `/next`.
+                        let _ = replies.send(Ok(body.to_vec()));
+                        Ok((Answer::Ack, false))
+                    }
+                    "/reply-error" => {
+                        let _ = replies.send(Err(String::from_utf8_lossy(body).into_owned()));
+                        Ok((Answer::Ack, false))
+                    }
+                    "/fail" => Err(Error::Browser(format!(
+                        "the page failed: {}",
+                        String::from_utf8_lossy(body)
+                    ))),
+                    "/favicon.ico" => Ok((Answer::Bytes(Vec::new(), "image/x-icon"), false)),
+                    _ => Err(Error::Browser(format!("the page asked for `{url}`"))),
+                },
+                || "the page did not answer".to_string(),
+            )
+        });
+        Ok(Driver {
+            to_page: Some(to_page),
+            from_page,
+            session: Some(session),
+        })
+    }
+
     /// Starts the browser on `page` of a server bound to 127.0.0.1 and answers its requests with
     /// `handle` (the URL and the body, giving the answer and whether the session is over) until
     /// it is over, the browser exits or the time runs out (`pending` says what was missing).
@@ -255,6 +332,76 @@ impl Capture {
             (key == name).then(|| percent_decode(value))
         })
     }
+}
+
+/// A page opened by [`Browser::drive`]: [`Driver::call`] sends it a message and waits for its
+/// reply. Closing or dropping the driver ends the session and stops the browser.
+pub struct Driver {
+    to_page: Option<mpsc::Sender<Vec<u8>>>,
+    from_page: mpsc::Receiver<Result<Vec<u8>, String>>,
+    session: Option<std::thread::JoinHandle<Result<(), Error>>>,
+}
+
+impl Driver {
+    /// Sends `message` (JSON text) with `payload` and returns the page's reply: its bytes, or
+    /// [`Error::Browser`] with the page's reason, or the session's error where it ended (the
+    /// browser exited, the page failed, the time ran out).
+    pub fn call(&mut self, message: &str, payload: &[u8]) -> Result<Vec<u8>, Error> {
+        let sent = self
+            .to_page
+            .as_ref()
+            .is_some_and(|to| to.send(framed(message, payload)).is_ok());
+        let reply = if sent {
+            self.from_page.recv().ok()
+        } else {
+            None
+        };
+        match reply {
+            Some(Ok(bytes)) => Ok(bytes),
+            Some(Err(why)) => Err(Error::Browser(why)),
+            None => Err(self.ended()),
+        }
+    }
+
+    /// Ends the session: the page is told it is done and the browser stopped. The session's
+    /// error, if it had one.
+    pub fn close(mut self) -> Result<(), Error> {
+        self.to_page = None;
+        match self.session.take().map(|s| s.join()) {
+            Some(Ok(result)) => result,
+            Some(Err(_)) => Err(Error::Browser("the browser's server panicked".into())),
+            None => Ok(()),
+        }
+    }
+
+    /// Why no reply came: the session's error, once it has ended.
+    fn ended(&mut self) -> Error {
+        self.to_page = None;
+        match self.session.take().map(|s| s.join()) {
+            Some(Ok(Err(e))) => e,
+            Some(Err(_)) => Error::Browser("the browser's server panicked".into()),
+            _ => Error::Browser("the page ended the session without a reply".into()),
+        }
+    }
+}
+
+impl Drop for Driver {
+    fn drop(&mut self) {
+        self.to_page = None;
+        if let Some(session) = self.session.take() {
+            let _ = session.join();
+        }
+    }
+}
+
+/// A message as the driven page reads it: the JSON's length (4 bytes, little-endian), the JSON,
+/// the payload.
+fn framed(message: &str, payload: &[u8]) -> Vec<u8> {
+    let mut bytes = Vec::with_capacity(4 + message.len() + payload.len());
+    bytes.extend_from_slice(&(message.len() as u32).to_le_bytes());
+    bytes.extend_from_slice(message.as_bytes());
+    bytes.extend_from_slice(payload);
+    bytes
 }
 
 fn percent_decode(s: &str) -> String {
@@ -382,7 +529,10 @@ fn route(
             .ok_or_else(|| Error::Browser(format!("the page asked for task `{n}`, which is none")))
     };
     match parts.as_slice() {
-        [""] => Ok(Answer::Bytes(PAGE.as_bytes().to_vec(), "text/html")),
+        [""] => Ok(Answer::Bytes(
+            with_adapter_js(PAGE).into_bytes(),
+            "text/html",
+        )),
         ["tasks"] => Ok(Answer::Bytes(
             manifest(tasks).into_bytes(),
             "application/json",
@@ -563,6 +713,9 @@ impl Running {
                 "--headless=new",
                 "--no-sandbox",
                 "--enable-unsafe-webgpu",
+                // Timestamps to the nanosecond, not to Chrome's 100 µs: the benchmark's samples
+                // last a few milliseconds.
+                "--disable-dawn-features=timestamp_quantization",
                 "--no-first-run",
                 "--no-default-browser-check",
                 "--disable-extensions",

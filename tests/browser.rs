@@ -18,11 +18,7 @@ const SAMPLES: usize = 2_000;
 
 #[test]
 fn every_case_in_the_browser_keeps_its_bound() {
-    if std::env::var("WGPU_BACKEND").is_ok_and(|b| b.eq_ignore_ascii_case("gl")) {
-        eprintln!("SKIPPED: the browser's WebGPU is the same on every WGPU_BACKEND");
-        return;
-    }
-    let Some(browser) = chromium::browser() else {
+    let Some(browser) = chromium::browser_once() else {
         return;
     };
     let cases = verify::cases();

@@ -121,5 +121,7 @@ fn at_the_fragment_and_1e20_away_the_values_are_the_documented_ones() {
         out[11],
         expected.w
     );
-    assert!((glam::Vec3::from_slice(&out[8..11]) - expected.truncate().as_vec3()).length() < 1e-6);
+    // Past 2^63 a component apart the direction counts as zero on the ordinary path: the light is
+    // far past attenuation's 2^42, where only its falloff (the twin's, above) is left to matter.
+    assert_eq!(out[8..11], [0.0, 0.0, 0.0]);
 }

@@ -176,11 +176,10 @@ fn dropped_terms_leave_no_trace_in_the_ir() {
                 v.animated,
                 "{name}: phase uniform"
             );
-            assert_eq!(
-                vs.reaches("ripple_normal_unnormalized"),
-                v.has_direct_light(),
-                "{name}"
-            );
+            // The point and the normal from one polar form where a term reads the normal; the
+            // point alone where none does.
+            assert_eq!(vs.reaches("ripple_surface"), v.has_direct_light(), "{name}");
+            assert_eq!(vs.reaches("ripple"), !v.has_direct_light(), "{name}");
         }
     }
 }

@@ -24,11 +24,12 @@ const INV_PI: f32 = 0.31830987;
 //              clamped to [0, 1]
 // A BRDF, so the lit colour is fd * n.l * light; 1 / pi (Lambert) at n.v = n.l = 1. In
 // [0.25 / pi, 6.25 / pi] for every input.
+// Its clamps are comparisons and selects (see candela::vector).
 fn burley(n_dot_v: f32, n_dot_l: f32, l_dot_h: f32, roughness: f32) -> f32 {
-    let nv = 1.0 - clamp(n_dot_v, 0.0, 1.0);
-    let nl = 1.0 - clamp(n_dot_l, 0.0, 1.0);
-    let lh = clamp(l_dot_h, 0.0, 1.0);
-    let a = clamp(roughness, 0.0, 1.0);
+    let nv = 1.0 - select(select(n_dot_v, 0.0, 0.0 > n_dot_v), 1.0, n_dot_v > 1.0);
+    let nl = 1.0 - select(select(n_dot_l, 0.0, 0.0 > n_dot_l), 1.0, n_dot_l > 1.0);
+    let lh = select(select(l_dot_h, 0.0, 0.0 > l_dot_h), 1.0, l_dot_h > 1.0);
+    let a = select(select(roughness, 0.0, 0.0 > roughness), 1.0, roughness > 1.0);
     let f90_minus_1 = 2.0 * a * lh * lh - 0.5;
     let nv2 = nv * nv;
     let nl2 = nl * nl;

@@ -2,6 +2,9 @@
 
 #import candela::vector::MIN_NORMAL
 
+// Every clamp and floor here is written as comparisons and selects, not clamp, min or max (see
+// candela::vector: where nothing optimises them away, those functions cost several times more).
+//
 // The microfacet terms of the physically based specular lobe (Cook-Torrance, as Filament, Bevy
 // and three.js write it):
 //   f_spec(v, l) = D(h) V(v, l) F(v, h)
@@ -28,7 +31,7 @@ const INV_PI: f32 = 0.31830987;
 //   perceptual: the material's roughness, 0 (a mirror) to 1 (fully rough)
 // In [0.002025, 1]: a perfect mirror would make D a delta, which no sampled light can hit.
 fn roughness_from_perceptual(perceptual: f32) -> f32 {
-    let p = clamp(perceptual, MIN_PERCEPTUAL_ROUGHNESS, 1.0);
+    let p = select(select(perceptual, MIN_PERCEPTUAL_ROUGHNESS, MIN_PERCEPTUAL_ROUGHNESS > perceptual), 1.0, perceptual > 1.0);
     return p * p;
 }
 
@@ -43,10 +46,11 @@ fn roughness_from_perceptual(perceptual: f32) -> f32 {
 // overflows. Near n.h = 1 the difference 1 - (n.h)^2 cancels: its error, u relative to 1, is
 // large against alpha^2 when alpha is small (the bound says how large).
 fn distribution_ggx(n_dot_h: f32, roughness: f32) -> f32 {
-    let c = clamp(n_dot_h, 0.0, 1.0);
-    let a = clamp(roughness, 0.0, 1.0);
+    let c = select(select(n_dot_h, 0.0, 0.0 > n_dot_h), 1.0, n_dot_h > 1.0);
+    let a = select(select(roughness, 0.0, 0.0 > roughness), 1.0, roughness > 1.0);
     let ca = c * a;
-    let k = a / max((1.0 - c * c) + ca * ca, MIN_DENOMINATOR);
+    let denominator = (1.0 - c * c) + ca * ca;
+    let k = a / select(denominator, MIN_DENOMINATOR, MIN_DENOMINATOR > denominator);
     return k * k * INV_PI;
 }
 
@@ -62,12 +66,13 @@ fn distribution_ggx(n_dot_h: f32, roughness: f32) -> f32 {
 // distribution_ggx has it at n.h = 0: alpha^2 / pi. The denominator is at least 2^-40.
 fn distribution_ggx_cross(normal: vec3<f32>, h: vec3<f32>, roughness: f32) -> f32 {
     let n_dot_h = dot(normal, h);
-    let c = clamp(n_dot_h, 0.0, 1.0);
+    let c = select(select(n_dot_h, 0.0, 0.0 > n_dot_h), 1.0, n_dot_h > 1.0);
     let n_cross_h = cross(normal, h);
     let sin2 = select(1.0, dot(n_cross_h, n_cross_h), n_dot_h > 0.0);
-    let a = clamp(roughness, 0.0, 1.0);
+    let a = select(select(roughness, 0.0, 0.0 > roughness), 1.0, roughness > 1.0);
     let ca = c * a;
-    let k = a / max(sin2 + ca * ca, MIN_DENOMINATOR);
+    let denominator = sin2 + ca * ca;
+    let k = a / select(denominator, MIN_DENOMINATOR, MIN_DENOMINATOR > denominator);
     return k * k * INV_PI;
 }
 
@@ -80,15 +85,18 @@ fn distribution_ggx_cross(normal: vec3<f32>, h: vec3<f32>, roughness: f32) -> f3
 // 0.25 at n.v = n.l = 1 for any alpha. Defined everywhere: the denominator is at least 2^-40, so
 // V <= 2^39, also for v and l in the tangent plane (where the lit colour, times n.l, is 0).
 fn visibility_smith_ggx(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> f32 {
-    let nv = clamp(n_dot_v, 0.0, 1.0);
-    let nl = clamp(n_dot_l, 0.0, 1.0);
-    let a = clamp(roughness, 0.0, 1.0);
+    let nv = select(select(n_dot_v, 0.0, 0.0 > n_dot_v), 1.0, n_dot_v > 1.0);
+    let nl = select(select(n_dot_l, 0.0, 0.0 > n_dot_l), 1.0, n_dot_l > 1.0);
+    let a = select(select(roughness, 0.0, 0.0 > roughness), 1.0, roughness > 1.0);
     let a2 = a * a;
     let one_minus_a2 = 1.0 - a2;
     // sqrt's argument is kept normal: WGSL promises nothing of sqrt (1 / inverseSqrt) at 0.
-    let view = nl * sqrt(max(nv * nv * one_minus_a2 + a2, MIN_NORMAL));
-    let light = nv * sqrt(max(nl * nl * one_minus_a2 + a2, MIN_NORMAL));
-    return 0.5 / max(view + light, MIN_DENOMINATOR);
+    let view_square = nv * nv * one_minus_a2 + a2;
+    let light_square = nl * nl * one_minus_a2 + a2;
+    let view = nl * sqrt(select(view_square, MIN_NORMAL, MIN_NORMAL > view_square));
+    let light = nv * sqrt(select(light_square, MIN_NORMAL, MIN_NORMAL > light_square));
+    let sum = view + light;
+    return 0.5 / select(sum, MIN_DENOMINATOR, MIN_DENOMINATOR > sum);
 }
 
 // The separable Smith-GGX visibility, with 1 / (4 n.v n.l) folded in: the masking and the
@@ -99,14 +107,17 @@ fn visibility_smith_ggx(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> f32 {
 // At or below the height-correlated form (it counts the shadowing of masked microfacets twice),
 // equal to it where n.v = 1 or n.l = 1 (0.25 at both). The denominator is at least 2^-40.
 fn visibility_smith_ggx_separable(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> f32 {
-    let nv = clamp(n_dot_v, 0.0, 1.0);
-    let nl = clamp(n_dot_l, 0.0, 1.0);
-    let a = clamp(roughness, 0.0, 1.0);
+    let nv = select(select(n_dot_v, 0.0, 0.0 > n_dot_v), 1.0, n_dot_v > 1.0);
+    let nl = select(select(n_dot_l, 0.0, 0.0 > n_dot_l), 1.0, n_dot_l > 1.0);
+    let a = select(select(roughness, 0.0, 0.0 > roughness), 1.0, roughness > 1.0);
     let a2 = a * a;
     let one_minus_a2 = 1.0 - a2;
-    let view = nv + sqrt(max(nv * nv * one_minus_a2 + a2, MIN_NORMAL));
-    let light = nl + sqrt(max(nl * nl * one_minus_a2 + a2, MIN_NORMAL));
-    return 1.0 / max(view * light, MIN_DENOMINATOR);
+    let view_square = nv * nv * one_minus_a2 + a2;
+    let light_square = nl * nl * one_minus_a2 + a2;
+    let view = nv + sqrt(select(view_square, MIN_NORMAL, MIN_NORMAL > view_square));
+    let light = nl + sqrt(select(light_square, MIN_NORMAL, MIN_NORMAL > light_square));
+    let product = view * light;
+    return 1.0 / select(product, MIN_DENOMINATOR, MIN_DENOMINATOR > product);
 }
 
 // Hammon's approximation of the height-correlated visibility (GDC 2017), each square root
@@ -119,10 +130,11 @@ fn visibility_smith_ggx_separable(n_dot_v: f32, n_dot_l: f32, roughness: f32) ->
 // alpha = 0 and alpha = 1, and at n.v = n.l = 1 (0.25); up to 28% from it between; no square
 // root. The denominator is at least 2^-40.
 fn visibility_hammon(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> f32 {
-    let nv = clamp(n_dot_v, 0.0, 1.0);
-    let nl = clamp(n_dot_l, 0.0, 1.0);
-    let a = clamp(roughness, 0.0, 1.0);
-    return 0.5 / max(mix(2.0 * nl * nv, nl + nv, a), MIN_DENOMINATOR);
+    let nv = select(select(n_dot_v, 0.0, 0.0 > n_dot_v), 1.0, n_dot_v > 1.0);
+    let nl = select(select(n_dot_l, 0.0, 0.0 > n_dot_l), 1.0, n_dot_l > 1.0);
+    let a = select(select(roughness, 0.0, 0.0 > roughness), 1.0, roughness > 1.0);
+    let denominator = mix(2.0 * nl * nv, nl + nv, a);
+    return 0.5 / select(denominator, MIN_DENOMINATOR, MIN_DENOMINATOR > denominator);
 }
 
 // The directional albedo of the single-scattering lobe, E(v) = integral of D V (n.l) over the
@@ -139,15 +151,16 @@ fn visibility_hammon(n_dot_v: f32, n_dot_l: f32, roughness: f32) -> f32 {
 // checks it). 1 at mu = 0; the result is clamped to [0.25, 1] (the integral's least is 0.307,
 // at alpha = mu = 1).
 fn specular_albedo(n_dot_v: f32, roughness: f32) -> f32 {
-    let mu = clamp(n_dot_v, 0.0, 1.0);
-    let a = clamp(roughness, MIN_PERCEPTUAL_ROUGHNESS * MIN_PERCEPTUAL_ROUGHNESS, 1.0);
+    let mu = select(select(n_dot_v, 0.0, 0.0 > n_dot_v), 1.0, n_dot_v > 1.0);
+    let a = select(select(roughness, MIN_PERCEPTUAL_ROUGHNESS * MIN_PERCEPTUAL_ROUGHNESS, MIN_PERCEPTUAL_ROUGHNESS * MIN_PERCEPTUAL_ROUGHNESS > roughness), 1.0, roughness > 1.0);
     let t = mu / (mu + 0.5 * a);
     let bump = t * (1.0 - t) * (0.42692035 + t * (-2.8914986 + t * (8.296237 + t * -5.7123394)));
     let c1 = 0.055695597 + mu * (-0.78943914 + mu * (1.665737 + mu * -1.2120972));
     let c2 = 1.5322028 + mu * (0.33562884 + mu * (-1.41198 + mu * 1.8028617));
     let c3 = -0.035833497 + mu * (-1.9917462 + mu * (2.7194524 + mu * -1.799832));
     let rough = t * a * (c1 + a * (c2 + a * c3));
-    return clamp(1.0 - bump - rough, 0.25, 1.0);
+    let albedo = 1.0 - bump - rough;
+    return select(select(albedo, 0.25, 0.25 > albedo), 1.0, albedo > 1.0);
 }
 
 // Multiple-scattering energy compensation (Filament's energyCompensation, as Bevy applies it):
@@ -159,6 +172,6 @@ fn specular_albedo(n_dot_v: f32, roughness: f32) -> f32 {
 // compiler reassociate, and lavapipe turns the first arrangement into this one, whose rounding
 // of 1 - f0 the first one's bound does not cover.
 fn energy_compensation(f0: vec3<f32>, albedo: f32) -> vec3<f32> {
-    let e = clamp(albedo, 0.25, 1.0);
+    let e = select(select(albedo, 0.25, 0.25 > albedo), 1.0, albedo > 1.0);
     return mix(vec3<f32>(1.0), vec3<f32>(1.0 / e), f0);
 }

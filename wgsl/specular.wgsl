@@ -11,9 +11,12 @@
 //   - shininess <= 0 counts as 0: a flat lobe, 1 wherever cos_angle > 0 (a negative exponent
 //     would make the highlight infinite at the lobe's edge);
 //   - the result is clamped to 1: WGSL lets pow(1, 1e4) come out as exp2(1e4 2^-21) = 1.0033.
+// The clamps are comparisons and selects (see candela::vector): min(x, 1), max(shininess, 0) and
+// min(p, 1) each as the select of a comparison.
 fn specular_power(cos_angle: f32, shininess: f32) -> f32 {
-    let x = saturate(cos_angle);
-    return select(0.0, min(pow(x, max(shininess, 0.0)), 1.0), x > 0.0);
+    let x = select(cos_angle, 1.0, cos_angle > 1.0);
+    let p = pow(x, select(shininess, 0.0, 0.0 > shininess));
+    return select(0.0, select(p, 1.0, p > 1.0), cos_angle > 0.0);
 }
 
 // Phong's specular term: the light mirrored about the normal, compared with the view direction:

@@ -1,18 +1,20 @@
 //! The benchmark kernels' harness: one bind-group layout for every kernel in `bench/wgsl/`
 //! (inputs, results, [`Params`]; the material pass adds its table and its classification
 //! buffers), pipelines built from composed modules, programs of one or more dispatches, and a
-//! clock that times them with GPU timestamps where the adapter has them and the wall clock
-//! otherwise.
+//! clock that times them, on a wgpu adapter or in a browser ([`crate::device`]).
 
-use std::borrow::Cow;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use glam::{Mat3, Vec3};
 
 use candela::ShaderDefValue;
 
-use candela::gpu::{Gpu, MAX_GROUPS_PER_DIM, WORKGROUP, dispatch_size};
+use candela::gpu::{MAX_GROUPS_PER_DIM, WORKGROUP, dispatch_size};
 use candela::{Error, Light, Material, Shaders};
+
+pub(crate) use crate::device::Bindings;
+pub use crate::device::Clock;
+use crate::device::{Buffer, Device, Group, Pass, Pipeline, Size};
 
 /// `bench/wgsl/layout.wgsl` (`bench::layout`): the bindings and the uniform of every kernel.
 pub const LAYOUT: &str = include_str!("../wgsl/layout.wgsl");
@@ -61,35 +63,9 @@ impl Params {
     }
 }
 
-/// How a sample's time is read.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Clock {
-    /// GPU timestamps at the start and end of the compute pass; `period_ns` per tick.
-    Timestamps {
-        /// Nanoseconds per timestamp tick (`Queue::get_timestamp_period`).
-        period_ns: f32,
-    },
-    /// The wall clock from submit to the GPU being idle.
-    Wall,
-}
-
-/// Which bind-group layout a kernel is built for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Bindings {
-    /// Inputs, results and the uniform (bindings 0-2).
-    Plain,
-    /// Those, the material table (3) and the classification's counts and offsets (4), indirect
-    /// dispatch sizes (5) and lists (6): `bench/wgsl/material.wgsl`.
-    Classes,
-    /// Inputs, results and the uniform, the lights (3: a uniform, or with `storage` a
-    /// read-only storage buffer) and the per-vertex program's vertex colours (4):
-    /// `bench/wgsl/lights.wgsl`, `bench/wgsl/attenuation.wgsl`.
-    Lights { storage: bool },
-}
-
 /// A compiled benchmark kernel.
 pub(crate) struct Kernel {
-    pipeline: wgpu::ComputePipeline,
+    pipeline: Pipeline,
     bindings: Bindings,
     /// The time `create_compute_pipeline` took.
     pub build: Duration,
@@ -97,13 +73,13 @@ pub(crate) struct Kernel {
 
 /// The material pass's table and classification buffers.
 struct ClassBuffers {
-    table: wgpu::Buffer,
-    classes: wgpu::Buffer,
-    args: wgpu::Buffer,
-    lists: wgpu::Buffer,
+    table: Buffer,
+    classes: Buffer,
+    args: Buffer,
+    lists: Buffer,
     /// Bound in place of `args` where a dispatch reads `args` as its indirect sizes: one buffer
     /// cannot be both in one dispatch.
-    no_args: wgpu::Buffer,
+    no_args: Buffer,
     /// Entries in the table.
     count: u32,
 }
@@ -111,15 +87,15 @@ struct ClassBuffers {
 /// What a kernel built for [`Bindings::Lights`] reads beyond a group's buffers: the lights
 /// (binding 3) and the vertex colours (binding 4).
 struct LightBuffers {
-    lights: wgpu::Buffer,
-    colors: wgpu::Buffer,
+    lights: Buffer,
+    colors: Buffer,
 }
 
 /// Inputs and results of one group's elements, on the GPU.
 pub(crate) struct Buffers {
-    input: wgpu::Buffer,
-    output: wgpu::Buffer,
-    readback: wgpu::Buffer,
+    input: Buffer,
+    output: Buffer,
+    readback: Buffer,
     elements: u32,
     input_floats: usize,
     output_floats: usize,
@@ -137,8 +113,8 @@ enum Dispatch {
 /// One dispatch: a pipeline, its bind group (over a group's buffers, with its own copy of the
 /// parameters) and its size.
 struct Step {
-    pipeline: wgpu::ComputePipeline,
-    group: wgpu::BindGroup,
+    pipeline: Pipeline,
+    group: Group,
     dispatch: Dispatch,
 }
 
@@ -147,7 +123,7 @@ struct Step {
 pub(crate) struct Bound {
     steps: Vec<Step>,
     /// The classification's indirect sizes, for the steps that read them.
-    args: Option<wgpu::Buffer>,
+    args: Option<Buffer>,
 }
 
 /// The kernels of the material pass specialised per material.
@@ -160,108 +136,23 @@ pub(crate) struct Classified {
     pub class_kernel: Vec<usize>,
 }
 
-struct Timestamps {
-    set: wgpu::QuerySet,
-    resolve: wgpu::Buffer,
-    readback: wgpu::Buffer,
-}
-
-/// The shared layouts, the composer with the bench modules, and the clock.
+/// The device, and the composer with the bench modules.
 pub(crate) struct Harness<'g> {
-    pub gpu: &'g Gpu,
+    pub device: Device<'g>,
     shaders: Shaders,
-    layout: wgpu::BindGroupLayout,
-    pipeline_layout: wgpu::PipelineLayout,
-    class_layout: wgpu::BindGroupLayout,
-    class_pipeline_layout: wgpu::PipelineLayout,
-    /// [`Bindings::Lights`] with a uniform, then with a storage buffer at binding 3.
-    light_layouts: [(wgpu::BindGroupLayout, wgpu::PipelineLayout); 2],
     pub clock: Clock,
-    timestamps: Option<Timestamps>,
     fallbacks: std::cell::Cell<usize>,
 }
 
 impl<'g> Harness<'g> {
-    pub fn new(gpu: &'g Gpu) -> Result<Self, Error> {
+    pub fn new(device: Device<'g>) -> Result<Self, Error> {
         let mut shaders = Shaders::new()?;
         crate::baselines::register(&mut shaders)?;
         shaders.add_module("layout.wgsl", LAYOUT)?;
-        let device = gpu.device();
-        let entry = |binding, ty| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: wgpu::ShaderStages::COMPUTE,
-            ty: wgpu::BindingType::Buffer {
-                ty,
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        };
-        use wgpu::BufferBindingType as T;
-        let layouts = |label, entries: &[wgpu::BindGroupLayoutEntry]| {
-            let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some(label),
-                entries,
-            });
-            let pipeline = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some(label),
-                bind_group_layouts: &[Some(&layout)],
-                immediate_size: 0,
-            });
-            (layout, pipeline)
-        };
-        let plain = [
-            entry(0, T::Storage { read_only: true }),
-            entry(1, T::Storage { read_only: false }),
-            entry(2, T::Uniform),
-        ];
-        let (layout, pipeline_layout) = layouts("candela bench", &plain);
-        let classes = [
-            entry(3, T::Storage { read_only: true }),
-            entry(4, T::Storage { read_only: false }),
-            entry(5, T::Storage { read_only: false }),
-            entry(6, T::Storage { read_only: false }),
-        ];
-        let (class_layout, class_pipeline_layout) =
-            layouts("candela bench classes", &[&plain[..], &classes].concat());
-        let light_layouts = [T::Uniform, T::Storage { read_only: true }].map(|lights| {
-            let extra = [entry(3, lights), entry(4, T::Storage { read_only: false })];
-            layouts("candela bench lights", &[&plain[..], &extra].concat())
-        });
-        let (clock, timestamps) = if gpu.has_timestamps() {
-            let buffer = |label, usage| {
-                device.create_buffer(&wgpu::BufferDescriptor {
-                    label: Some(label),
-                    size: 16,
-                    usage,
-                    mapped_at_creation: false,
-                })
-            };
-            use wgpu::BufferUsages as B;
-            let timestamps = Timestamps {
-                set: device.create_query_set(&wgpu::QuerySetDescriptor {
-                    label: Some("candela bench"),
-                    ty: wgpu::QueryType::Timestamp,
-                    count: 2,
-                }),
-                resolve: buffer("candela timestamps", B::QUERY_RESOLVE | B::COPY_SRC),
-                readback: buffer("candela timestamps readback", B::MAP_READ | B::COPY_DST),
-            };
-            let period_ns = gpu.queue().get_timestamp_period();
-            (Clock::Timestamps { period_ns }, Some(timestamps))
-        } else {
-            (Clock::Wall, None)
-        };
         Ok(Self {
-            gpu,
+            clock: device.clock,
+            device,
             shaders,
-            layout,
-            pipeline_layout,
-            class_layout,
-            class_pipeline_layout,
-            light_layouts,
-            clock,
-            timestamps,
             fallbacks: std::cell::Cell::new(0),
         })
     }
@@ -299,35 +190,8 @@ impl<'g> Harness<'g> {
         bindings: Bindings,
     ) -> Result<Kernel, Error> {
         let composed = self.shaders.compose(file, source, defs)?;
-        let device = self.gpu.device();
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let start = Instant::now();
-        let source = if as_text {
-            wgpu::ShaderSource::Wgsl(Cow::Owned(composed.wgsl))
-        } else {
-            wgpu::ShaderSource::Naga(Cow::Owned(composed.module))
-        };
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some(file),
-            source,
-        });
-        let layout = match bindings {
-            Bindings::Plain => &self.pipeline_layout,
-            Bindings::Classes => &self.class_pipeline_layout,
-            Bindings::Lights { storage } => &self.light_layouts[usize::from(storage)].1,
-        };
-        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-            label: Some(file),
-            layout: Some(layout),
-            module: &module,
-            entry_point: Some("main"),
-            compilation_options: Default::default(),
-            cache: None,
-        });
-        let build = start.elapsed();
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(Error::Gpu(format!("benchmark kernel {file} {defs:?}: {e}")));
-        }
+        let label = format!("{file} {defs:?}");
+        let (pipeline, build) = self.device.pipeline(&label, composed, as_text, bindings)?;
         Ok(Kernel {
             pipeline,
             bindings,
@@ -337,10 +201,7 @@ impl<'g> Harness<'g> {
 
     /// The largest buffer one binding of this adapter can hold, in bytes.
     pub fn binding_limit(&self) -> u64 {
-        let limits = self.gpu.device().limits();
-        limits
-            .max_storage_buffer_binding_size
-            .min(limits.max_buffer_size)
+        self.device.binding_limit()
     }
 
     /// Refuses `elements` elements of `floats` f32s each where their buffer would not bind or
@@ -375,65 +236,60 @@ impl<'g> Harness<'g> {
     ) -> Result<Buffers, Error> {
         let elements = inputs.len() / input_floats.max(1);
         self.check_size(elements, input_floats.max(output_floats))?;
-        let device = self.gpu.device();
-        // Whole vec4s, for the floor kernel's 16-byte accesses.
-        let buffer = |label, bytes: u64, usage| {
-            device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some(label),
-                size: bytes.next_multiple_of(16).max(16),
-                usage,
-                mapped_at_creation: false,
-            })
-        };
         use wgpu::BufferUsages as B;
+        let device = &self.device;
         let out_bytes = 4 * (elements * output_floats) as u64;
-        let input = buffer(
+        let input = device.buffer(
             "candela bench input",
-            4 * inputs.len() as u64,
+            0,
             B::STORAGE | B::COPY_DST,
-        );
-        self.gpu
-            .queue()
-            .write_buffer(&input, 0, bytemuck::cast_slice(inputs));
-        let classes = table.map(|table| {
-            let count = (table.len() / 64) as u32;
-            let table_buffer = buffer(
-                "candela bench table",
-                table.len() as u64,
-                B::STORAGE | B::COPY_DST,
-            );
-            self.gpu.queue().write_buffer(&table_buffer, 0, table);
-            let words = |n: u64| 4 * n;
-            ClassBuffers {
-                table: table_buffer,
-                classes: buffer(
-                    "candela bench classes",
-                    words(5 * u64::from(count)),
-                    B::STORAGE,
-                ),
-                args: buffer(
-                    "candela bench indirect sizes",
-                    words(3 * u64::from(count)),
-                    B::STORAGE | B::INDIRECT,
-                ),
-                lists: buffer("candela bench lists", words(elements as u64), B::STORAGE),
-                no_args: buffer("candela bench no sizes", 16, B::STORAGE),
-                count,
+            Some(bytemuck::cast_slice(inputs)),
+        )?;
+        let classes = match table {
+            Some(table) => {
+                let count = (table.len() / 64) as u32;
+                let words = |n: u64| 4 * n;
+                Some(ClassBuffers {
+                    table: device.buffer("candela bench table", 0, B::STORAGE, Some(table))?,
+                    classes: device.buffer(
+                        "candela bench classes",
+                        words(5 * u64::from(count)),
+                        B::STORAGE,
+                        None,
+                    )?,
+                    args: device.buffer(
+                        "candela bench indirect sizes",
+                        words(3 * u64::from(count)),
+                        B::STORAGE | B::INDIRECT,
+                        None,
+                    )?,
+                    lists: device.buffer(
+                        "candela bench lists",
+                        words(elements as u64),
+                        B::STORAGE,
+                        None,
+                    )?,
+                    no_args: device.buffer("candela bench no sizes", 16, B::STORAGE, None)?,
+                    count,
+                })
             }
-        });
+            None => None,
+        };
         Ok(Buffers {
             input,
             classes,
-            output: buffer(
+            output: device.buffer(
                 "candela bench output",
                 out_bytes,
                 B::STORAGE | B::COPY_SRC | B::COPY_DST,
-            ),
-            readback: buffer(
+                None,
+            )?,
+            readback: device.buffer(
                 "candela bench readback",
                 out_bytes,
                 B::MAP_READ | B::COPY_DST,
-            ),
+                None,
+            )?,
             elements: elements as u32,
             input_floats,
             output_floats,
@@ -442,13 +298,18 @@ impl<'g> Harness<'g> {
 
     /// `kernel` over every element of `buffers`, with `params` (its count and row set to cover
     /// them).
-    pub fn bind(&self, kernel: &Kernel, buffers: &Buffers, params: Params) -> Bound {
+    pub fn bind(&self, kernel: &Kernel, buffers: &Buffers, params: Params) -> Result<Bound, Error> {
         self.single(kernel, buffers, params, buffers.elements)
     }
 
     /// The floor kernel (`bench/wgsl/floor.wgsl`) over `buffers`: one invocation per vec4 of the
     /// larger of the inputs and the results.
-    pub fn bind_floor(&self, kernel: &Kernel, buffers: &Buffers, mut params: Params) -> Bound {
+    pub fn bind_floor(
+        &self,
+        kernel: &Kernel,
+        buffers: &Buffers,
+        mut params: Params,
+    ) -> Result<Bound, Error> {
         let vec4s = |floats: usize| (buffers.elements as usize * floats).div_ceil(4) as u32;
         params.reads = vec4s(buffers.input_floats);
         params.writes = vec4s(buffers.output_floats);
@@ -461,41 +322,41 @@ impl<'g> Harness<'g> {
         buffers: &Buffers,
         params: Params,
         invocations: u32,
-    ) -> Bound {
+    ) -> Result<Bound, Error> {
         let step = self.step(
             kernel,
             buffers,
             params,
             Dispatch::Direct(invocations),
             false,
-        );
-        Bound {
+        )?;
+        Ok(Bound {
             steps: vec![step],
             args: None,
-        }
+        })
     }
 
     /// A buffer of `bytes` at binding 3 (a storage buffer where `storage`), and room for
     /// `vertices` vertex colours at binding 4.
-    fn light_buffers(&self, bytes: &[u8], storage: bool, vertices: u32) -> LightBuffers {
+    fn light_buffers(
+        &self,
+        bytes: &[u8],
+        storage: bool,
+        vertices: u32,
+    ) -> Result<LightBuffers, Error> {
         use wgpu::BufferUsages as B;
-        let device = self.gpu.device();
         let usage = if storage { B::STORAGE } else { B::UNIFORM };
-        let lights = wgpu::util::DeviceExt::create_buffer_init(
-            device,
-            &wgpu::util::BufferInitDescriptor {
-                label: Some("candela bench lights"),
-                contents: bytes,
-                usage,
-            },
-        );
-        let colors = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("candela bench vertex colours"),
-            size: (12 * u64::from(vertices)).max(16),
-            usage: B::STORAGE,
-            mapped_at_creation: false,
-        });
-        LightBuffers { lights, colors }
+        Ok(LightBuffers {
+            lights: self
+                .device
+                .buffer("candela bench lights", 0, usage, Some(bytes))?,
+            colors: self.device.buffer(
+                "candela bench vertex colours",
+                12 * u64::from(vertices),
+                B::STORAGE,
+                None,
+            )?,
+        })
     }
 
     /// `kernel` (built for [`Bindings::Lights`]) over every element, with `lights` at binding 3.
@@ -505,9 +366,9 @@ impl<'g> Harness<'g> {
         buffers: &Buffers,
         params: Params,
         lights: &[u8],
-    ) -> Bound {
+    ) -> Result<Bound, Error> {
         let storage = matches!(kernel.bindings, Bindings::Lights { storage: true });
-        let extra = self.light_buffers(lights, storage, 0);
+        let extra = self.light_buffers(lights, storage, 0)?;
         let step = self.step_with(
             kernel,
             buffers,
@@ -515,11 +376,11 @@ impl<'g> Harness<'g> {
             Dispatch::Direct(buffers.elements),
             false,
             Some(&extra),
-        );
-        Bound {
+        )?;
+        Ok(Bound {
             steps: vec![step],
             args: None,
-        }
+        })
     }
 
     /// The per-vertex program: `light` over `vertices` invocations (each lights one vertex into
@@ -532,9 +393,9 @@ impl<'g> Harness<'g> {
         params: Params,
         lights: &[u8],
         vertices: u32,
-    ) -> Bound {
+    ) -> Result<Bound, Error> {
         let storage = matches!(light.bindings, Bindings::Lights { storage: true });
-        let extra = self.light_buffers(lights, storage, vertices);
+        let extra = self.light_buffers(lights, storage, vertices)?;
         let steps = vec![
             self.step_with(
                 light,
@@ -543,7 +404,7 @@ impl<'g> Harness<'g> {
                 Dispatch::Direct(vertices),
                 false,
                 Some(&extra),
-            ),
+            )?,
             self.step_with(
                 interpolate,
                 buffers,
@@ -551,9 +412,9 @@ impl<'g> Harness<'g> {
                 Dispatch::Direct(buffers.elements),
                 false,
                 Some(&extra),
-            ),
+            )?,
         ];
-        Bound { steps, args: None }
+        Ok(Bound { steps, args: None })
     }
 
     /// The material pass specialised per material: count, offsets and scatter over every
@@ -566,8 +427,10 @@ impl<'g> Harness<'g> {
         params: Params,
         class_params: &[Params],
         classify_only: bool,
-    ) -> Option<Bound> {
-        let classes = buffers.classes.as_ref()?;
+    ) -> Result<Option<Bound>, Error> {
+        let Some(classes) = buffers.classes.as_ref() else {
+            return Ok(None);
+        };
         let all = buffers.elements;
         let mut steps = vec![
             self.step(
@@ -576,21 +439,21 @@ impl<'g> Harness<'g> {
                 params,
                 Dispatch::Direct(all),
                 false,
-            ),
+            )?,
             self.step(
                 &kernels.offsets,
                 buffers,
                 params,
                 Dispatch::Direct(1),
                 false,
-            ),
+            )?,
             self.step(
                 &kernels.scatter,
                 buffers,
                 params,
                 Dispatch::Direct(all),
                 false,
-            ),
+            )?,
         ];
         if !classify_only {
             for (c, p) in class_params.iter().enumerate().take(classes.count as usize) {
@@ -598,13 +461,13 @@ impl<'g> Harness<'g> {
                 let mut p = *p;
                 p.count = all;
                 let at = Dispatch::Indirect(12 * c as u64);
-                steps.push(self.step(kernel, buffers, p, at, true));
+                steps.push(self.step(kernel, buffers, p, at, true)?);
             }
         }
-        Some(Bound {
+        Ok(Some(Bound {
             steps,
             args: Some(classes.args.clone()),
-        })
+        }))
     }
 
     fn step(
@@ -614,7 +477,7 @@ impl<'g> Harness<'g> {
         params: Params,
         dispatch: Dispatch,
         reads_args: bool,
-    ) -> Step {
+    ) -> Result<Step, Error> {
         self.step_with(kernel, buffers, params, dispatch, reads_args, None)
     }
 
@@ -626,125 +489,74 @@ impl<'g> Harness<'g> {
         dispatch: Dispatch,
         reads_args: bool,
         lights: Option<&LightBuffers>,
-    ) -> Step {
+    ) -> Result<Step, Error> {
         if let Dispatch::Direct(invocations) = dispatch {
             let (x, _) = dispatch_size(invocations);
             params.count = invocations;
             params.row = x * WORKGROUP;
         }
-        let uniform = wgpu::util::DeviceExt::create_buffer_init(
-            self.gpu.device(),
-            &wgpu::util::BufferInitDescriptor {
-                label: Some("candela bench params"),
-                contents: &params.to_bytes(),
-                usage: wgpu::BufferUsages::UNIFORM,
-            },
-        );
+        let uniform = self.device.buffer(
+            "candela bench params",
+            0,
+            wgpu::BufferUsages::UNIFORM,
+            Some(&params.to_bytes()),
+        )?;
         let mut bound = vec![&buffers.input, &buffers.output, &uniform];
         let layout = match (kernel.bindings, &buffers.classes, lights) {
             (Bindings::Classes, Some(c), _) => {
                 let args = if reads_args { &c.no_args } else { &c.args };
                 bound.extend([&c.table, &c.classes, args, &c.lists]);
-                &self.class_layout
+                Bindings::Classes
             }
             (Bindings::Lights { storage }, _, Some(l)) => {
                 bound.extend([&l.lights, &l.colors]);
-                &self.light_layouts[usize::from(storage)].0
+                Bindings::Lights { storage }
             }
-            _ => &self.layout,
+            _ => Bindings::Plain,
         };
-        let group = candela::gpu::bind_buffers(self.gpu.device(), layout, "candela bench", &bound);
-        Step {
+        let group = self.device.group(layout, &bound)?;
+        Ok(Step {
             pipeline: kernel.pipeline.clone(),
             group,
             dispatch,
-        }
+        })
     }
 
     /// Seconds for `reps` runs of `bound`'s dispatches, one after another in one compute pass.
     pub fn time(&self, bound: &Bound, reps: u32) -> Result<f64, Error> {
-        let device = self.gpu.device();
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let mut encoder = device.create_command_encoder(&Default::default());
-        let writes = self
-            .timestamps
-            .as_ref()
-            .map(|t| wgpu::ComputePassTimestampWrites {
-                query_set: &t.set,
-                beginning_of_pass_write_index: Some(0),
-                end_of_pass_write_index: Some(1),
-            });
-        {
-            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                label: Some("candela bench"),
-                timestamp_writes: writes,
-            });
-            for _ in 0..reps.max(1) {
-                for step in &bound.steps {
-                    pass.set_pipeline(&step.pipeline);
-                    pass.set_bind_group(0, &step.group, &[]);
-                    match (&step.dispatch, &bound.args) {
-                        (Dispatch::Direct(invocations), _) => {
-                            let (x, y) = dispatch_size(*invocations);
-                            pass.dispatch_workgroups(x, y, 1);
-                        }
-                        (Dispatch::Indirect(offset), Some(args)) => {
-                            pass.dispatch_workgroups_indirect(args, *offset);
-                        }
-                        (Dispatch::Indirect(_), None) => {}
+        let passes: Vec<Pass<'_>> = bound
+            .steps
+            .iter()
+            .map(|step| Pass {
+                pipeline: &step.pipeline,
+                group: &step.group,
+                size: match step.dispatch {
+                    Dispatch::Direct(invocations) => {
+                        let (x, y) = dispatch_size(invocations);
+                        Size::Groups(x, y)
                     }
-                }
-            }
+                    Dispatch::Indirect(offset) => Size::Indirect(offset),
+                },
+            })
+            .collect();
+        let (seconds, fallback) = self.device.time(&passes, bound.args.as_ref(), reps)?;
+        if fallback {
+            self.fallbacks.set(self.fallbacks.get() + 1);
         }
-        if let Some(t) = &self.timestamps {
-            encoder.resolve_query_set(&t.set, 0..2, &t.resolve, 0);
-            encoder.copy_buffer_to_buffer(&t.resolve, 0, &t.readback, 0, 16);
-        }
-        let start = Instant::now();
-        self.gpu.queue().submit([encoder.finish()]);
-        let ticks = match &self.timestamps {
-            Some(t) => Some(read_u64s(self.gpu, &t.readback)?),
-            None => {
-                wait(self.gpu)?;
-                None
-            }
-        };
-        let wall = start.elapsed().as_secs_f64();
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(Error::Gpu(format!("timing a benchmark kernel: {e}")));
-        }
-        Ok(match (self.clock, ticks) {
-            (Clock::Timestamps { period_ns }, Some([begin, end])) if end > begin => {
-                (end - begin) as f64 * f64::from(period_ns) * 1e-9
-            }
-            // A driver that writes no usable timestamps: the wall clock is still a bound, and
-            // the report counts how often it served.
-            (Clock::Timestamps { .. }, _) => {
-                self.fallbacks.set(self.fallbacks.get() + 1);
-                wall
-            }
-            (Clock::Wall, _) => wall,
-        })
+        Ok(seconds)
     }
 
     /// Clears the results, runs `bound` once and reads the results back: an element the
     /// program leaves out reads as zero, not as another variant's result.
     pub fn results(&self, bound: &Bound, buffers: &Buffers) -> Result<Vec<f32>, Error> {
-        let mut encoder = self
-            .gpu
-            .device()
-            .create_command_encoder(&Default::default());
-        encoder.clear_buffer(&buffers.output, 0, None);
-        self.gpu.queue().submit([encoder.finish()]);
+        self.device.clear(&buffers.output)?;
         self.time(bound, 1)?;
         let bytes = 4 * (buffers.elements as usize * buffers.output_floats) as u64;
-        let mut encoder = self
-            .gpu
-            .device()
-            .create_command_encoder(&Default::default());
-        encoder.copy_buffer_to_buffer(&buffers.output, 0, &buffers.readback, 0, bytes);
-        self.gpu.queue().submit([encoder.finish()]);
-        read_f32s(self.gpu, &buffers.readback, bytes)
+        Ok(bytemuck::pod_collect_to_vec(&self.device.read(
+            &buffers.output,
+            &buffers.readback,
+            bytes,
+        )?))
     }
 }
 
@@ -753,22 +565,4 @@ impl Buffers {
     pub fn elements(&self) -> u32 {
         self.elements
     }
-}
-
-fn wait(gpu: &Gpu) -> Result<(), Error> {
-    gpu.device()
-        .poll(wgpu::PollType::wait_indefinitely())
-        .map_err(|e| Error::Gpu(format!("waiting for the GPU: {e}")))?;
-    Ok(())
-}
-
-fn read_u64s(gpu: &Gpu, buffer: &wgpu::Buffer) -> Result<[u64; 2], Error> {
-    let ticks: Vec<u64> = bytemuck::pod_collect_to_vec(&gpu.read_buffer(buffer, 16)?);
-    Ok([ticks[0], ticks[1]])
-}
-
-fn read_f32s(gpu: &Gpu, buffer: &wgpu::Buffer, bytes: u64) -> Result<Vec<f32>, Error> {
-    Ok(bytemuck::pod_collect_to_vec(
-        &gpu.read_buffer(buffer, bytes.max(4))?,
-    ))
 }

@@ -4,7 +4,9 @@
 //! alone, the vertex stage, a material pass with the materials mixed per pixel, candela's
 //! composed shader against a tutorial's hand-written one, how a fragment's cost grows with the
 //! number of lights (specialised, dynamic, per vertex) and the attenuation forms. `cargo bench -p
-//! candela-bench` and `candela bench` both run [`run`].
+//! candela-bench` and `candela bench` both run [`run`]; [`run_in_browser`] (`candela bench
+//! --browser`) runs the same groups and kernels in a headless Chromium's WebGPU, through a page
+//! that builds and times them on the browser's device.
 //!
 //! Two limits beside every group: the bandwidth floor (a kernel that moves the same bytes in
 //! 16-byte accesses and computes nothing) and the arithmetic floor (the group's result by the
@@ -38,6 +40,7 @@
 
 pub mod baselines;
 mod composition;
+mod device;
 mod frames;
 mod groups;
 mod kernels;
@@ -449,8 +452,24 @@ pub fn group_keys() -> Vec<&'static str> {
 
 /// Runs every group, then the composition and frame-time measurements, on `gpu`.
 pub fn run(gpu: &Gpu, config: &Config) -> Result<Report, Error> {
-    let info = gpu.adapter_info();
-    let elements = config.elements_for(info.device_type);
+    run_on(device::Device::wgpu(gpu), Some(gpu), config)
+}
+
+/// Runs every group and the composition measurement in `browser`'s WebGPU (Tint compiles the
+/// kernels' WGSL text, Dawn runs them, on the adapter the page is given), through the
+/// benchmark's page. The waves frame-time sweep is wgpu's renderer and is left out.
+pub fn run_in_browser(
+    browser: &candela::browser::Browser,
+    config: &Config,
+) -> Result<Report, Error> {
+    let mut config = config.clone();
+    config.grids.clear();
+    run_on(device::Device::browser(browser)?, None, &config)
+}
+
+fn run_on(device: device::Device<'_>, gpu: Option<&Gpu>, config: &Config) -> Result<Report, Error> {
+    let adapter = device.adapter.clone();
+    let elements = config.elements_for(adapter.device_type);
     if elements == 0 || config.rounds == 0 {
         return Err(Error::Input(
             "a benchmark needs at least one element and one round".into(),
@@ -467,7 +486,7 @@ pub fn run(gpu: &Gpu, config: &Config) -> Result<Report, Error> {
         }
         specs.retain(|g| config.groups.iter().any(|k| k == g.key));
     }
-    let mut harness = Harness::new(gpu)?;
+    let mut harness = Harness::new(device)?;
     // Refused before anything runs: the widest group's buffers must bind on this adapter.
     let widest = specs
         .iter()
@@ -505,18 +524,23 @@ pub fn run(gpu: &Gpu, config: &Config) -> Result<Report, Error> {
         None
     };
     progress.set_message("waves frame time");
-    let frames = frames::measure(gpu, config, &progress)?;
+    let frames = match gpu {
+        Some(gpu) => frames::measure(gpu, config, &progress)?,
+        None => Vec::new(),
+    };
     progress.finish_and_clear();
+    let (clock, clock_fallbacks) = (harness.clock, harness.fallbacks());
+    harness.device.close()?;
     let mut report = Report {
-        adapter: gpu.describe(),
-        name: info.name.clone(),
-        backend: format!("{:?}", info.backend),
-        device_type: format!("{:?}", info.device_type),
-        predicated: info.device_type == wgpu::DeviceType::Cpu,
+        adapter: adapter.described,
+        name: adapter.name,
+        backend: adapter.backend,
+        device_type: format!("{:?}", adapter.device_type),
+        predicated: adapter.device_type == wgpu::DeviceType::Cpu,
         elements,
-        full_size: config.is_full_size(info.device_type),
-        clock: harness.clock,
-        clock_fallbacks: harness.fallbacks(),
+        full_size: config.is_full_size(adapter.device_type),
+        clock,
+        clock_fallbacks,
         config: config.clone(),
         groups,
         compose,
@@ -634,11 +658,11 @@ fn bind(
 ) -> Result<kernels::Bound, Error> {
     let elements = buffers.elements() as usize;
     match built {
-        Built::One(k) if v.role == Role::Floor => Ok(harness.bind_floor(k, buffers, params)),
+        Built::One(k) if v.role == Role::Floor => harness.bind_floor(k, buffers, params),
         Built::One(k) => match (v.lights, setting.falloff) {
-            (Some(l), _) => Ok(harness.bind_lights(k, buffers, params, &l.bytes()?)),
-            (None, Some(light)) => Ok(harness.bind_lights(k, buffers, params, &light.to_bytes())),
-            (None, None) => Ok(harness.bind(k, buffers, params)),
+            (Some(l), _) => harness.bind_lights(k, buffers, params, &l.bytes()?),
+            (None, Some(light)) => harness.bind_lights(k, buffers, params, &light.to_bytes()),
+            (None, None) => harness.bind(k, buffers, params),
         },
         Built::PerVertex(light, interpolate) => {
             let setup = v.lights.ok_or_else(|| {
@@ -656,14 +680,14 @@ fn bind(
                 ..params
             };
             let vertices = lights::vertices(elements) as u32;
-            Ok(harness.bind_per_vertex(
+            harness.bind_per_vertex(
                 light,
                 interpolate,
                 buffers,
                 params,
                 &setup.bytes()?,
                 vertices,
-            ))
+            )
         }
         Built::Classified(c) => {
             let class_params: Vec<Params> = candela::material_table::TABLE
@@ -677,7 +701,7 @@ fn bind(
                 .collect();
             let only = v.program == Program::Classify;
             harness
-                .bind_classified(c, buffers, params, &class_params, only)
+                .bind_classified(c, buffers, params, &class_params, only)?
                 .ok_or_else(|| Error::Input(format!("{}: a material pass needs its table", v.key)))
         }
     }
@@ -959,7 +983,7 @@ fn best_step(
         let h = (0.5f32).powi(k);
         let mut params = setting.params;
         params.step = h;
-        let bound = harness.bind(kernel, &buffers, params);
+        let bound = harness.bind(kernel, &buffers, params)?;
         let results = harness.results(&bound, &buffers)?;
         let error = Errors::of(spec.unit, &results, &exact).max;
         if error < best.0 {
@@ -993,14 +1017,16 @@ mod tests {
     #[test]
     fn the_floor_kernel_moves_every_input_and_writes_every_result() {
         let gpu = Gpu::shared().expect("a GPU adapter");
-        let mut harness = Harness::new(gpu).unwrap();
+        let mut harness = Harness::new(device::Device::wgpu(gpu)).unwrap();
         let kernel = harness
             .kernel("floor.wgsl", groups::FLOOR, &[], false, Bindings::Plain)
             .unwrap();
         // 8 points in (16 floats, 4 vec4s), 8 colours out (24 floats, 6 vec4s).
         let inputs: Vec<f32> = (0..16).map(|i| i as f32 + 0.5).collect();
         let buffers = harness.buffers(&inputs, 2, 3, None).unwrap();
-        let bound = harness.bind_floor(&kernel, &buffers, Params::default());
+        let bound = harness
+            .bind_floor(&kernel, &buffers, Params::default())
+            .unwrap();
         let out = harness.results(&bound, &buffers).unwrap();
         assert_eq!(&out[..16], &inputs[..]);
         // Past the inputs, each vec4 holds its own index.

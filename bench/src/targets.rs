@@ -22,6 +22,9 @@ pub const SPECIALISED_OVER_HAND_WRITTEN: f64 = 1.03;
 /// candela's physically based shade (`candela::pbr_lights`) at most this much slower than the
 /// same formulas written by hand in one file.
 pub const PBR_OVER_HAND_WRITTEN: f64 = 1.05;
+/// The dynamic light list (`candela::light_list`, a storage buffer) at most this much slower
+/// than the specialised sum of the same point lights (`candela::lights`).
+pub const DYNAMIC_OVER_SPECIALISED: f64 = 1.5;
 
 /// One target and how the run did.
 #[derive(Clone, Debug, PartialEq)]
@@ -73,13 +76,16 @@ enum Why {
     Specialised,
     /// The physically based shade against its formulas by hand.
     Pbr,
+    /// The dynamic light list against the specialised sum.
+    LightList,
 }
 
 /// Every ratio target, in the order of the table: the complete kernel and shade alone against
 /// the hand-written lighting, the full range in both, three specialised kernels against their
-/// hand-written ones, the physically based shade against its formulas by hand. After them [`crate::run`]'s report holds one target per group whose
+/// hand-written ones, the physically based shade against its formulas by hand, the dynamic light
+/// list against the specialised sum at 16 and 256 lights. After them [`crate::run`]'s report holds one target per group whose
 /// variants share a time-error plane: candela's default on its front.
-pub const RATIO_TARGETS: [RatioTarget; 8] = [
+pub const RATIO_TARGETS: [RatioTarget; 10] = [
     RatioTarget {
         name: "candela's complete kernel (ripple, normal, Phong) against the hand-written tutorial",
         group: "specular",
@@ -153,6 +159,24 @@ pub const RATIO_TARGETS: [RatioTarget; 8] = [
         goal: None,
         why: Why::Pbr,
     },
+    RatioTarget {
+        name: "the dynamic light list (storage) against the specialised sum, 16 point lights",
+        group: "lights",
+        a: "dynamic-16",
+        b: "specialised-16",
+        limit: DYNAMIC_OVER_SPECIALISED,
+        goal: None,
+        why: Why::LightList,
+    },
+    RatioTarget {
+        name: "the dynamic light list (storage) against the specialised sum, 256 point lights",
+        group: "lights",
+        a: "dynamic-256",
+        b: "specialised-256",
+        limit: DYNAMIC_OVER_SPECIALISED,
+        goal: None,
+        why: Why::LightList,
+    },
 ];
 
 /// `a`'s time over `b`'s in `group`, round by round; `None` where the run lacks either.
@@ -204,9 +228,10 @@ fn why_missed(report: &Report, t: &RatioTarget) -> String {
         }
         Why::Shade => format!(
             "shade takes {} candela's formulas inlined by hand{by_hand}; those take {} the \
-             lecture's Phong by hand, for their guards: a clamp of three components and a max \
-             before each of three inverseSqrts, the halved position differences, pow's saturate, \
-             max, min and select, and the select of the specular term where diff = 0; {}",
+             lecture's Phong by hand, for their guards: before each of three inverseSqrts a \
+             comparison of three components with 2^63 and a select for max(d, 2^-126), pow's \
+             three comparisons and selects, and the select of the specular term where diff = 0; \
+             {}",
             fig(x("shade", "shade", "hand")),
             fig(x("shade", "hand", "lecture")),
             limit_note("shade"),
@@ -236,6 +261,24 @@ fn why_missed(report: &Report, t: &RatioTarget) -> String {
             fig(x(t.group, "pbr-1", "pbr-hand-1")),
             fig(x(t.group, "pbr-256", "pbr-hand-256")),
             limit_note(t.group),
+        ),
+        Why::LightList => format!(
+            "the dynamic list takes {} the specialised sum, and the uniform form of the same \
+             list {}: each light is read from the buffer at run time (96 bytes; the specialised \
+             sum reads a uniform of fixed layout) and its kind chosen by a switch; {}; with \
+             mixed kinds the list takes {} the specialised sum",
+            fig(x(t.group, t.a, t.b)),
+            fig(x(t.group, &t.a.replace("dynamic", "uniform"), t.b)),
+            if report.predicated {
+                "this adapter predicates branches, so the cases a light does not take may run too"
+            } else {
+                "on this adapter a switch that every fragment takes the same way is a jump"
+            },
+            fig(x(
+                t.group,
+                &t.a.replace("dynamic", "mix-dynamic"),
+                &t.b.replace("specialised", "mix-specialised"),
+            )),
         ),
         Why::Specialised => format!(
             "the specialised kernel takes {} the kernel by hand for its scene{by_hand}; the \
@@ -502,6 +545,13 @@ mod tests {
                     ("pbr-hand-16", A, 100.0),
                     ("pbr-256", A, 1000.0),
                     ("pbr-hand-256", A, 1000.0),
+                    ("specialised-16", A, 100.0),
+                    ("dynamic-16", A, 120.0),
+                    ("uniform-16", A, 110.0),
+                    ("mix-specialised-16", A, 100.0),
+                    ("mix-dynamic-16", A, 120.0),
+                    ("specialised-256", A, 1000.0),
+                    ("dynamic-256", A, 1200.0),
                     ("floor", B, 2.0),
                 ],
             ),
@@ -590,6 +640,16 @@ mod tests {
                 ("lights", "pbr-16", 110.0),
                 "physically based shade",
                 "1.10x",
+            ),
+            (
+                ("lights", "dynamic-16", 160.0),
+                "light list (storage) against the specialised sum, 16",
+                "1.60x",
+            ),
+            (
+                ("lights", "dynamic-256", 2000.0),
+                "light list (storage) against the specialised sum, 256",
+                "2.00x",
             ),
         ];
         for ((group, key, time), name, figure) in cases {

@@ -10,11 +10,12 @@
 //   BENCH_SHADE_ALONE    the lighting alone: each element is (normal, frag_pos), no ripple
 // Otherwise every term (candela::phong::shade without defs) on the ripple at the element.
 //
-// The lighting is candela's ordinary-range path: components clamped to +-2^63, then
-// v * inverseSqrt(max(dot(v, v), 2^-126)) of the plain differences of positions; pow
+// The lighting is candela's ordinary-range path: v * inverseSqrt(max(dot(v, v), 2^-126)) of the
+// plain differences of positions, zero where a component passes 2^63, by comparisons and selects; pow
 // guarded as candela::specular::specular_power; no specular where diff == 0.
 // The ripple and its normal are candela::surface's on the ordinary path: radius and direction
-// from one inverseSqrt, the phase as one angle, the normal left for shade to normalize.
+// from one inverseSqrt, the phase as one angle, the normal left for shade to normalize. Every
+// clamp is a comparison and a select, as candela's are.
 
 struct Material {
     ambient: vec3<f32>,
@@ -53,7 +54,7 @@ struct Params {
 // 2^-126, the smallest normal f32.
 const MIN_NORMAL: f32 = 1.17549435e-38;
 // 2^63: three squares of it still sum below the largest f32.
-const COMPONENT_CLAMP: f32 = 9.223372e18;
+const COMPONENT_LIMIT: f32 = 9.223372e18;
 const INV_TWO_PI: f32 = 0.15915494;
 const TWO_PI_HI: f32 = 6.28125;
 const TWO_PI_LO: f32 = 0.0019353072;
@@ -62,31 +63,34 @@ const RADIUS_CLAMP: f32 = 1099511627776.0;
 
 // v / |v| over the ordinary range, 0 for v = 0.
 fn unit(v: vec3<f32>) -> vec3<f32> {
-    let c = clamp(v, vec3<f32>(-COMPONENT_CLAMP), vec3<f32>(COMPONENT_CLAMP));
-    return c * inverseSqrt(max(dot(c, c), MIN_NORMAL));
+    let d = dot(v, v);
+    let unit = v * inverseSqrt(select(d, MIN_NORMAL, MIN_NORMAL > d));
+    return select(vec3<f32>(0.0), unit, all(abs(v) <= vec3<f32>(COMPONENT_LIMIT)));
 }
 
 // The angle moved into [-pi, pi], where WGSL bounds sin and cos.
 fn wrapped(x: f32) -> f32 {
     let k = round(x * INV_TWO_PI);
-    return clamp((x - k * TWO_PI_HI) - k * TWO_PI_LO, -PI_BELOW, PI_BELOW);
+    let y = (x - k * TWO_PI_HI) - k * TWO_PI_LO;
+    return select(select(y, -PI_BELOW, -PI_BELOW > y), PI_BELOW, y > PI_BELOW);
 }
 
 // The ripple (x, y, cos(2r + 2t)) and its normal before normalization (shade normalizes it),
 // from the phase angle 2t: radius and direction from one inverseSqrt.
 fn surface(p: vec2<f32>, position: ptr<function, vec3<f32>>, normal: ptr<function, vec3<f32>>) {
-    let q = clamp(p, vec2<f32>(-RADIUS_CLAMP), vec2<f32>(RADIUS_CLAMP));
-    let d = dot(q, q);
-    let s = inverseSqrt(max(d, MIN_NORMAL));
-    let a = wrapped(2.0 * d * s + params.phase);
+    let inside = all(abs(p) <= vec2<f32>(RADIUS_CLAMP));
+    let d = dot(p, p);
+    let s = select(0.0, inverseSqrt(select(d, MIN_NORMAL, MIN_NORMAL > d)), inside);
+    let a = wrapped(2.0 * select(RADIUS_CLAMP, d * s, inside) + params.phase);
     *position = vec3<f32>(p, cos(a));
-    *normal = vec3<f32>(2.0 * sin(a) * q * s, 1.0);
+    *normal = vec3<f32>(2.0 * sin(a) * p * s, 1.0);
 }
 
 // pow(saturate(x), s) with pow's guards.
 fn power(cos_angle: f32, shininess: f32) -> f32 {
-    let x = saturate(cos_angle);
-    return select(0.0, min(pow(x, max(shininess, 0.0)), 1.0), x > 0.0);
+    let x = select(cos_angle, 1.0, cos_angle > 1.0);
+    let p = pow(x, select(shininess, 0.0, 0.0 > shininess));
+    return select(0.0, select(p, 1.0, p > 1.0), cos_angle > 0.0);
 }
 
 fn lit(normal: vec3<f32>, frag_pos: vec3<f32>) -> vec3<f32> {

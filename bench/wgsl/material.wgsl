@@ -20,7 +20,7 @@
 
 #import bench::layout::{params, input, element, write3}
 #import candela::material::Material
-#import candela::surface::{ripple, ripple_normal_unnormalized}
+#import candela::surface::ripple_surface
 #import candela::phong::shade
 #import candela::uber::shade_uber
 
@@ -93,8 +93,9 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>, @builtin(local_invocation_
     }
     let i = lists[classes[2u * n + c] + j];
     let p = point(i);
-    let position = ripple(p, params.phase);
-    let normal = ripple_normal_unnormalized(p, params.phase);
+    let ripple_at = ripple_surface(p, params.phase);
+    let position = vec3<f32>(p, ripple_at.w);
+    let normal = ripple_at.xyz;
     write3(i, shade(params.material, params.light, normal, position, params.view_pos));
 #else ifdef BENCH_CLASSIFY_COUNT
     // No early return: every invocation reaches the barriers.
@@ -138,8 +139,9 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>, @builtin(local_invocation_
     }
     let entry = table[class_of(i)];
     let p = point(i);
-    let position = ripple(p, params.phase);
-    let normal = ripple_normal_unnormalized(p, params.phase);
+    let ripple_at = ripple_surface(p, params.phase);
+    let position = vec3<f32>(p, ripple_at.w);
+    let normal = ripple_at.xyz;
     write3(i, shade_uber(entry.material, params.light, normal, position, params.view_pos, entry.flags));
 #endif // BENCH_*
 }

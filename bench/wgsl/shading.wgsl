@@ -12,15 +12,16 @@
 //                         candela::phong::shade's own specialisations
 
 #import bench::layout::{params, element, read2, write3}
-#import candela::surface::{ripple, ripple_normal_unnormalized}
+#import candela::surface::ripple_surface
 #import candela::phong::shade
 #import candela::uber::shade_uber
 #import baselines::specular as alternative
 
 fn color(p: vec2<f32>) -> vec3<f32> {
-    let position = ripple(p, params.phase);
+    let ripple_at = ripple_surface(p, params.phase);
+    let position = vec3<f32>(p, ripple_at.w);
     // shade normalizes: the unnormalized normal saves one normalize.
-    let normal = ripple_normal_unnormalized(p, params.phase);
+    let normal = ripple_at.xyz;
 #ifdef BENCH_SHARED
     return position + normal;
 #else ifdef BENCH_UBER

@@ -124,6 +124,13 @@ enum Command {
         /// the plot and a link to the full tables.
         #[arg(long, value_name = "FILE")]
         readme: Option<std::path::PathBuf>,
+        /// Run the kernels in a headless Chromium-family browser's WebGPU instead (Tint, Dawn;
+        /// `CANDELA_BROWSER` or `chromium` on the PATH), without the waves frame-time sweep.
+        #[arg(long)]
+        browser: bool,
+        /// The browser run's time limit in seconds, after which the browser is stopped.
+        #[arg(long, default_value_t = 7200, value_name = "SECONDS")]
+        browser_timeout: u64,
     },
 }
 
@@ -176,6 +183,8 @@ fn main() -> ExitCode {
             no_frames,
             groups,
             readme,
+            browser,
+            browser_timeout,
         } => {
             let mut config = if quick {
                 candela_bench::Config::quick()
@@ -194,7 +203,8 @@ fn main() -> ExitCode {
             config.compose &= groups.is_empty();
             config.groups = groups;
             config.progress = std::io::IsTerminal::is_terminal(&std::io::stderr());
-            bench(&config, out, readme)
+            let browser = browser.then_some(std::time::Duration::from_secs(browser_timeout));
+            bench(&config, out, readme, browser)
         }
     };
     match result {
@@ -211,6 +221,16 @@ fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+/// The browser `--browser` runs in, or an error that says how to get one.
+fn find_browser() -> Result<candela::browser::Browser, candela::Error> {
+    candela::browser::Browser::find().ok_or_else(|| {
+        candela::Error::Browser(format!(
+            "no browser: set CANDELA_BROWSER or install one of {} (Debian: apt-get install chromium)",
+            candela::browser::BROWSER_NAMES.join(", ")
+        ))
+    })
 }
 
 /// `println!` through [`emit`].
@@ -236,6 +256,7 @@ fn bench(
     config: &candela_bench::Config,
     out: Option<std::path::PathBuf>,
     readme: Option<std::path::PathBuf>,
+    browser: Option<std::time::Duration>,
 ) -> Result<bool, candela::Error> {
     // A README that cannot take the table is refused before the run, not after it.
     let readme_text = match &readme {
@@ -249,9 +270,18 @@ fn bench(
         }
         None => None,
     };
-    let gpu = candela::gpu::Gpu::new()?;
-    eprintln!("benchmarking on {}", gpu.describe());
-    let report = candela_bench::run(&gpu, config)?;
+    let report = match browser {
+        Some(timeout) => {
+            let browser = find_browser()?.with_timeout(timeout);
+            eprintln!("benchmarking in {}", browser.program.display());
+            candela_bench::run_in_browser(&browser, config)?
+        }
+        None => {
+            let gpu = candela::gpu::Gpu::new()?;
+            eprintln!("benchmarking on {}", gpu.describe());
+            candela_bench::run(&gpu, config)?
+        }
+    };
     let path = out.unwrap_or_else(|| candela_bench::default_path(&report));
     let written = report.write(&path)?;
     emit(report.markdown());
@@ -429,12 +459,7 @@ fn verify(
                 "--browser runs naga_oil's kernels as WGSL text; leave out --composer".into(),
             ));
         }
-        let browser = candela::browser::Browser::find().ok_or_else(|| {
-            candela::Error::Browser(format!(
-                "no browser: set CANDELA_BROWSER or install one of {} (Debian: apt-get install chromium)",
-                candela::browser::BROWSER_NAMES.join(", ")
-            ))
-        })?;
+        let browser = find_browser()?;
         out!(
             "browser: {}, kernels composed by naga_oil and sent as WGSL text",
             browser.program.display()

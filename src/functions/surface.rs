@@ -4,7 +4,7 @@
 pub mod twin {
     use std::f64::consts::{PI, TAU};
 
-    use glam::{DVec2, DVec3};
+    use glam::{DVec2, DVec3, DVec4};
 
     use crate::reference::{MIN_NORMAL, frexp_scale, normalize_or, normalize_or_zero};
 
@@ -40,6 +40,12 @@ pub mod twin {
         }
         let r = p.length();
         (2.0 * (2.0 * r + phase).sin() * (p / r)).extend(1.0)
+    }
+
+    /// `(m, z)`: [`ripple_normal_unnormalized`] and the height of [`ripple`] at `p`, as one
+    /// vector. Twin of `candela::surface::ripple_surface`.
+    pub fn ripple_surface(p: DVec2, phase: f64) -> DVec4 {
+        ripple_normal_unnormalized(p, phase).extend(ripple(p, phase).z)
     }
 
     /// The unit normal of [`ripple`], `normalize(-dz/dx, -dz/dy, 1)`; (0, 0, 1) at the origin.
@@ -188,6 +194,25 @@ pub mod bound {
         BVec3([twice * dir.0[0], twice * dir.0[1], Bounded::exact(1.0)])
     }
 
+    /// `ripple_surface(p, phase) = (m, z)`: the same polar form and angle as
+    /// [`ripple_normal_unnormalized`] (`m`) and [`ripple`] (`z`), so each component has the bound
+    /// of its function.
+    pub fn ripple_surface(p: Vec2, phase: f32, range: NumericRange) -> [Bounded; 4] {
+        ripple_surface_with(p, phase, range, Trig::Builtin)
+    }
+
+    /// [`ripple_surface`] with sine and cosine from `trig`.
+    pub fn ripple_surface_with(
+        p: Vec2,
+        phase: f32,
+        range: NumericRange,
+        trig: Trig,
+    ) -> [Bounded; 4] {
+        let m = ripple_normal_unnormalized_with(p, phase, range, trig);
+        let z = ripple_with(p, phase, range, trig).0[2];
+        [m.0[0], m.0[1], m.0[2], z]
+    }
+
     /// `ripple_normal(p, phase) = m * inverseSqrt(dot(m, m))` for `m` of
     /// [`ripple_normal_unnormalized`]: normalize's ordinary rule, whose clamp and floor cannot act
     /// here (`1 <= |m| <= 2.3`).
@@ -247,10 +272,11 @@ pub mod bound {
 
 #[cfg(feature = "gpu")]
 pub(crate) mod cases {
-    //! `candela::surface`: wrap_angle, polar, ripple, ripple_normal_unnormalized, ripple_normal,
+    //! `candela::surface`: wrap_angle, polar, ripple, ripple_normal_unnormalized, ripple_surface,
+    //! ripple_normal,
     //! height_field_normal, parametric_normal.
 
-    use glam::{Vec2, Vec3, vec3};
+    use glam::{Vec2, Vec3, Vec4, vec3};
     use rand::Rng;
     use rand::rngs::StdRng;
 
@@ -333,6 +359,24 @@ pub(crate) mod cases {
                     g,
                     reference::ripple_normal_unnormalized(p.as_dvec2(), f64::from(phase)),
                     accuracy::ripple_normal_unnormalized(p, phase, range),
+                )
+            },
+        }.case(),
+        Declaration {
+            function: "candela::surface::ripple_surface",
+            domain: "as for ripple",
+            rule: "ripple_normal_unnormalized's rule for x, y, z, ripple's for w",
+            sample: ripple_sample,
+            edges: ripple_edges,
+            stress: stress_ripple,
+            check: |(p, phase), g: Vec4, range| {
+                let twin = reference::ripple_surface(p.as_dvec2(), f64::from(phase));
+                let bound = accuracy::ripple_surface(p, phase, range);
+                Measure::compare(
+                    &g.to_array(),
+                    &twin.to_array(),
+                    &bound.map(|b| b.error),
+                    &bound.map(|b| b.value),
                 )
             },
         }.case(),

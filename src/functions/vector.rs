@@ -58,7 +58,8 @@ pub mod bound {
     use crate::defs::NumericRange;
     use crate::reference::{self, MIN_NORMAL};
 
-    /// The ordinary path's clamp of `candela::vector`, 2^63.
+    /// The ordinary path's largest component in `candela::vector`, 2^63: past it the result is
+    /// the fallback.
     pub(crate) const ORDINARY_CLAMP: f64 = 9_223_372_036_854_775_808.0;
 
     /// `frexp_scale(v)`: exact, but components that end up below 2^-126 may be flushed.
@@ -164,10 +165,10 @@ pub mod bound {
         unit(value, direction, gamma(3) / 2.0 + 2.0 * ULP + U)
     }
 
-    /// The ordinary path: `w = clamp(v, -2^63, 2^63)`, `d = dot(w, w)`,
-    /// `w * inverseSqrt(max(d, 2^-126))`, and the fallback where `d < 2^-126` (`select`, only
-    /// with a fallback; without one the product itself is the result).
-    /// - a component that may reach the clamp: nothing but finiteness is promised (error 2);
+    /// The ordinary path: `d = dot(v, v)`, `v * inverseSqrt(max(d, 2^-126))`, and the fallback
+    /// where `d < 2^-126` (`select`, only with a fallback; without one the product itself is the
+    /// result) or where a component passes 2^63 (zero without a fallback).
+    /// - a component that may pass 2^63: the result may be the fallback (error 2);
     /// - `d` costs `γ(3) d` and, for each square that may be flushed, 2^-126: `δ = γ(3) + 3 2^-126
     ///   / d` relative, so inverseSqrt's argument is off by δ and the result by `δ/2 + 2 ULP + u`;
     /// - where `d` may fall below 2^-126 the result may be the fallback or a shorter vector.

@@ -7,7 +7,9 @@ import package::light::shade_from;
 // A directional light: a source so far away that its rays are parallel (the sun), given by a
 // direction alone, with no position and no fade (LearnOpenGL's light casters).
 //   direction: the direction the light shines in, from the light into the scene
-//              (light.direction, e.g. (-0.2, -1.0, -0.3)); any length
+//              (light.direction, e.g. (-0.2, -1.0, -0.3)); any length with components
+//              up to 2^63 on the ordinary path (past it the direction counts as zero), any
+//              length under CANDELA_FULL_RANGE
 //   ambient, diffuse, specular: its intensities
 // Uniform layout: direction @0, ambient @16, diffuse @32, specular @48; 64 bytes.
 struct DirectionalLight {

@@ -2,6 +2,9 @@
 
 import package::vector::MIN_NORMAL;
 
+// Every clamp and floor here is written as comparisons and selects, not clamp, min or max (see
+// candela::vector: where nothing optimises them away, those functions cost several times more).
+//
 // How much light a surface reflects rather than refracts, by the angle it arrives at: the F of
 // the physically based specular lobe (candela::microfacet).
 
@@ -15,7 +18,7 @@ import package::vector::MIN_NORMAL;
 // f0 at v.h = 1, f90 at v.h = 0; each channel between them. (1 - v.h)^5 is two squarings and
 // a product, not pow: exact at 0 and 1, and cheaper.
 fn fresnel_schlick(f0: vec3<f32>, f90: f32, v_dot_h: f32) -> vec3<f32> {
-    let m = 1.0 - clamp(v_dot_h, 0.0, 1.0);
+    let m = 1.0 - select(select(v_dot_h, 0.0, 0.0 > v_dot_h), 1.0, v_dot_h > 1.0);
     let m2 = m * m;
     let m5 = m2 * m2 * m;
     return f0 + (vec3<f32>(f90) - f0) * m5;
@@ -32,10 +35,11 @@ fn fresnel_schlick(f0: vec3<f32>, f90: f32, v_dot_h: f32) -> vec3<f32> {
 // 1 under total internal reflection (eta^2 - 1 + c^2 <= 0, only where eta < 1); ((eta - 1) /
 // (eta + 1))^2 at normal incidence (0.04 for glass), 1 at grazing incidence; 0 at eta = 1.
 fn fresnel_dielectric(cos_theta: f32, eta: f32) -> f32 {
-    let c = min(abs(cos_theta), 1.0);
-    let n = clamp(eta, 9.536743e-7, 1048576.0);
+    let c_abs = abs(cos_theta);
+    let c = select(c_abs, 1.0, c_abs > 1.0);
+    let n = select(select(eta, 9.536743e-7, 9.536743e-7 > eta), 1048576.0, eta > 1048576.0);
     let g2 = n * n - 1.0 + c * c;
-    let g = sqrt(max(g2, MIN_NORMAL));
+    let g = sqrt(select(g2, MIN_NORMAL, MIN_NORMAL > g2));
     let a = (g - c) / (g + c);
     let b = (c * (g + c) - 1.0) / (c * (g - c) + 1.0);
     return select(0.5 * a * a * (1.0 + b * b), 1.0, g2 <= 0.0);

@@ -8,6 +8,9 @@ import package::directional::{DirectionalLight, directional_incidence};
 import package::point::{PointLight, point_incidence};
 import package::spot::{SpotLight, spot_incidence};
 
+// Every clamp and floor here is written as comparisons and selects, not clamp, min or max (see
+// candela::vector: where nothing optimises them away, those functions cost several times more).
+//
 // Physically based shading: Cook-Torrance's specular lobe (candela::microfacet's D and V,
 // candela::fresnel's Schlick F) beside Burley's diffuse, for a metallic-roughness material
 // (glTF's, Filament's and Bevy's), lit by the same lights as the lecture's Phong model.
@@ -46,8 +49,8 @@ struct PbrMaterial {
 //   f0 = 0.16 reflectance^2 (1 - metallic) + base_color metallic
 // 0.04 for a dielectric of reflectance 0.5, the base colour for a metal.
 fn pbr_f0(material: PbrMaterial) -> vec3<f32> {
-    let metallic = clamp(material.metallic, 0.0, 1.0);
-    let reflectance = clamp(material.reflectance, 0.0, 1.0);
+    let metallic = select(select(material.metallic, 0.0, 0.0 > material.metallic), 1.0, material.metallic > 1.0);
+    let reflectance = select(select(material.reflectance, 0.0, 0.0 > material.reflectance), 1.0, material.reflectance > 1.0);
     let dielectric = 0.16 * reflectance * reflectance * (1.0 - metallic);
     return vec3<f32>(dielectric) + material.base_color * metallic;
 }
@@ -55,7 +58,8 @@ fn pbr_f0(material: PbrMaterial) -> vec3<f32> {
 // The colour the diffuse lobe reflects: a metal has none.
 //   diffuse_color = base_color (1 - metallic)
 fn pbr_diffuse_color(material: PbrMaterial) -> vec3<f32> {
-    return material.base_color * (1.0 - clamp(material.metallic, 0.0, 1.0));
+    let metallic = material.metallic;
+    return material.base_color * (1.0 - select(select(metallic, 0.0, 0.0 > metallic), 1.0, metallic > 1.0));
 }
 
 // One light's contribution, for a light that arrives from a known direction (the physically
@@ -78,10 +82,13 @@ fn pbr_diffuse_color(material: PbrMaterial) -> vec3<f32> {
 // ambient term; a view behind it (n.v <= 0, a back face or a silhouette of an interpolated
 // normal) is taken at n.v = 0, where every term stays finite; v = -l gives h = 0.
 fn pbr_shade_from(material: PbrMaterial, light_ambient: vec3<f32>, light_radiance: vec3<f32>, normal: vec3<f32>, light_dir: vec3<f32>, view_dir: vec3<f32>) -> vec3<f32> {
-    let n_dot_l = clamp(dot(normal, light_dir), 0.0, 1.0);
-    let n_dot_v = clamp(dot(normal, view_dir), 0.0, 1.0);
+    let n_dot_l_unclamped = dot(normal, light_dir);
+    let n_dot_l = select(select(n_dot_l_unclamped, 0.0, 0.0 > n_dot_l_unclamped), 1.0, n_dot_l_unclamped > 1.0);
+    let n_dot_v_unclamped = dot(normal, view_dir);
+    let n_dot_v = select(select(n_dot_v_unclamped, 0.0, 0.0 > n_dot_v_unclamped), 1.0, n_dot_v_unclamped > 1.0);
     let h = normalize_or_zero(light_dir + view_dir);
-    let l_dot_h = clamp(dot(light_dir, h), 0.0, 1.0);
+    let l_dot_h_unclamped = dot(light_dir, h);
+    let l_dot_h = select(select(l_dot_h_unclamped, 0.0, 0.0 > l_dot_h_unclamped), 1.0, l_dot_h_unclamped > 1.0);
     let alpha = roughness_from_perceptual(material.perceptual_roughness);
     var lobes = vec3<f32>(0.0);
     @if(!CANDELA_NO_DIFFUSE) lobes += pbr_diffuse_color(material) * burley(n_dot_v, n_dot_l, l_dot_h, alpha);

@@ -31,11 +31,11 @@ struct PointLight {
 //   incidence = (lightDir, attenuation(light.attenuation, d) * range_window(d, light.range))
 //   frag_pos: the fragment's world-space position (FragPos)
 // No sqrt (WGSL's is undefined at 0), and d = 0 where the light is at the fragment:
-//   ordinary path: w = clamp(light.position - FragPos, -2^63, 2^63), q = dot(w, w),
-//     s = inverseSqrt(max(q, 2^-126)): lightDir = w s and d = q s, one inverseSqrt for both (as
-//     candela::vector::normalize_or_zero computes lightDir). Within its bound on the path's
-//     domain; beyond it (a difference of 2^63 or more) finite, and d past 2^42, which
-//     attenuation's clamp settles;
+//   ordinary path: w = light.position - FragPos, q = dot(w, w), s = inverseSqrt(max(q, 2^-126)):
+//     lightDir = w s and d = q s, one inverseSqrt for both (as candela::vector::normalize_or_zero
+//     computes lightDir). Within its bound on the path's domain; beyond it (a component of w past
+//     2^63, where q may overflow and is not read) lightDir = 0 and d = 2^63, past 2^42, where
+//     attenuation's clamp settles the falloff as it would for the true distance;
 //   CANDELA_FULL_RANGE: the positions are halved before they are subtracted (exact), so no
 //     difference overflows, and d = 2 dot(c, normalize(c)) for the half difference clamped to c
 //     in [-2^42, 2^42]^3. Where no component of h reaches 2^42, c = h and d = 2 |h|; where one
@@ -48,11 +48,12 @@ fn point_incidence(light: PointLight, frag_pos: vec3<f32>) -> vec4<f32> {
     @if(CANDELA_FULL_RANGE) let light_dir = normalize_or_zero(half);
     @if(CANDELA_FULL_RANGE) let c = clamp(half, vec3<f32>(-falloff::MAX_DISTANCE), vec3<f32>(falloff::MAX_DISTANCE));
     @if(CANDELA_FULL_RANGE) let d = 2.0 * dot(c, normalize_or_zero(c));
-    @if(!CANDELA_FULL_RANGE) let w = clamp(light.position - frag_pos, vec3<f32>(-ORDINARY_CLAMP), vec3<f32>(ORDINARY_CLAMP));
+    @if(!CANDELA_FULL_RANGE) let w = light.position - frag_pos;
+    @if(!CANDELA_FULL_RANGE) let inside = all(abs(w) <= vec3<f32>(ORDINARY_CLAMP));
     @if(!CANDELA_FULL_RANGE) let q = dot(w, w);
-    @if(!CANDELA_FULL_RANGE) let s = inverseSqrt(max(q, MIN_NORMAL));
-    @if(!CANDELA_FULL_RANGE) let light_dir = w * s;
-    @if(!CANDELA_FULL_RANGE) let d = q * s;
+    @if(!CANDELA_FULL_RANGE) let s = inverseSqrt(select(q, MIN_NORMAL, MIN_NORMAL > q));
+    @if(!CANDELA_FULL_RANGE) let light_dir = select(vec3<f32>(0.0), w * s, inside);
+    @if(!CANDELA_FULL_RANGE) let d = select(ORDINARY_CLAMP, q * s, inside);
     let strength = falloff::attenuation(light.attenuation, d) * falloff::range_window(d, light.range);
     return vec4<f32>(light_dir, strength);
 }

@@ -28,24 +28,29 @@ const TANGENT_CLAMP: f32 = 4.611686e18;
 fn wrap_angle(x: f32) -> f32 {
     let k = round(x * INV_TWO_PI);
     let y = (x - k * TWO_PI_HI) - k * TWO_PI_LO;
-    return clamp(y, -PI_BELOW, PI_BELOW);
+    // clamp(y, -PI_BELOW, PI_BELOW) as comparisons and selects (see candela::vector).
+    let above = select(y, -PI_BELOW, -PI_BELOW > y);
+    return select(above, PI_BELOW, y > PI_BELOW);
 }
 
 // The polar form of the grid point p: its unit direction and its radius,
-//   polar(p) = (p / r, r),   r = |q| = sqrt(x^2 + y^2),   q = clamp(p, -2^40, 2^40)
-// from one inverseSqrt: with d = q.q and s = inverseSqrt(max(d, 2^-126)), p / r = q s and r = d s.
-// No sqrt (WGSL's sqrt is 1 / inverseSqrt, undefined at 0): (0, 0, 0) exactly at p = 0. The
-// clamp keeps d below 2^82, so nothing overflows; beyond 2^24 an f32 cannot resolve the ripple's
-// phase anyway. Where d is not a normal f32 (|q| < 2^-63) r is still within 2^-63 of |q|, and
-// the direction is shorter than 1.
-// CANDELA_FULL_RANGE: the direction by normalize_or_zero (unit down to |q| = 2^-126), r = q.dir.
+//   polar(p) = (p / r, r),   r = |p| = sqrt(x^2 + y^2)
+// from one inverseSqrt: with d = p.p and s = inverseSqrt(max(d, 2^-126)), p / r = p s and r = d s.
+// No sqrt (WGSL's sqrt is 1 / inverseSqrt, undefined at 0): (0, 0, 0) exactly at p = 0. Beyond
+// 2^40 in either coordinate, where an f32 has long stopped resolving the ripple's phase (2^24),
+// the result is (0, 0, 2^40), chosen by a comparison before d is read, so nothing overflows.
+// Where d is not a normal f32 (|p| < 2^-63) r is still within 2^-63 of |p|, and the direction
+// is shorter than 1.
+// CANDELA_FULL_RANGE: q = clamp(p, -2^40, 2^40), the direction by normalize_or_zero (unit down to
+// |q| = 2^-126), r = q.dir.
 fn polar(p: vec2<f32>) -> vec3<f32> {
-    let q = clamp(p, vec2<f32>(-RADIUS_CLAMP), vec2<f32>(RADIUS_CLAMP));
+    @if(CANDELA_FULL_RANGE) let q = clamp(p, vec2<f32>(-RADIUS_CLAMP), vec2<f32>(RADIUS_CLAMP));
     @if(CANDELA_FULL_RANGE) let dir = normalize_or_zero(vec3<f32>(q, 0.0)).xy;
     @if(CANDELA_FULL_RANGE) return vec3<f32>(dir, dot(q, dir));
-    @if(!CANDELA_FULL_RANGE) let d = dot(q, q);
-    @if(!CANDELA_FULL_RANGE) let s = inverseSqrt(max(d, MIN_NORMAL));
-    @if(!CANDELA_FULL_RANGE) return vec3<f32>(q * s, d * s);
+    @if(!CANDELA_FULL_RANGE) let inside = all(abs(p) <= vec2<f32>(RADIUS_CLAMP));
+    @if(!CANDELA_FULL_RANGE) let d = dot(p, p);
+    @if(!CANDELA_FULL_RANGE) let s = select(0.0, inverseSqrt(select(d, MIN_NORMAL, MIN_NORMAL > d)), inside);
+    @if(!CANDELA_FULL_RANGE) return vec3<f32>(p * s, select(RADIUS_CLAMP, d * s, inside));
 }
 
 // The lecture's animated wave, a parametric surface over the grid point p = (x, y):
@@ -77,6 +82,20 @@ fn ripple_normal_unnormalized(p: vec2<f32>, phase: f32) -> vec3<f32> {
     @if(CANDELA_ACCURATE_TRIG) let slope = sine(a);
     @if(!CANDELA_ACCURATE_TRIG) let slope = sin(a);
     return vec3<f32>(2.0 * slope * form.xy, 1.0);
+}
+
+// The ripple's point and normal together, from one polar form and one reduced angle:
+//   ripple_surface(p, phase) = (m, z),   m = (2 sin(a) dir, 1),   z = cos(a),
+//   a = wrap_angle(2r + phase),   (dir, r) = polar(p)
+// w.xyz is ripple_normal_unnormalized(p, phase) and vec3(p, w.w) is ripple(p, phase), by the
+// same expressions: a vertex or fragment stage that needs both calls this once, and pays for
+// one radius, one reduction and one sine-cosine pair instead of two of each, whether or not
+// its compiler would have merged the two calls.
+fn ripple_surface(p: vec2<f32>, phase: f32) -> vec4<f32> {
+    let form = polar(p);
+    let a = wrap_angle(2.0 * form.z + phase);
+    @if(CANDELA_ACCURATE_TRIG) return vec4<f32>(2.0 * sine(a) * form.xy, 1.0, cosine(a));
+    @if(!CANDELA_ACCURATE_TRIG) return vec4<f32>(2.0 * sin(a) * form.xy, 1.0, cos(a));
 }
 
 // The unit normal of ripple(p, phase), oriented +z:

@@ -47,7 +47,7 @@
 #import candela::normal::world_normal
 #ifdef CANDELA_SURFACE
 #import candela::scene::Wave
-#import candela::surface::{ripple, ripple_normal_unnormalized}
+#import candela::surface::ripple_surface
 #endif // CANDELA_SURFACE
 #ifdef CANDELA_PBR
 #ifdef CANDELA_LIGHT_LIST
@@ -92,8 +92,9 @@ fn vs_main(@location(0) grid: vec2<f32>) -> VertexOut {
 #else
     let phase = wave.phase;
 #endif // CANDELA_STATIC_SURFACE
-    let position = ripple(grid, phase);
-    let normal = ripple_normal_unnormalized(grid, phase);
+    let ripple_at = ripple_surface(grid, phase);
+    let position = vec3<f32>(grid, ripple_at.w);
+    let normal = ripple_at.xyz;
 #else
 @vertex
 fn vs_main(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>) -> VertexOut {

@@ -24,7 +24,7 @@
 #endif // CANDELA_SRGB_TARGET
 #import candela::scene::{Camera, Model, Wave, lit}
 #import candela::normal::world_normal
-#import candela::surface::{ripple, ripple_normal_unnormalized}
+#import candela::surface::{ripple, ripple_surface}
 
 @group(0) @binding(0) var<uniform> camera: Camera;
 @group(0) @binding(1) var<uniform> light: Light;
@@ -76,24 +76,23 @@ fn phase() -> f32 {
 #endif // CANDELA_STATIC_SURFACE
 }
 
-// The ripple's normal, where a term reads it, not normalized: world_normal and shade do not
-// need a unit normal, and shade normalizes after interpolation anyway.
-fn surface_normal(grid: vec2<f32>, phase: f32) -> vec3<f32> {
-#ifdef CANDELA_NO_DIFFUSE
-#ifdef CANDELA_NO_SPECULAR
-    return vec3<f32>(0.0, 0.0, 1.0);
-#else
-    return ripple_normal_unnormalized(grid, phase);
-#endif // CANDELA_NO_SPECULAR
-#else
-    return ripple_normal_unnormalized(grid, phase);
-#endif // CANDELA_NO_DIFFUSE
-}
-
+// The ripple's point, and its normal where a term reads it, not normalized: world_normal and
+// shade do not need a unit normal, and shade normalizes after interpolation anyway. Both come
+// from one polar form and one reduced angle (ripple_surface).
 @vertex
 fn vs_main(@location(0) grid: vec2<f32>) -> VertexOut {
     let angle = phase();
-    return vertex_out(ripple(grid, angle), surface_normal(grid, angle));
+#ifdef CANDELA_NO_DIFFUSE
+#ifdef CANDELA_NO_SPECULAR
+    return vertex_out(ripple(grid, angle), vec3<f32>(0.0, 0.0, 1.0));
+#else
+    let ripple_at = ripple_surface(grid, angle);
+    return vertex_out(vec3<f32>(grid, ripple_at.w), ripple_at.xyz);
+#endif // CANDELA_NO_SPECULAR
+#else
+    let ripple_at = ripple_surface(grid, angle);
+    return vertex_out(vec3<f32>(grid, ripple_at.w), ripple_at.xyz);
+#endif // CANDELA_NO_DIFFUSE
 }
 #else
 @vertex
