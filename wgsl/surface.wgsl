@@ -17,8 +17,9 @@ const TWO_PI_HI: f32 = 6.28125;
 const TWO_PI_LO: f32 = 0.0019353072;
 // The largest f32 below pi: WGSL promises sin and cos only on [-pi, pi].
 const PI_BELOW: f32 = 3.1415925;
-// Beyond |p| = 2^24 an f32 cannot resolve the ripple's phase at all; clamping the coordinates used
-// for the radius at 2^40 keeps every intermediate finite without changing any result below that.
+// Beyond |p| = 2^24 an f32 cannot resolve the ripple's phase at all; taking the radius as 2^40
+// past 2^40 (the full-range path clamps the coordinates there) keeps every intermediate finite
+// without changing any result below that.
 const RADIUS_CLAMP: f32 = 1099511627776.0;
 // The ordinary path's clamp of parametric_normal's tangents, 2^62: each product of the cross
 // product stays below 2^124, its differences finite.

@@ -97,7 +97,11 @@ pub(crate) enum Pipeline {
 /// the group is gone, as wgpu keeps them alive.
 pub(crate) enum Group {
     Wgpu(wgpu::BindGroup),
-    Page(Rc<PageId>, #[allow(dead_code)] Vec<Buffer>),
+    Page {
+        id: Rc<PageId>,
+        /// Held, never read: dropping the group releases them.
+        _buffers: Vec<Buffer>,
+    },
 }
 
 /// How one dispatch is sized.
@@ -468,10 +472,10 @@ impl<'g> Device<'g> {
                     ids.join(",")
                 );
                 p.call(&message, &[])?;
-                Ok(Group::Page(
-                    Rc::new(id),
-                    buffers.iter().map(|&b| b.clone()).collect(),
-                ))
+                Ok(Group::Page {
+                    id: Rc::new(id),
+                    _buffers: buffers.iter().map(|&b| b.clone()).collect(),
+                })
             }
         }
     }
@@ -492,7 +496,7 @@ impl<'g> Device<'g> {
                 let steps: Vec<String> = passes
                     .iter()
                     .map(|pass| {
-                        let (Pipeline::Page(pipeline), Group::Page(group, _)) =
+                        let (Pipeline::Page(pipeline), Group::Page { id: group, .. }) =
                             (pass.pipeline, pass.group)
                         else {
                             return Err(mixed());

@@ -121,7 +121,9 @@ pub mod bound {
     ///   `dir = q s`, `r = d s` (each product rounded). Where `d` may be below 2^-126 the direction
     ///   may be shorter than 1 (within 1 of the unit one) and `r` is within 2^-62 of `|q|`.
     ///
-    /// Beyond the clamp (2^40) the radius is not the true one and nothing is promised.
+    /// Past 2^40 in a coordinate (the ordinary path's radius is then 2^40 and its direction 0,
+    /// the full range's from the coordinates clamped there) the radius is not the true one and
+    /// nothing is promised but finiteness.
     fn radius(p: Vec2, range: NumericRange) -> (BVec3, Bounded) {
         let q = BVec3::input2(p, 0.0);
         let (dir, mut r) = match range {
